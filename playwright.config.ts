@@ -1,0 +1,53 @@
+import { defineConfig } from '@playwright/test';
+
+// Two tiers (STYLE.md 15): tests/unit runs in Node without a browser; tests/browser drives the
+// built page in headless Chromium rendering WebGL2 through ANGLE + SwiftShader, which is
+// deterministic, so screenshots are compared against committed baselines.
+const chromiumArgs = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+
+export default defineConfig({
+  testDir: 'tests',
+  timeout: 120_000,
+  expect: {
+    timeout: 10_000,
+    // SwiftShader gives the same pixels run after run; the tolerance only absorbs differences
+    // between machines of this kind (another CPU's float rounding in a few pixels).
+    toHaveScreenshot: { maxDiffPixelRatio: 0.002, threshold: 0.1, animations: 'disabled' },
+  },
+  snapshotPathTemplate: '{testDir}/baselines/{testFileName}/{arg}{ext}',
+  fullyParallel: false,
+  workers: process.env.CI ? 1 : 2,
+  retries: 0,
+  reporter: [['list'], ['./tests/summary-reporter.ts']],
+  webServer: {
+    command: 'npx vite preview --host 127.0.0.1 --port 4173 --strictPort',
+    url: 'http://127.0.0.1:4173/index.html',
+    reuseExistingServer: !process.env.CI,
+    timeout: 60_000,
+  },
+  projects: [
+    { name: 'unit', testDir: 'tests/unit' },
+    {
+      name: 'browser',
+      testDir: 'tests/browser',
+      use: {
+        baseURL: 'http://127.0.0.1:4173/',
+        browserName: 'chromium',
+        viewport: { width: 320, height: 240 },
+        deviceScaleFactor: 1,
+        launchOptions: {
+          executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
+          args: chromiumArgs,
+        },
+      },
+    },
+  ],
+});

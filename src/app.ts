@@ -1,0 +1,209 @@
+import { createContext, type GLContext } from './gl/context.ts';
+import { GpuTimer } from './gl/gpu-timer.ts';
+import { Loop, STEP_SECONDS } from './loop.ts';
+import { MAX_PIXEL_RATIO, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
+import { Renderer } from './render/renderer.ts';
+import { Boat, type BoatState } from './world/boat.ts';
+import { Camera, type CameraState } from './world/camera.ts';
+import { createScene, type Scene } from './world/scene.ts';
+
+export interface Stats {
+  /** Frames rendered. */
+  frames: number;
+  /** Fixed simulation steps run. */
+  simSteps: number;
+  /** Frames per second over the last second of real-time frames (0 with the manual clock). */
+  fps: number;
+  /** GPU milliseconds of a frame (the passes' sum), or null where the timer query is missing. */
+  gpuMs: number | null;
+  /** GPU milliseconds per pass (sky, sim, boat, sea …), where measured. */
+  gpuPassMs: Record<string, number>;
+  /** Live GL objects this instance holds; 0 after destroy(). */
+  liveObjects: number;
+  /** Drawing-buffer size in pixels. */
+  width: number;
+  height: number;
+}
+
+/**
+ * One Wakefield on one canvas: owns the GL context, the world, the simulation, the renderer and
+ * the loop. See DESIGN.md for the contract; the README documents it for users.
+ */
+export class Wakefield {
+  readonly ready: Promise<void>;
+  readonly options: Readonly<ResolvedOptions>;
+  readonly canvas: HTMLCanvasElement;
+  private readonly ctx: GLContext;
+  private readonly scene: Scene;
+  private readonly renderer: Renderer;
+  private readonly timer: GpuTimer;
+  private readonly loop: Loop;
+  private readonly boatState = new Boat();
+  private readonly prevBoat = { x: 0, z: 0, headingRad: 0 };
+  private readonly cameraState = new Camera();
+  private readonly resizeObserver: ResizeObserver | null;
+  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, gpuMs: null, gpuPassMs: {}, liveObjects: 0, width: 0, height: 0 };
+  private sizeDirty = true;
+  private fpsFrames = 0;
+  private fpsSince = -1;
+  private destroyed = false;
+  private failure: unknown = null;
+  private readonly errorListeners = new Set<(e: unknown) => void>();
+
+  constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
+    this.canvas = canvas;
+    this.options = resolveOptions(options);
+    this.cameraState.mode = this.options.camera;
+    this.ctx = createContext(canvas);
+    this.scene = createScene(this.options.seed);
+    this.timer = new GpuTimer(this.ctx);
+    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer);
+    this.loop = new Loop({
+      step: (n) => this.runSteps(n),
+      render: (alpha, frameSeconds) => this.renderFrame(alpha, frameSeconds),
+      error: (e) => this.fail(e),
+    });
+    this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => (this.sizeDirty = true)) : null;
+    this.resizeObserver?.observe(canvas);
+    this.ready = this.init();
+    // A rejected ready that nobody awaits must not surface as an unhandled rejection: the
+    // failure is also reported through onError.
+    this.ready.catch(() => undefined);
+  }
+
+  private async init(): Promise<void> {
+    this.renderFrame(1, 0);
+    if (this.options.clock === 'realtime') this.start();
+  }
+
+  /** Starts the real-time loop (the default unless clock is 'manual'). */
+  start(): void {
+    if (this.destroyed || this.failure) return;
+    this.loop.start();
+  }
+
+  stop(): void {
+    this.loop.stop();
+  }
+
+  get running(): boolean {
+    return this.loop.running;
+  }
+
+  /** Runs exactly `frames` fixed 1/60 s steps, then renders once. Works while stopped. */
+  step(frames = 1): void {
+    if (this.destroyed) throw new Error('step(): this Wakefield was destroyed.');
+    if (!Number.isInteger(frames) || frames < 0 || frames > 100000) {
+      throw new RangeError(`step(frames): frames must be an integer from 0 to 100000 (got ${String(frames)}).`);
+    }
+    this.runSteps(frames);
+    this.renderFrame(1, frames * STEP_SECONDS);
+  }
+
+  get boat(): BoatState {
+    return this.boatState.public();
+  }
+
+  setBoat(state: Partial<BoatState>): void {
+    this.boatState.set(state);
+    // A teleport is not motion: the interpolated pose starts at the new place.
+    this.prevBoat.x = this.boatState.x;
+    this.prevBoat.z = this.boatState.z;
+    this.prevBoat.headingRad = this.boatState.headingRad;
+  }
+
+  get camera(): CameraState {
+    return this.cameraState.public();
+  }
+
+  setCamera(state: Partial<CameraState>): void {
+    this.cameraState.set(state);
+  }
+
+  get stats(): Stats {
+    const s = this.statsState;
+    s.liveObjects = this.ctx.resources.live();
+    s.gpuPassMs = this.timer.all();
+    const passes = Object.values(s.gpuPassMs);
+    s.gpuMs = passes.length ? passes.reduce((a, b) => a + b, 0) : null;
+    return { ...s, gpuPassMs: { ...s.gpuPassMs } };
+  }
+
+  /** Listens for failures that happen after start-up (inside the loop). */
+  onError(listener: (e: unknown) => void): () => void {
+    this.errorListeners.add(listener);
+    return () => this.errorListeners.delete(listener);
+  }
+
+  /** Frees every GL object, listener, observer and timer this instance made. Idempotent. */
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    this.loop.stop();
+    this.resizeObserver?.disconnect();
+    this.timer.dispose();
+    this.renderer.dispose();
+    this.errorListeners.clear();
+  }
+
+  private runSteps(n: number): void {
+    const boat = this.boatState;
+    for (let i = 0; i < n; i++) {
+      this.prevBoat.x = boat.x;
+      this.prevBoat.z = boat.z;
+      this.prevBoat.headingRad = boat.headingRad;
+      boat.step(STEP_SECONDS);
+      this.statsState.simSteps++;
+    }
+  }
+
+  private applySize(): void {
+    if (!this.sizeDirty) return;
+    this.sizeDirty = false;
+    const dpr = Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    const scale = QUALITY_RENDER_SCALE[this.options.quality];
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr * scale));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr * scale));
+    if (this.canvas.width !== w) this.canvas.width = w;
+    if (this.canvas.height !== h) this.canvas.height = h;
+    this.statsState.width = w;
+    this.statsState.height = h;
+  }
+
+  private renderFrame(alpha: number, _frameSeconds: number): void {
+    if (this.destroyed) return;
+    this.applySize();
+    const b = this.boatState;
+    const p = this.prevBoat;
+    const x = p.x + (b.x - p.x) * alpha;
+    const z = p.z + (b.z - p.z) * alpha;
+    let dh = b.headingRad - p.headingRad;
+    if (dh > Math.PI) dh -= 2 * Math.PI;
+    if (dh < -Math.PI) dh += 2 * Math.PI;
+    const heading = p.headingRad + dh * alpha;
+    this.timer.poll();
+    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, x, z, heading);
+    const s = this.statsState;
+    s.frames++;
+    if (this.options.clock === 'realtime') {
+      const now = performance.now();
+      if (this.fpsSince < 0) this.fpsSince = now;
+      this.fpsFrames++;
+      if (now - this.fpsSince >= 1000) {
+        s.fps = (this.fpsFrames * 1000) / (now - this.fpsSince);
+        this.fpsFrames = 0;
+        this.fpsSince = now;
+      }
+    }
+  }
+
+  private fail(e: unknown): void {
+    this.failure = e;
+    for (const l of this.errorListeners) l(e);
+  }
+}
+
+/** Creates a Wakefield on a canvas. Throws OptionError/UnsupportedError at once; `ready` rejects for later failures. */
+export function createWakefield(canvas: HTMLCanvasElement, options?: WakefieldOptions): Wakefield {
+  return new Wakefield(canvas, options);
+}

@@ -1,0 +1,132 @@
+import { UnsupportedError } from '../errors.ts';
+
+/**
+ * One WebGL2 context and what it can do, probed once at start-up (STYLE.md 7). Everything in
+ * src/gl/ takes a GLContext first; nothing holds a global `gl`.
+ */
+export interface Capabilities {
+  /** Internal format the simulation renders to: RGBA32F where possible, else RGBA16F. */
+  readonly simFormat: 'rgba32f' | 'rgba16f';
+  /** Whether RGBA16F can be a render target (EXT_color_buffer_float or _half_float). */
+  readonly halfFloatTarget: boolean;
+  /** Whether RGBA32F textures may be sampled with LINEAR filtering. */
+  readonly floatLinear: boolean;
+  /** EXT_disjoint_timer_query_webgl2, or null when the browser has none. */
+  readonly timerQuery: TimerQueryExt | null;
+  readonly maxVertexTextureUnits: number;
+  readonly maxTextureSize: number;
+}
+
+/** The timer-query extension's constants (the object has no TypeScript type in lib.dom). */
+export interface TimerQueryExt {
+  readonly TIME_ELAPSED_EXT: number;
+  readonly GPU_DISJOINT_EXT: number;
+}
+
+/** Counts live GL objects by kind so tests can assert that destroy() leaves nothing behind. */
+export class ResourceCounter {
+  private readonly counts = new Map<string, number>();
+
+  add(kind: string): void {
+    this.counts.set(kind, (this.counts.get(kind) ?? 0) + 1);
+  }
+
+  remove(kind: string): void {
+    this.counts.set(kind, (this.counts.get(kind) ?? 0) - 1);
+  }
+
+  /** Live objects in all, or of one kind. */
+  live(kind?: string): number {
+    if (kind !== undefined) return this.counts.get(kind) ?? 0;
+    let n = 0;
+    for (const c of this.counts.values()) n += c;
+    return n;
+  }
+
+  byKind(): Record<string, number> {
+    const out: Record<string, number> = {};
+    for (const [k, v] of this.counts) if (v !== 0) out[k] = v;
+    return out;
+  }
+}
+
+export interface GLContext {
+  readonly gl: WebGL2RenderingContext;
+  readonly caps: Capabilities;
+  readonly resources: ResourceCounter;
+}
+
+/** Options to getContext; the defaults suit a page that other code screenshots. */
+export interface ContextOptions {
+  antialias?: boolean;
+  preserveDrawingBuffer?: boolean;
+}
+
+/** Creates the WebGL2 context and probes what it can render to; throws UnsupportedError. */
+export function createContext(canvas: HTMLCanvasElement, options: ContextOptions = {}): GLContext {
+  const gl = canvas.getContext('webgl2', {
+    antialias: options.antialias ?? true,
+    alpha: false,
+    depth: true,
+    stencil: false,
+    premultipliedAlpha: false,
+    preserveDrawingBuffer: options.preserveDrawingBuffer ?? false,
+    powerPreference: 'high-performance',
+  });
+  if (!gl) {
+    throw new UnsupportedError(
+      'This browser cannot run Wakefield: it has no WebGL2 (or WebGL2 is turned off). ' +
+        'Try a current Chrome, Edge, Firefox or Safari with hardware acceleration on.',
+    );
+  }
+  return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter() };
+}
+
+/** Probes the context once; exported so a context made elsewhere can be described the same way. */
+export function probeCapabilities(gl: WebGL2RenderingContext): Capabilities {
+  const colorFloat = gl.getExtension('EXT_color_buffer_float') !== null;
+  const colorHalf = colorFloat || gl.getExtension('EXT_color_buffer_half_float') !== null;
+  const floatLinear = gl.getExtension('OES_texture_float_linear') !== null;
+  const timerQuery = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExt | null;
+
+  // An extension can be advertised and the format still be refused by the driver, so each
+  // candidate is tried for real: a 1×1 texture attached to a framebuffer must be complete.
+  let simFormat: Capabilities['simFormat'] | null = null;
+  if (colorFloat && canRenderTo(gl, gl.RGBA32F, gl.FLOAT)) simFormat = 'rgba32f';
+  const halfOk = colorHalf && canRenderTo(gl, gl.RGBA16F, gl.HALF_FLOAT);
+  if (simFormat === null && halfOk) simFormat = 'rgba16f';
+  if (simFormat === null) {
+    throw new UnsupportedError(
+      'This browser cannot render to floating-point textures (EXT_color_buffer_float or ' +
+        'EXT_color_buffer_half_float), which the water simulation needs.',
+    );
+  }
+  return {
+    simFormat,
+    halfFloatTarget: halfOk,
+    floatLinear,
+    timerQuery,
+    maxVertexTextureUnits: gl.getParameter(gl.MAX_VERTEX_TEXTURE_IMAGE_UNITS) as number,
+    maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
+  };
+}
+
+function canRenderTo(gl: WebGL2RenderingContext, internalFormat: number, type: number): boolean {
+  const tex = gl.createTexture();
+  const fb = gl.createFramebuffer();
+  gl.bindTexture(gl.TEXTURE_2D, tex);
+  gl.texImage2D(gl.TEXTURE_2D, 0, internalFormat, 1, 1, 0, gl.RGBA, type, null);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+  const ok = gl.checkFramebufferStatus(gl.FRAMEBUFFER) === gl.FRAMEBUFFER_COMPLETE;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  gl.deleteFramebuffer(fb);
+  gl.deleteTexture(tex);
+  // A refused format leaves INVALID_ENUM/INVALID_OPERATION behind; clear it so it is not
+  // blamed on whatever runs next.
+  while (gl.getError() !== gl.NO_ERROR) {
+    /* drain */
+  }
+  return ok;
+}

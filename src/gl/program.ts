@@ -1,0 +1,170 @@
+import { ShaderError } from '../errors.ts';
+import type { GLContext } from './context.ts';
+import { assemble, formatCompileLog, type AssembledSource, type ShaderFile } from './shader-source.ts';
+
+export interface ProgramDescriptor {
+  readonly vert: ShaderFile;
+  readonly frag: ShaderFile;
+  /** Shared chunks that `#include "name"` may pull in, by name. */
+  readonly chunks?: Readonly<Record<string, string>>;
+  readonly defines?: Readonly<Record<string, string | number>>;
+}
+
+/**
+ * A linked program with its uniform locations looked up once (STYLE.md 14). Compile and link
+ * errors throw ShaderError naming the file and line, with the source around it.
+ */
+export class Program {
+  handle: WebGLProgram | null;
+  private readonly ctx: GLContext;
+  private readonly uniforms = new Map<string, WebGLUniformLocation | null>();
+  private readonly samplerUnits = new Map<string, number>();
+
+  constructor(ctx: GLContext, desc: ProgramDescriptor) {
+    this.ctx = ctx;
+    const { gl } = ctx;
+    const chunks = desc.chunks ?? {};
+    const sources: Record<string, string> = { ...chunks, [desc.vert.name]: desc.vert.source, [desc.frag.name]: desc.frag.source };
+    const vs = compile(gl, gl.VERTEX_SHADER, desc.vert, chunks, desc.defines, sources);
+    let fs: WebGLShader;
+    try {
+      fs = compile(gl, gl.FRAGMENT_SHADER, desc.frag, chunks, desc.defines, sources);
+    } catch (e) {
+      gl.deleteShader(vs);
+      throw e;
+    }
+    const program = gl.createProgram();
+    gl.attachShader(program, vs);
+    gl.attachShader(program, fs);
+    gl.linkProgram(program);
+    // Shaders can go once linked; the program keeps what it needs.
+    gl.deleteShader(vs);
+    gl.deleteShader(fs);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+      const log = gl.getProgramInfoLog(program) ?? '';
+      gl.deleteProgram(program);
+      throw new ShaderError(`Shader program ${desc.vert.name} + ${desc.frag.name} failed to link:\n${log.trim()}`, desc.vert.name, null);
+    }
+    this.handle = program;
+    ctx.resources.add('program');
+    const n = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
+    for (let i = 0; i < n; i++) {
+      const info = gl.getActiveUniform(program, i);
+      if (!info) continue;
+      const name = info.name.replace(/\[0\]$/, '');
+      this.uniforms.set(name, gl.getUniformLocation(program, info.name));
+    }
+  }
+
+  use(): this {
+    this.ctx.gl.useProgram(this.handle);
+    return this;
+  }
+
+  /** The location of an active uniform, or null when the compiler removed it as unused. */
+  location(name: string): WebGLUniformLocation | null {
+    return this.uniforms.get(name) ?? null;
+  }
+
+  has(name: string): boolean {
+    return this.uniforms.get(name) != null;
+  }
+
+  // Setters take the program as bound (call use() first); inactive uniforms are ignored so a
+  // shader variant that drops one keeps working.
+  float(name: string, v: number): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform1f(l, v);
+    return this;
+  }
+  int(name: string, v: number): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform1i(l, v);
+    return this;
+  }
+  vec2(name: string, x: number, y: number): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform2f(l, x, y);
+    return this;
+  }
+  vec3(name: string, x: number, y: number, z: number): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform3f(l, x, y, z);
+    return this;
+  }
+  vec4(name: string, x: number, y: number, z: number, w: number): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform4f(l, x, y, z, w);
+    return this;
+  }
+  vec3v(name: string, v: Float32Array): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform3fv(l, v);
+    return this;
+  }
+  vec4v(name: string, v: Float32Array): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform4fv(l, v);
+    return this;
+  }
+  mat3(name: string, m: Float32Array): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniformMatrix3fv(l, false, m);
+    return this;
+  }
+  mat4(name: string, m: Float32Array): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniformMatrix4fv(l, false, m);
+    return this;
+  }
+
+  /** Binds a texture to a sampler uniform; each sampler gets a fixed unit, assigned on first use. */
+  texture(name: string, target: number, texture: WebGLTexture | null): this {
+    const l = this.location(name);
+    if (!l) return this;
+    const { gl } = this.ctx;
+    let unit = this.samplerUnits.get(name);
+    if (unit === undefined) {
+      unit = this.samplerUnits.size;
+      this.samplerUnits.set(name, unit);
+      gl.uniform1i(l, unit);
+    }
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(target, texture);
+    return this;
+  }
+
+  dispose(): void {
+    if (!this.handle) return;
+    this.ctx.gl.deleteProgram(this.handle);
+    this.handle = null;
+    this.ctx.resources.remove('program');
+  }
+}
+
+function compile(
+  gl: WebGL2RenderingContext,
+  type: number,
+  file: ShaderFile,
+  chunks: Readonly<Record<string, string>>,
+  defines: Readonly<Record<string, string | number>> | undefined,
+  sources: Readonly<Record<string, string>>,
+): WebGLShader {
+  let assembled: AssembledSource;
+  try {
+    assembled = assemble(file, chunks, defines);
+  } catch (e) {
+    throw new ShaderError((e as Error).message, file.name, null);
+  }
+  const shader = gl.createShader(type);
+  if (!shader) throw new ShaderError(`Could not create a shader for ${file.name} (is the context lost?)`, file.name, null);
+  gl.shaderSource(shader, assembled.text);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+    const log = gl.getShaderInfoLog(shader) ?? '';
+    gl.deleteShader(shader);
+    const f = formatCompileLog(log, assembled, sources);
+    throw new ShaderError(`Shader ${file.name} failed to compile:\n${f.text}`, f.file || file.name, f.line);
+  }
+  return shader;
+}

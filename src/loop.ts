@@ -1,0 +1,94 @@
+/**
+ * Fixed-step time ("Fix Your Timestep", STYLE.md 11). The simulation always advances in steps
+ * of exactly 1/60 s; rendering happens once per display frame and interpolates between the last
+ * two steps with `alpha`.
+ */
+export const STEP_SECONDS = 1 / 60;
+/**
+ * Longest frame time taken into account. A tab that was in the background hands back seconds
+ * at once; running all of them would freeze the page, so the clock drops what is beyond this.
+ */
+export const MAX_FRAME_SECONDS = 0.25;
+
+/** The accumulator, kept free of DOM so it can be tested without a browser. */
+export class FixedStepClock {
+  private accumulator = 0;
+  readonly stepSeconds: number;
+  readonly maxFrameSeconds: number;
+
+  constructor(stepSeconds = STEP_SECONDS, maxFrameSeconds = MAX_FRAME_SECONDS) {
+    this.stepSeconds = stepSeconds;
+    this.maxFrameSeconds = maxFrameSeconds;
+  }
+
+  /** Adds one frame's elapsed time and returns how many whole steps are now due. */
+  advance(frameSeconds: number): number {
+    const dt = Number.isFinite(frameSeconds) ? Math.min(Math.max(frameSeconds, 0), this.maxFrameSeconds) : 0;
+    this.accumulator += dt;
+    // A small epsilon keeps 1/60 s frames from flip-flopping between 0 and 2 steps.
+    const steps = Math.floor(this.accumulator / this.stepSeconds + 1e-6);
+    this.accumulator = Math.max(0, this.accumulator - steps * this.stepSeconds);
+    return steps;
+  }
+
+  /** How far (0..1) the display time lies between the last step and the next. */
+  get alpha(): number {
+    return Math.min(1, this.accumulator / this.stepSeconds);
+  }
+
+  reset(): void {
+    this.accumulator = 0;
+  }
+}
+
+export interface LoopCallbacks {
+  /** Runs `steps` fixed steps. */
+  step(steps: number): void;
+  /** Draws one frame; `alpha` interpolates between the last two steps. */
+  render(alpha: number, frameSeconds: number): void;
+  /** An exception from inside requestAnimationFrame: the loop has stopped. */
+  error(e: unknown): void;
+}
+
+/** requestAnimationFrame driver around a FixedStepClock. */
+export class Loop {
+  readonly clock = new FixedStepClock();
+  private readonly cb: LoopCallbacks;
+  private raf = 0;
+  private last = -1;
+  private readonly tick = (now: number): void => {
+    this.raf = 0;
+    const frameSeconds = this.last < 0 ? 0 : (now - this.last) / 1000;
+    this.last = now;
+    try {
+      const steps = this.clock.advance(frameSeconds);
+      if (steps > 0) this.cb.step(steps);
+      this.cb.render(this.clock.alpha, frameSeconds);
+    } catch (e) {
+      this.stop();
+      this.cb.error(e);
+      return;
+    }
+    if (this.running) this.raf = requestAnimationFrame(this.tick);
+  };
+  running = false;
+
+  constructor(cb: LoopCallbacks) {
+    this.cb = cb;
+  }
+
+  start(): void {
+    if (this.running) return;
+    this.running = true;
+    // The first frame after a start counts no time, so a resume never jumps.
+    this.last = -1;
+    this.clock.reset();
+    this.raf = requestAnimationFrame(this.tick);
+  }
+
+  stop(): void {
+    this.running = false;
+    if (this.raf) cancelAnimationFrame(this.raf);
+    this.raf = 0;
+  }
+}

@@ -1,0 +1,419 @@
+/**
+ * 4x4 matrices, COLUMN-MAJOR as WebGL wants (element (row r, column c) is m[c * 4 + r], the
+ * translation is m[12..14]), gl-matrix style: every function writes into `out` (which may alias
+ * an input) and returns it; only create() allocates. Transforms such as translate() and rotateX()
+ * post-multiply: out = a·T, so T applies to points before a does.
+ */
+import type { Quat } from './quat.ts';
+import type { Vec3 } from './vec3.ts';
+
+/** A 4x4 column-major matrix, length 16. */
+export type Mat4 = Float32Array;
+
+/** A new identity matrix. */
+export function create(): Mat4 {
+  const out = new Float32Array(16);
+  out[0] = 1;
+  out[5] = 1;
+  out[10] = 1;
+  out[15] = 1;
+  return out;
+}
+
+/** out = the identity. */
+export function identity(out: Mat4): Mat4 {
+  out.fill(0);
+  out[0] = 1;
+  out[5] = 1;
+  out[10] = 1;
+  out[15] = 1;
+  return out;
+}
+
+/** out = a. */
+export function copy(out: Mat4, a: Mat4): Mat4 {
+  if (out !== a) out.set(a);
+  return out;
+}
+
+/** out = the 16 values given in column-major order (m{column}{row}). */
+export function set(
+  out: Mat4,
+  m00: number, m01: number, m02: number, m03: number,
+  m10: number, m11: number, m12: number, m13: number,
+  m20: number, m21: number, m22: number, m23: number,
+  m30: number, m31: number, m32: number, m33: number,
+): Mat4 {
+  out[0] = m00; out[1] = m01; out[2] = m02; out[3] = m03;
+  out[4] = m10; out[5] = m11; out[6] = m12; out[7] = m13;
+  out[8] = m20; out[9] = m21; out[10] = m22; out[11] = m23;
+  out[12] = m30; out[13] = m31; out[14] = m32; out[15] = m33;
+  return out;
+}
+
+/** out = a·b (b applies to points first). */
+export function multiply(out: Mat4, a: Mat4, b: Mat4): Mat4 {
+  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
+  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
+  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
+  const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15];
+
+  let b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+  out[0] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+  out[1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+  out[2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+  out[3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+
+  b0 = b[4]; b1 = b[5]; b2 = b[6]; b3 = b[7];
+  out[4] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+  out[5] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+  out[6] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+  out[7] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+
+  b0 = b[8]; b1 = b[9]; b2 = b[10]; b3 = b[11];
+  out[8] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+  out[9] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+  out[10] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+  out[11] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+
+  b0 = b[12]; b1 = b[13]; b2 = b[14]; b3 = b[15];
+  out[12] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+  out[13] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+  out[14] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+  out[15] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+  return out;
+}
+
+/** out = a⁻¹, or null (out untouched) when a is singular. */
+export function invert(out: Mat4, a: Mat4): Mat4 | null {
+  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
+  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
+  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
+  const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15];
+
+  const b00 = a00 * a11 - a01 * a10;
+  const b01 = a00 * a12 - a02 * a10;
+  const b02 = a00 * a13 - a03 * a10;
+  const b03 = a01 * a12 - a02 * a11;
+  const b04 = a01 * a13 - a03 * a11;
+  const b05 = a02 * a13 - a03 * a12;
+  const b06 = a20 * a31 - a21 * a30;
+  const b07 = a20 * a32 - a22 * a30;
+  const b08 = a20 * a33 - a23 * a30;
+  const b09 = a21 * a32 - a22 * a31;
+  const b10 = a21 * a33 - a23 * a31;
+  const b11 = a22 * a33 - a23 * a32;
+
+  let det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+  if (det === 0 || !Number.isFinite(det)) return null;
+  det = 1 / det;
+
+  out[0] = (a11 * b11 - a12 * b10 + a13 * b09) * det;
+  out[1] = (a02 * b10 - a01 * b11 - a03 * b09) * det;
+  out[2] = (a31 * b05 - a32 * b04 + a33 * b03) * det;
+  out[3] = (a22 * b04 - a21 * b05 - a23 * b03) * det;
+  out[4] = (a12 * b08 - a10 * b11 - a13 * b07) * det;
+  out[5] = (a00 * b11 - a02 * b08 + a03 * b07) * det;
+  out[6] = (a32 * b02 - a30 * b05 - a33 * b01) * det;
+  out[7] = (a20 * b05 - a22 * b02 + a23 * b01) * det;
+  out[8] = (a10 * b10 - a11 * b08 + a13 * b06) * det;
+  out[9] = (a01 * b08 - a00 * b10 - a03 * b06) * det;
+  out[10] = (a30 * b04 - a31 * b02 + a33 * b00) * det;
+  out[11] = (a21 * b02 - a20 * b04 - a23 * b00) * det;
+  out[12] = (a11 * b07 - a10 * b09 - a12 * b06) * det;
+  out[13] = (a00 * b09 - a01 * b07 + a02 * b06) * det;
+  out[14] = (a31 * b01 - a30 * b03 - a32 * b00) * det;
+  out[15] = (a20 * b03 - a21 * b01 + a22 * b00) * det;
+  return out;
+}
+
+/** out = aᵀ. */
+export function transpose(out: Mat4, a: Mat4): Mat4 {
+  if (out === a) {
+    const a01 = a[1], a02 = a[2], a03 = a[3], a12 = a[6], a13 = a[7], a23 = a[11];
+    out[1] = a[4]; out[2] = a[8]; out[3] = a[12];
+    out[4] = a01; out[6] = a[9]; out[7] = a[13];
+    out[8] = a02; out[9] = a12; out[11] = a[14];
+    out[12] = a03; out[13] = a13; out[14] = a23;
+  } else {
+    out[0] = a[0]; out[1] = a[4]; out[2] = a[8]; out[3] = a[12];
+    out[4] = a[1]; out[5] = a[5]; out[6] = a[9]; out[7] = a[13];
+    out[8] = a[2]; out[9] = a[6]; out[10] = a[10]; out[11] = a[14];
+    out[12] = a[3]; out[13] = a[7]; out[14] = a[11]; out[15] = a[15];
+  }
+  return out;
+}
+
+/**
+ * out = a perspective projection to WebGL clip space (z from -1 at near to +1 at far); the view
+ * looks down −z. far may be Infinity.
+ */
+export function perspective(out: Mat4, fovy: number, aspect: number, near: number, far: number): Mat4 {
+  const f = 1 / Math.tan(fovy / 2);
+  out.fill(0);
+  out[0] = f / aspect;
+  out[5] = f;
+  out[11] = -1;
+  if (Number.isFinite(far)) {
+    const nf = 1 / (near - far);
+    out[10] = (far + near) * nf;
+    out[14] = 2 * far * near * nf;
+  } else {
+    out[10] = -1;
+    out[14] = -2 * near;
+  }
+  return out;
+}
+
+/** out = a view matrix at eye looking at center (center ends up on −z, up roughly on +y). */
+export function lookAt(out: Mat4, eye: Vec3, center: Vec3, up: Vec3): Mat4 {
+  const ex = eye[0], ey = eye[1], ez = eye[2];
+  let z0 = ex - center[0], z1 = ey - center[1], z2 = ez - center[2];
+  let len = z0 * z0 + z1 * z1 + z2 * z2;
+  if (len < 1e-12) return identity(out);
+  len = 1 / Math.sqrt(len);
+  z0 *= len;
+  z1 *= len;
+  z2 *= len;
+
+  const ux = up[0], uy = up[1], uz = up[2];
+  let x0 = uy * z2 - uz * z1, x1 = uz * z0 - ux * z2, x2 = ux * z1 - uy * z0;
+  len = x0 * x0 + x1 * x1 + x2 * x2;
+  if (len > 0) {
+    len = 1 / Math.sqrt(len);
+    x0 *= len;
+    x1 *= len;
+    x2 *= len;
+  } else {
+    x0 = 0;
+    x1 = 0;
+    x2 = 0;
+  }
+
+  let y0 = z1 * x2 - z2 * x1, y1 = z2 * x0 - z0 * x2, y2 = z0 * x1 - z1 * x0;
+  len = y0 * y0 + y1 * y1 + y2 * y2;
+  if (len > 0) {
+    len = 1 / Math.sqrt(len);
+    y0 *= len;
+    y1 *= len;
+    y2 *= len;
+  } else {
+    y0 = 0;
+    y1 = 0;
+    y2 = 0;
+  }
+
+  out[0] = x0; out[1] = y0; out[2] = z0; out[3] = 0;
+  out[4] = x1; out[5] = y1; out[6] = z1; out[7] = 0;
+  out[8] = x2; out[9] = y2; out[10] = z2; out[11] = 0;
+  out[12] = -(x0 * ex + x1 * ey + x2 * ez);
+  out[13] = -(y0 * ex + y1 * ey + y2 * ez);
+  out[14] = -(z0 * ex + z1 * ey + z2 * ez);
+  out[15] = 1;
+  return out;
+}
+
+/** out = a·T(v). */
+export function translate(out: Mat4, a: Mat4, v: Vec3): Mat4 {
+  const x = v[0], y = v[1], z = v[2];
+  if (out !== a) out.set(a);
+  out[12] = a[0] * x + a[4] * y + a[8] * z + a[12];
+  out[13] = a[1] * x + a[5] * y + a[9] * z + a[13];
+  out[14] = a[2] * x + a[6] * y + a[10] * z + a[14];
+  out[15] = a[3] * x + a[7] * y + a[11] * z + a[15];
+  return out;
+}
+
+/** out = a·S(v) (columns 0..2 of a scaled by v). */
+export function scale(out: Mat4, a: Mat4, v: Vec3): Mat4 {
+  const x = v[0], y = v[1], z = v[2];
+  out[0] = a[0] * x; out[1] = a[1] * x; out[2] = a[2] * x; out[3] = a[3] * x;
+  out[4] = a[4] * y; out[5] = a[5] * y; out[6] = a[6] * y; out[7] = a[7] * y;
+  out[8] = a[8] * z; out[9] = a[9] * z; out[10] = a[10] * z; out[11] = a[11] * z;
+  out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
+  return out;
+}
+
+/** out = a·Rx(rad). */
+export function rotateX(out: Mat4, a: Mat4, rad: number): Mat4 {
+  const s = Math.sin(rad), c = Math.cos(rad);
+  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
+  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
+  if (out !== a) {
+    out[0] = a[0]; out[1] = a[1]; out[2] = a[2]; out[3] = a[3];
+    out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
+  }
+  out[4] = a10 * c + a20 * s;
+  out[5] = a11 * c + a21 * s;
+  out[6] = a12 * c + a22 * s;
+  out[7] = a13 * c + a23 * s;
+  out[8] = a20 * c - a10 * s;
+  out[9] = a21 * c - a11 * s;
+  out[10] = a22 * c - a12 * s;
+  out[11] = a23 * c - a13 * s;
+  return out;
+}
+
+/** out = a·Ry(rad) (a positive angle turns +x towards −z). */
+export function rotateY(out: Mat4, a: Mat4, rad: number): Mat4 {
+  const s = Math.sin(rad), c = Math.cos(rad);
+  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
+  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
+  if (out !== a) {
+    out[4] = a[4]; out[5] = a[5]; out[6] = a[6]; out[7] = a[7];
+    out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
+  }
+  out[0] = a00 * c - a20 * s;
+  out[1] = a01 * c - a21 * s;
+  out[2] = a02 * c - a22 * s;
+  out[3] = a03 * c - a23 * s;
+  out[8] = a00 * s + a20 * c;
+  out[9] = a01 * s + a21 * c;
+  out[10] = a02 * s + a22 * c;
+  out[11] = a03 * s + a23 * c;
+  return out;
+}
+
+/** out = a·Rz(rad). */
+export function rotateZ(out: Mat4, a: Mat4, rad: number): Mat4 {
+  const s = Math.sin(rad), c = Math.cos(rad);
+  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
+  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
+  if (out !== a) {
+    out[8] = a[8]; out[9] = a[9]; out[10] = a[10]; out[11] = a[11];
+    out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
+  }
+  out[0] = a00 * c + a10 * s;
+  out[1] = a01 * c + a11 * s;
+  out[2] = a02 * c + a12 * s;
+  out[3] = a03 * c + a13 * s;
+  out[4] = a10 * c - a00 * s;
+  out[5] = a11 * c - a01 * s;
+  out[6] = a12 * c - a02 * s;
+  out[7] = a13 * c - a03 * s;
+  return out;
+}
+
+/** out = T(v). */
+export function fromTranslation(out: Mat4, v: Vec3): Mat4 {
+  identity(out);
+  out[12] = v[0];
+  out[13] = v[1];
+  out[14] = v[2];
+  return out;
+}
+
+/** out = Ry(rad). */
+export function fromYRotation(out: Mat4, rad: number): Mat4 {
+  const s = Math.sin(rad), c = Math.cos(rad);
+  identity(out);
+  out[0] = c;
+  out[2] = -s;
+  out[8] = s;
+  out[10] = c;
+  return out;
+}
+
+/** out = T(v)·R(q) for a unit quaternion q. */
+export function fromRotationTranslation(out: Mat4, q: Quat, v: Vec3): Mat4 {
+  return fromRotationTranslationScaleXYZ(out, q, v, 1, 1, 1);
+}
+
+/** out = T(v)·R(q)·S(s) for a unit quaternion q. */
+export function fromRotationTranslationScale(out: Mat4, q: Quat, v: Vec3, s: Vec3): Mat4 {
+  return fromRotationTranslationScaleXYZ(out, q, v, s[0], s[1], s[2]);
+}
+
+function fromRotationTranslationScaleXYZ(
+  out: Mat4, q: Quat, v: Vec3, sx: number, sy: number, sz: number,
+): Mat4 {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const x2 = x + x, y2 = y + y, z2 = z + z;
+  const xx = x * x2, xy = x * y2, xz = x * z2;
+  const yy = y * y2, yz = y * z2, zz = z * z2;
+  const wx = w * x2, wy = w * y2, wz = w * z2;
+  out[0] = (1 - (yy + zz)) * sx;
+  out[1] = (xy + wz) * sx;
+  out[2] = (xz - wy) * sx;
+  out[3] = 0;
+  out[4] = (xy - wz) * sy;
+  out[5] = (1 - (xx + zz)) * sy;
+  out[6] = (yz + wx) * sy;
+  out[7] = 0;
+  out[8] = (xz + wy) * sz;
+  out[9] = (yz - wx) * sz;
+  out[10] = (1 - (xx + yy)) * sz;
+  out[11] = 0;
+  out[12] = v[0];
+  out[13] = v[1];
+  out[14] = v[2];
+  out[15] = 1;
+  return out;
+}
+
+/** out = the translation part of m (m[12..14]). */
+export function getTranslation(out: Vec3, m: Mat4): Vec3 {
+  out[0] = m[12];
+  out[1] = m[13];
+  out[2] = m[14];
+  return out;
+}
+
+/**
+ * out9 = the inverse-transpose of m's upper 3x3, column-major, for transforming normals; null
+ * (out9 untouched) when that 3x3 is singular.
+ */
+export function normalMatrix3(out9: Float32Array, m: Mat4): Float32Array | null {
+  const a0 = m[0], a1 = m[1], a2 = m[2];
+  const b0 = m[4], b1 = m[5], b2 = m[6];
+  const c0 = m[8], c1 = m[9], c2 = m[10];
+  // The inverse-transpose's columns are the cross products of the columns, over the determinant.
+  const bc0 = b1 * c2 - b2 * c1, bc1 = b2 * c0 - b0 * c2, bc2 = b0 * c1 - b1 * c0;
+  const ca0 = c1 * a2 - c2 * a1, ca1 = c2 * a0 - c0 * a2, ca2 = c0 * a1 - c1 * a0;
+  const ab0 = a1 * b2 - a2 * b1, ab1 = a2 * b0 - a0 * b2, ab2 = a0 * b1 - a1 * b0;
+  let det = a0 * bc0 + a1 * bc1 + a2 * bc2;
+  if (det === 0 || !Number.isFinite(det)) return null;
+  det = 1 / det;
+  out9[0] = bc0 * det; out9[1] = bc1 * det; out9[2] = bc2 * det;
+  out9[3] = ca0 * det; out9[4] = ca1 * det; out9[5] = ca2 * det;
+  out9[6] = ab0 * det; out9[7] = ab1 * det; out9[8] = ab2 * det;
+  return out9;
+}
+
+/**
+ * out = the 6 frustum planes of a view-projection matrix, 4 floats each (a, b, c, d with
+ * a·x + b·y + c·z + d ≥ 0 inside, (a, b, c) unit length), in the order left, right, bottom, top,
+ * near, far. An infinite far plane comes out as (0, 0, 0, d > 0): everything is inside it.
+ */
+export function frustumPlanes(out: Float32Array, viewProj: Mat4): Float32Array {
+  const m = viewProj;
+  // Rows of the column-major matrix.
+  const r00 = m[0], r01 = m[4], r02 = m[8], r03 = m[12];
+  const r10 = m[1], r11 = m[5], r12 = m[9], r13 = m[13];
+  const r20 = m[2], r21 = m[6], r22 = m[10], r23 = m[14];
+  const r30 = m[3], r31 = m[7], r32 = m[11], r33 = m[15];
+  setPlane(out, 0, r30 + r00, r31 + r01, r32 + r02, r33 + r03); // left:   w + x ≥ 0
+  setPlane(out, 4, r30 - r00, r31 - r01, r32 - r02, r33 - r03); // right:  w − x ≥ 0
+  setPlane(out, 8, r30 + r10, r31 + r11, r32 + r12, r33 + r13); // bottom: w + y ≥ 0
+  setPlane(out, 12, r30 - r10, r31 - r11, r32 - r12, r33 - r13); // top:   w − y ≥ 0
+  setPlane(out, 16, r30 + r20, r31 + r21, r32 + r22, r33 + r23); // near:  w + z ≥ 0
+  setPlane(out, 20, r30 - r20, r31 - r21, r32 - r22, r33 - r23); // far:   w − z ≥ 0
+  return out;
+}
+
+function setPlane(out: Float32Array, i: number, a: number, b: number, c: number, d: number): void {
+  const len2 = a * a + b * b + c * c;
+  if (len2 > 1e-24) {
+    const inv = 1 / Math.sqrt(len2);
+    out[i] = a * inv;
+    out[i + 1] = b * inv;
+    out[i + 2] = c * inv;
+    out[i + 3] = d * inv;
+  } else {
+    // A degenerate plane (an infinite far plane): keep only the sign of d.
+    out[i] = 0;
+    out[i + 1] = 0;
+    out[i + 2] = 0;
+    out[i + 3] = d;
+  }
+}

@@ -1,0 +1,163 @@
+import { OptionError } from './errors.ts';
+
+/**
+ * Options, with the same names as index.html's URL parameters and `<wake-field>`'s attributes.
+ * An unknown or malformed value is an OptionError naming the option and the allowed values,
+ * never a silent default.
+ */
+export interface WakefieldOptions {
+  /** 'realtime' runs on requestAnimationFrame; 'manual' advances only with step(n). */
+  clock?: 'realtime' | 'manual';
+  /** Seeds everything random (sky clouds, foam noise), so frames are reproducible. */
+  seed?: number;
+  /** Starting camera. */
+  camera?: 'first' | 'chase';
+  /** Render resolution scale and default simulation size. */
+  quality?: 'low' | 'medium' | 'high';
+  /** Simulation cells per side (overrides the quality's default). */
+  simSize?: number;
+  /** URL of the boat's OBJ model. */
+  model?: string;
+  /** Keyboard, pointer and touch controls. */
+  controls?: boolean;
+  /** Speed/heading read-out and help overlay. */
+  hud?: boolean;
+  /** 'sim' draws the simulation's height and spray textures instead of the scene. */
+  debug?: 'none' | 'sim';
+}
+
+export interface ResolvedOptions {
+  clock: 'realtime' | 'manual';
+  seed: number;
+  camera: 'first' | 'chase';
+  quality: 'low' | 'medium' | 'high';
+  simSize: number;
+  model: string;
+  controls: boolean;
+  hud: boolean;
+  debug: 'none' | 'sim';
+}
+
+export const QUALITY_SIM_SIZE = { low: 256, medium: 512, high: 1024 } as const;
+/** Internal render resolution relative to the canvas's CSS pixels × devicePixelRatio. */
+export const QUALITY_RENDER_SCALE = { low: 0.5, medium: 0.75, high: 1 } as const;
+/** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
+export const MAX_PIXEL_RATIO = 2;
+export const SIM_SIZE_MIN = 32;
+export const SIM_SIZE_MAX = 2048;
+export const DEFAULT_MODEL = 'models/boat.obj';
+
+type Kind =
+  | { type: 'enum'; values: readonly string[] }
+  | { type: 'int'; min: number; max: number; multipleOf?: number }
+  | { type: 'bool' }
+  | { type: 'url' };
+
+const SCHEMA: Record<keyof ResolvedOptions, Kind> = {
+  clock: { type: 'enum', values: ['realtime', 'manual'] },
+  seed: { type: 'int', min: 0, max: 0xffffffff },
+  camera: { type: 'enum', values: ['first', 'chase'] },
+  quality: { type: 'enum', values: ['low', 'medium', 'high'] },
+  simSize: { type: 'int', min: SIM_SIZE_MIN, max: SIM_SIZE_MAX, multipleOf: 16 },
+  model: { type: 'url' },
+  controls: { type: 'bool' },
+  hud: { type: 'bool' },
+  debug: { type: 'enum', values: ['none', 'sim'] },
+};
+
+/** Option names, in the order the README lists them. */
+export const OPTION_NAMES = Object.keys(SCHEMA) as (keyof ResolvedOptions)[];
+
+function allowed(kind: Kind): string {
+  switch (kind.type) {
+    case 'enum': return `one of ${kind.values.map((v) => `'${v}'`).join(', ')}`;
+    case 'int': return `an integer from ${kind.min} to ${kind.max}${kind.multipleOf ? ` and a multiple of ${kind.multipleOf}` : ''}`;
+    case 'bool': return `true or false`;
+    case 'url': return `a non-empty URL`;
+  }
+}
+
+function fail(name: string, got: unknown): never {
+  const shown = typeof got === 'string' ? `"${got}"` : String(got);
+  throw new OptionError(name, `Option "${name}" must be ${allowed(SCHEMA[name as keyof ResolvedOptions])} (got ${shown}).`);
+}
+
+function unknown(name: string): never {
+  throw new OptionError(name, `Unknown option "${name}". Known options: ${OPTION_NAMES.join(', ')}.`);
+}
+
+/** Checks one value given as JS (createWakefield) or as text (URL, attribute) and returns it typed. */
+function coerce(name: keyof ResolvedOptions, value: unknown, fromText: boolean): unknown {
+  const kind = SCHEMA[name];
+  switch (kind.type) {
+    case 'enum':
+      if (typeof value === 'string' && kind.values.includes(value)) return value;
+      return fail(name, value);
+    case 'int': {
+      let n: number;
+      if (typeof value === 'number') n = value;
+      else if (fromText && typeof value === 'string' && /^\s*[+]?\d+\s*$/.test(value)) n = Number(value);
+      else return fail(name, value);
+      if (!Number.isInteger(n) || n < kind.min || n > kind.max || (kind.multipleOf && n % kind.multipleOf !== 0)) return fail(name, value);
+      return n;
+    }
+    case 'bool':
+      if (typeof value === 'boolean') return value;
+      // An attribute present with no value (<wake-field hud>) means true, as HTML booleans do.
+      if (fromText && (value === 'true' || value === '' || value === '1')) return true;
+      if (fromText && (value === 'false' || value === '0')) return false;
+      return fail(name, value);
+    case 'url':
+      if (typeof value === 'string' && value.trim() !== '') return value.trim();
+      return fail(name, value);
+  }
+}
+
+function defaults(): ResolvedOptions {
+  return {
+    clock: 'realtime',
+    seed: 1,
+    camera: 'chase',
+    quality: 'medium',
+    simSize: 0,
+    model: DEFAULT_MODEL,
+    controls: true,
+    hud: true,
+    debug: 'none',
+  };
+}
+
+function finish(out: ResolvedOptions, simSizeGiven: boolean): ResolvedOptions {
+  if (!simSizeGiven) out.simSize = QUALITY_SIM_SIZE[out.quality];
+  return out;
+}
+
+/** Validates options given in JavaScript; `undefined` values mean "the default". */
+export function resolveOptions(options: WakefieldOptions | undefined): ResolvedOptions {
+  const out = defaults();
+  if (options === undefined || options === null) return finish(out, false);
+  if (typeof options !== 'object') {
+    throw new OptionError('options', `Options must be an object (got ${typeof options}).`);
+  }
+  let simSizeGiven = false;
+  for (const [name, value] of Object.entries(options)) {
+    if (!(name in SCHEMA)) unknown(name);
+    if (value === undefined) continue;
+    (out as unknown as Record<string, unknown>)[name] = coerce(name as keyof ResolvedOptions, value, false);
+    if (name === 'simSize') simSizeGiven = true;
+  }
+  return finish(out, simSizeGiven);
+}
+
+/** Turns text options (URL parameters, element attributes) into WakefieldOptions, validating each. */
+export function parseTextOptions(entries: Iterable<[string, string]>, ignore: readonly string[] = []): WakefieldOptions {
+  const out: Record<string, unknown> = {};
+  for (const [rawName, value] of entries) {
+    if (ignore.includes(rawName)) continue;
+    // Attributes are case-insensitive in HTML (simsize); URL parameters keep their case.
+    const name = OPTION_NAMES.find((n) => n === rawName || n.toLowerCase() === rawName.toLowerCase());
+    if (!name) unknown(rawName);
+    out[name] = coerce(name, value, true);
+  }
+  return out as WakefieldOptions;
+}

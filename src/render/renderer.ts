@@ -1,0 +1,44 @@
+import type { GLContext } from '../gl/context.ts';
+import type { GpuTimer } from '../gl/gpu-timer.ts';
+import type { ResolvedOptions } from '../options.ts';
+import { createView, updateView, type CameraState, type View } from '../world/camera.ts';
+import type { Scene } from '../world/scene.ts';
+import { SkyRenderer } from './sky.ts';
+
+/**
+ * The frame's order. The sky is drawn last, on the far plane with the depth test, so each pixel
+ * is shaded once (PERFORMANCE.md: a full-screen pass costs ~14 ms in software rendering); this
+ * departs from DESIGN.md's "sky first" on purpose (docs/architecture.md).
+ */
+export class Renderer {
+  readonly view: View = createView();
+  private readonly ctx: GLContext;
+  private readonly timer: GpuTimer;
+  private readonly sky: SkyRenderer;
+
+  constructor(ctx: GLContext, scene: Scene, options: ResolvedOptions, timer: GpuTimer) {
+    this.ctx = ctx;
+    this.timer = timer;
+    this.sky = new SkyRenderer(ctx, scene, options.quality === 'low' ? 256 : 512);
+  }
+
+  render(width: number, height: number, camera: CameraState, boatX: number, boatZ: number, headingRad: number): void {
+    const { gl } = this.ctx;
+    updateView(this.view, camera, boatX, boatZ, headingRad, width / height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, width, height);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.depthMask(true);
+    gl.clearColor(0, 0, 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+
+    this.timer.begin('sky');
+    this.sky.draw(this.view.viewRotProj);
+    this.timer.end();
+  }
+
+  dispose(): void {
+    this.sky.dispose();
+  }
+}

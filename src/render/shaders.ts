@@ -1,0 +1,25 @@
+// Every shader file, imported as text by the bundler (STYLE.md 4), and the chunks that
+// `#include` may pull in. File names travel with the text so errors can name them.
+import fullscreenVert from '../../shaders/fullscreen.vert?raw';
+import skyBakeFrag from '../../shaders/sky-bake.frag?raw';
+import skyVert from '../../shaders/sky.vert?raw';
+import skyFrag from '../../shaders/sky.frag?raw';
+import noiseGlsl from '../../shaders/noise.glsl?raw';
+import skyColorGlsl from '../../shaders/sky-color.glsl?raw';
+import tonemapGlsl from '../../shaders/tonemap.glsl?raw';
+import type { ShaderFile } from '../gl/shader-source.ts';
+
+const file = (name: string, source: string): ShaderFile => ({ name, source });
+
+export const SHADERS = {
+  fullscreenVert: file('fullscreen.vert', fullscreenVert),
+  skyBakeFrag: file('sky-bake.frag', skyBakeFrag),
+  skyVert: file('sky.vert', skyVert),
+  skyFrag: file('sky.frag', skyFrag),
+} as const;
+
+export const CHUNKS: Readonly<Record<string, string>> = {
+  'noise.glsl': noiseGlsl,
+  'sky-color.glsl': skyColorGlsl,
+  'tonemap.glsl': tonemapGlsl,
+};

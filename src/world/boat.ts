@@ -1,0 +1,100 @@
+import { clamp, wrapAngle } from '../math/scalar.ts';
+
+/**
+ * The boat's public state (DESIGN.md). Units: metres, m/s, radians. Heading 0 points along -z;
+ * a positive heading change is a left turn (counter-clockwise seen from above).
+ */
+export interface BoatState {
+  x: number;
+  z: number;
+  headingRad: number;
+  /** Along the heading; negative when going astern. */
+  speedMps: number;
+  /** -1 full astern .. +1 full ahead. */
+  throttle: number;
+  /** -1 full left .. +1 full right (the way the bow swings). */
+  rudder: number;
+}
+
+/** Tuning of the dynamics; the defaults give a ~4.6 m outboard skiff. */
+export const BOAT_TUNING = {
+  /** Thrust at full throttle over mass (m/s²). */
+  thrustAccel: 3.2,
+  /** Astern thrust relative to ahead. */
+  asternFactor: 0.4,
+  /** Linear and quadratic drag (1/s and 1/m): top speed ≈ 12.3 m/s (24 kn) at full throttle. */
+  dragLinear: 0.06,
+  dragQuadratic: 0.016,
+  /** Yaw rate per unit rudder per m/s of speed (rad/m): full rudder at 12 m/s ≈ 0.8 rad/s. */
+  turnPerMetre: 0.066,
+  /** Turn rate stops growing past this speed (a planing hull does not pivot faster). */
+  turnSpeedCapMps: 12,
+  /** Roll into the turn per (rad/s × m/s), and its limit. */
+  bankPerTurn: 0.035,
+  maxBankRad: 0.22,
+  /** Bow lift at full planing speed. */
+  maxTrimRad: 0.07,
+} as const;
+
+/** Full state, the public part plus what only the renderer needs. */
+export class Boat implements BoatState {
+  x = 0;
+  z = 0;
+  headingRad = 0;
+  speedMps = 0;
+  throttle = 0;
+  rudder = 0;
+  /** Roll (positive: starboard side down), for the renderer. */
+  rollRad = 0;
+  /** Bow-up trim. */
+  trimRad = 0;
+  /** Propeller angle about its shaft (rad), for the renderer. */
+  propellerRad = 0;
+  /** Yaw rate of the last step (rad/s). */
+  yawRate = 0;
+
+  set(s: Partial<BoatState>): void {
+    const num = (v: unknown, name: string): number => {
+      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`setBoat: ${name} must be a finite number (got ${String(v)}).`);
+      return v;
+    };
+    if (s.x !== undefined) this.x = num(s.x, 'x');
+    if (s.z !== undefined) this.z = num(s.z, 'z');
+    if (s.headingRad !== undefined) this.headingRad = wrapAngle(num(s.headingRad, 'headingRad'));
+    if (s.speedMps !== undefined) this.speedMps = num(s.speedMps, 'speedMps');
+    if (s.throttle !== undefined) this.throttle = clamp(num(s.throttle, 'throttle'), -1, 1);
+    if (s.rudder !== undefined) this.rudder = clamp(num(s.rudder, 'rudder'), -1, 1);
+  }
+
+  /** One fixed step of the dynamics. */
+  step(dt: number): void {
+    const t = BOAT_TUNING;
+    const thrust = this.throttle >= 0 ? this.throttle * t.thrustAccel : this.throttle * t.thrustAccel * t.asternFactor;
+    const v = this.speedMps;
+    const drag = t.dragLinear * v + t.dragQuadratic * v * Math.abs(v);
+    this.speedMps = v + (thrust - drag) * dt;
+    // The rudder only bites with water flowing past it: the rate grows with speed and changes
+    // sign going astern, so the boat cannot turn on the spot.
+    const sv = clamp(this.speedMps, -t.turnSpeedCapMps, t.turnSpeedCapMps);
+    this.yawRate = -this.rudder * t.turnPerMetre * sv;
+    this.headingRad = wrapAngle(this.headingRad + this.yawRate * dt);
+    const fx = -Math.sin(this.headingRad);
+    const fz = -Math.cos(this.headingRad);
+    this.x += fx * this.speedMps * dt;
+    this.z += fz * this.speedMps * dt;
+    // Bank into the turn (a left turn, yawRate > 0, lowers the port side) and lift the bow
+    // with speed, both eased so they do not snap.
+    const bankTarget = clamp(-this.yawRate * Math.abs(this.speedMps) * t.bankPerTurn, -t.maxBankRad, t.maxBankRad);
+    const s = Math.max(0, this.speedMps) / 12;
+    const trimTarget = t.maxTrimRad * Math.min(1, s * 1.6) * (1 - 0.35 * Math.max(0, s - 0.6));
+    const ease = 1 - Math.exp(-dt * 3);
+    this.rollRad += (bankTarget - this.rollRad) * ease;
+    this.trimRad += (trimTarget - this.trimRad) * ease;
+    // Propeller: up to ~40 rev/s at full throttle (a visual rate, not a physical one).
+    this.propellerRad = (this.propellerRad + this.throttle * 250 * dt) % (Math.PI * 2);
+  }
+
+  public(): BoatState {
+    return { x: this.x, z: this.z, headingRad: this.headingRad, speedMps: this.speedMps, throttle: this.throttle, rudder: this.rudder };
+  }
+}

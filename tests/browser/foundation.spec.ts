@@ -1,0 +1,99 @@
+import { test, expect, expectReady } from './fixtures.ts';
+
+test.describe('foundation', () => {
+  test('the sky, looking up toward the sun', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    await expectReady(page);
+    await page.evaluate(() => {
+      window.wakefield!.setCamera({ mode: 'chase', yawRad: 0.45, pitchRad: 0.35 });
+      window.wakefield!.step(1);
+    });
+    await expect(page.locator('canvas')).toHaveScreenshot('sky-toward-sun.png');
+  });
+
+  test('the sky, looking the other way and higher', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    await page.evaluate(() => {
+      window.wakefield!.setCamera({ mode: 'chase', yawRad: Math.PI, pitchRad: 0.9 });
+      window.wakefield!.step(1);
+    });
+    await expect(page.locator('canvas')).toHaveScreenshot('sky-away-high.png');
+  });
+
+  test('the sky is bluer overhead and brightest toward the sun', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    const px = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      const gl = wf.canvas.getContext('webgl2')!;
+      const read = (yaw: number, pitch: number) => {
+        wf.setCamera({ yawRad: yaw, pitchRad: pitch });
+        wf.step(0);
+        const p = new Uint8Array(4);
+        gl.readPixels(gl.drawingBufferWidth >> 1, gl.drawingBufferHeight >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
+        return Array.from(p);
+      };
+      return { zenith: read(2.0, 1.4), horizon: read(2.0, 0.02), sun: read(-0.49, 0.42) };
+    });
+    // Overhead: blue dominates; at the horizon: paler (smaller blue-red gap); the sun: near white.
+    expect(px.zenith[2] - px.zenith[0]).toBeGreaterThan(60);
+    expect(px.horizon[2] - px.horizon[0]).toBeLessThan(px.zenith[2] - px.zenith[0]);
+    expect(Math.min(px.sun[0], px.sun[1], px.sun[2])).toBeGreaterThan(235);
+  });
+
+  test('destroy() frees every GL object and stops the loop', async ({ page, open }) => {
+    await open({ quality: 'low', hud: false });
+    await expectReady(page);
+    const r = await page.evaluate(async () => {
+      const wf = window.wakefield!;
+      await new Promise((res) => setTimeout(res, 300));
+      const before = wf.stats;
+      wf.destroy();
+      wf.destroy(); // idempotent
+      const frames = wf.stats.frames;
+      await new Promise((res) => setTimeout(res, 300));
+      return { liveBefore: before.liveObjects, framesBefore: before.frames, liveAfter: wf.stats.liveObjects, framesGrew: wf.stats.frames - frames };
+    });
+    expect(r.liveBefore).toBeGreaterThan(3);
+    expect(r.framesBefore).toBeGreaterThan(1);
+    expect(r.liveAfter).toBe(0);
+    expect(r.framesGrew).toBe(0);
+  });
+
+  test('an invalid option shows the error panel, in words', async ({ page, open }) => {
+    await open({ quality: 'ultra' });
+    await expect(page.locator('.wf-error')).toBeVisible();
+    await expect(page.locator('.wf-error')).toContainText(`Option "quality" must be one of 'low', 'medium', 'high' (got "ultra").`);
+    await expect(page.locator('.wf-error')).toHaveScreenshot('error-panel.png', { maxDiffPixelRatio: 0.02 });
+    const unknown = await page.evaluate(() => (window.wakefieldError as Error).message);
+    expect(unknown).toContain('quality');
+    await open({ simSzie: 'big' });
+    await expect(page.locator('.wf-error')).toContainText('Unknown option "simSzie"');
+  });
+
+  test('the real-time loop runs fixed steps and step(n) runs exactly n', async ({ page, open }) => {
+    await open({ quality: 'low', hud: false });
+    const r = await page.evaluate(async () => {
+      const wf = window.wakefield!;
+      await new Promise((res) => setTimeout(res, 1200));
+      const running = wf.stats;
+      wf.stop();
+      const a = wf.stats.simSteps;
+      wf.step(7);
+      return { frames: running.frames, steps: running.simSteps, delta: wf.stats.simSteps - a };
+    });
+    expect(r.frames).toBeGreaterThan(2);
+    expect(r.steps).toBeGreaterThan(10);
+    expect(r.delta).toBe(7);
+  });
+
+  test('the canvas follows the window size, capped pixel ratio, at the quality scale', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    await page.setViewportSize({ width: 300, height: 200 });
+    await page.waitForTimeout(100);
+    const s = await page.evaluate(() => {
+      window.wakefield!.step(0);
+      return window.wakefield!.stats;
+    });
+    expect([s.width, s.height]).toEqual([150, 100]);
+  });
+});

@@ -1,0 +1,521 @@
+import { test, expect } from '@playwright/test';
+import { parseObj, ObjParseError, type ObjMesh } from '../../src/model/obj.ts';
+import { loadObj } from '../../src/model/load.ts';
+import { LoadError, WakefieldError } from '../../src/errors.ts';
+
+type V3 = [number, number, number];
+interface Corner {
+  p: V3;
+  n: V3;
+  uv: [number, number];
+}
+
+/** Vertex i of the mesh, unpacked. */
+function at(mesh: ObjMesh, i: number): Corner {
+  const d = mesh.vertices;
+  const o = i * 8;
+  return { p: [d[o], d[o + 1], d[o + 2]], n: [d[o + 3], d[o + 4], d[o + 5]], uv: [d[o + 6], d[o + 7]] };
+}
+
+function positions(mesh: ObjMesh): V3[] {
+  return Array.from({ length: mesh.vertexCount }, (_, i) => at(mesh, i).p);
+}
+
+function expectVec(actual: number[], expected: number[], digits = 6): void {
+  expect(actual.length).toBe(expected.length);
+  actual.forEach((x, i) => expect(x, `component ${i} of [${actual}]`).toBeCloseTo(expected[i], digits));
+}
+
+/** Parses `text` expecting an ObjParseError; checks line and reason, returns the error. */
+function parseError(text: string, line: number, reason: string | RegExp, file = 'boat.obj'): ObjParseError {
+  let caught: unknown;
+  try {
+    parseObj(text, file);
+  } catch (err) {
+    caught = err;
+  }
+  expect(caught).toBeInstanceOf(ObjParseError);
+  const err = caught as ObjParseError;
+  expect(err.line).toBe(line);
+  expect(err.file).toBe(file);
+  if (typeof reason === 'string') expect(err.reason).toBe(reason);
+  else expect(err.reason).toMatch(reason);
+  expect(err.message).toBe(`${file}:${line}: ${err.reason}`);
+  return err;
+}
+
+const TRI = 'v 0 0 0\nv 1 0 0\nv 0 1 0\n';
+const QUAD = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n';
+
+test.describe('parseObj: statements and index forms', () => {
+  test('v form: positions, face normal from CCW winding, uv 0,0, default group, bounds', () => {
+    const m = parseObj(TRI + 'f 1 2 3\n', 'tri.obj');
+    expect(m.name).toBe('tri.obj');
+    expect(m.vertexCount).toBe(3);
+    expect(m.vertices).toBeInstanceOf(Float32Array);
+    expect(m.vertices.length).toBe(24);
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+    for (let i = 0; i < 3; i++) {
+      expect(at(m, i).n).toEqual([0, 0, 1]);
+      expect(at(m, i).uv).toEqual([0, 0]);
+    }
+    expect(m.groups).toEqual([{ name: 'default', first: 0, count: 3 }]);
+    expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+    expect(m.groupBounds('default')).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+    expect(m.groupBounds('nope')).toBeNull();
+  });
+
+  test('the default name is model.obj', () => {
+    expect(parseObj(TRI + 'f 1 2 3').name).toBe('model.obj');
+    expect(() => parseObj('f 1 2 3')).toThrow(/^model\.obj:1: /);
+  });
+
+  test('clockwise winding faces the other way', () => {
+    const m = parseObj(TRI + 'f 1 3 2\n');
+    expect(at(m, 0).n).toEqual([0, 0, -1]);
+  });
+
+  test('v/vt form: uvs; a missing v is 0 and w is ignored', () => {
+    const m = parseObj(TRI + 'vt 0.25 0.75\nvt 0.5\nvt 1 0.5 0.9\nf 1/1 2/2 3/3\n');
+    expect(at(m, 0).uv).toEqual([0.25, 0.75]);
+    expect(at(m, 1).uv).toEqual([0.5, 0]);
+    expect(at(m, 2).uv).toEqual([1, 0.5]);
+    expect(at(m, 0).n).toEqual([0, 0, 1]);
+  });
+
+  test('v//vn form: explicit normals are used, normalised', () => {
+    const m = parseObj(TRI + 'vn 0 0 2\nvn 3 4 0\nvn 0 -1 0\nf 1//1 2//2 3//3\n');
+    expectVec(at(m, 0).n, [0, 0, 1]);
+    expectVec(at(m, 1).n, [0.6, 0.8, 0]);
+    expectVec(at(m, 2).n, [0, -1, 0]);
+    expect(at(m, 1).uv).toEqual([0, 0]);
+  });
+
+  test('v/vt/vn form', () => {
+    const m = parseObj(TRI + 'vt 0.5 0.5\nvt 1 1\nvn 1 0 0\nf 1/2/1 2/1/1 3/2/1\n');
+    expect(at(m, 0)).toEqual({ p: [0, 0, 0], n: [1, 0, 0], uv: [1, 1] });
+    expect(at(m, 1)).toEqual({ p: [1, 0, 0], n: [1, 0, 0], uv: [0.5, 0.5] });
+    expect(at(m, 2)).toEqual({ p: [0, 1, 0], n: [1, 0, 0], uv: [1, 1] });
+  });
+
+  test('a face may mix index forms', () => {
+    const m = parseObj(TRI + 'vt 0.5 0.25\nvn 1 0 0\nf 1 2/1 3//1\n');
+    expect(at(m, 0)).toEqual({ p: [0, 0, 0], n: [0, 0, 1], uv: [0, 0] });
+    expect(at(m, 1)).toEqual({ p: [1, 0, 0], n: [0, 0, 1], uv: [0.5, 0.25] });
+    expect(at(m, 2)).toEqual({ p: [0, 1, 0], n: [1, 0, 0], uv: [0, 0] });
+  });
+
+  test('negative indices count back from the latest element', () => {
+    const m = parseObj(TRI + 'vt 0.5 0.5\nvn 0 1 0\nf -3/-1/-1 -2/-1/-1 -1/-1/-1\nv 5 5 5\nf -4 -3 -1\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0], [1, 0, 0], [5, 5, 5]]);
+    expect(at(m, 0).n).toEqual([0, 1, 0]);
+    expect(at(m, 2).uv).toEqual([0.5, 0.5]);
+  });
+
+  test('a quad is fan-triangulated into (1 2 3) (1 3 4)', () => {
+    const m = parseObj(QUAD + 'f 1 2 3 4\n');
+    expect(m.vertexCount).toBe(6);
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 0], [1, 1, 0], [0, 1, 0]]);
+    for (let i = 0; i < 6; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
+    expect(m.groups).toEqual([{ name: 'default', first: 0, count: 6 }]);
+  });
+
+  test('a polygon of 1000 vertices becomes 998 triangles', () => {
+    const n = 1000;
+    let text = '';
+    for (let i = 0; i < n; i++) {
+      const a = (2 * Math.PI * i) / n;
+      text += `v ${Math.cos(a)} ${Math.sin(a)} 0\n`;
+    }
+    text += 'f ' + Array.from({ length: n }, (_, i) => i + 1).join(' ') + '\n';
+    const m = parseObj(text);
+    expect(m.vertexCount).toBe(3 * (n - 2));
+    expect(at(m, 3 * 500 + 2).p[0]).toBeCloseTo(Math.cos((2 * Math.PI * 502) / n), 6);
+    for (let i = 0; i < m.vertexCount; i += 97) expectVec(at(m, i).n, [0, 0, 1]);
+  });
+
+  test('v ignores w and any further numbers (e.g. vertex colours)', () => {
+    const m = parseObj('v 0 0 0 1\nv 1 0 0 0.5 0.1 0.2\nv 0 1 0 x y\nf 1 2 3\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+  });
+
+  test('exponents and leading-dot numbers', () => {
+    const m = parseObj('v 1e-3 2.5E+2 .5\nv -.5 +1. 1E2\nv 0.1 -0 3e0\nf 1 2 3\n');
+    expect(positions(m)).toEqual([
+      [Math.fround(1e-3), 250, 0.5],
+      [-0.5, 1, 100],
+      [Math.fround(0.1), -0, 3],
+    ]);
+  });
+
+  test('numbers with many digits or large exponents round like parseFloat', () => {
+    const nums = ['3.14159265358979323846', '1.7976931348623157e30', '123456789012345678', '4.9e-30', '0.000000000000000000000001'];
+    const m = parseObj(`v ${nums[0]} ${nums[1]} ${nums[2]}\nv ${nums[3]} ${nums[4]} 0\nv 0 1 0\nf 1 2 3\n`);
+    expect(at(m, 0).p).toEqual(nums.slice(0, 3).map((s) => Math.fround(parseFloat(s))));
+    expect(at(m, 1).p).toEqual([Math.fround(4.9e-30), Math.fround(1e-24), 0]);
+  });
+
+  test('comments: whole lines, after statements, and touching a token', () => {
+    const m = parseObj('# a boat\nv 0 0 0 # origin\nv 1 0 0#x\n  # indented\nv 0 1 0\nf 1 2 3 # the only face\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+  });
+
+  test('blank lines, tabs and runs of whitespace', () => {
+    const m = parseObj('\n\n  \t\nv\t0   0\t\t0\n\t v 1 0 0  \n\nv  0  1  0\t\nf\t1 \t 2    3   \n\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+  });
+
+  test('CRLF line endings, with error lines counted correctly', () => {
+    const m = parseObj(TRI.replace(/\n/g, '\r\n') + 'f 1 2 3\r\n');
+    expect(m.vertexCount).toBe(3);
+    parseError('v 0 0 0\r\n\r\nv 1 0 0\r\nf 1 2 4\r\n', 4, 'face index 4 is out of range (the file has 2 vertices so far)');
+  });
+
+  test('lone CR line endings, and a mix of all three', () => {
+    const m = parseObj('v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+    parseError('v 0 0 0\rv 1 0 0\r\nv 0 1 0\n\r\rf 1 2 0', 6, /^face index 0 is not valid/);
+  });
+
+  test('a leading UTF-8 byte-order mark is ignored', () => {
+    const m = parseObj('\uFEFFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n');
+    expect(m.vertexCount).toBe(3);
+    expect(at(m, 1).p).toEqual([1, 0, 0]);
+  });
+
+  test('backslash continuations join lines; errors name the line the statement starts on', () => {
+    const m = parseObj('v 0 \\\n0 0\nv 1 0 0\nv 0 1 0 \\  \n\nf 1 \\\r\n2 \\\r3\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+    parseError(TRI + 'f 1 \\\n 2 \\\n 7\nf 1 2 3\n', 4, 'face index 7 is out of range (the file has 3 vertices so far)');
+    // A backslash at the very end of the file just ends the statement.
+    expect(parseObj(TRI + 'f 1 2 3 \\').vertexCount).toBe(3);
+  });
+
+  test('a backslash inside a comment does not continue the line', () => {
+    const m = parseObj('# note \\\nv 0 0 0\nv 1 0 0 # x \\\nv 0 1 0\nf 1 2 3\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+  });
+
+  test('unused statements are skipped silently', () => {
+    const text =
+      'mtllib boat.mtl\no hull\ns 1\ns off\nvp 0.5 0.5\ncstype bezier\ndeg 3\nl 1 2\np 1\n' +
+      TRI +
+      'curv 0 1 1 2\nfoo bar baz\nV 9 9 9\nf 1 2 3\nend\n';
+    const m = parseObj(text);
+    expect(m.vertexCount).toBe(3);
+    expect(m.groups).toEqual([{ name: 'hull', first: 0, count: 3 }]);
+  });
+});
+
+test.describe('parseObj: groups', () => {
+  const FOUR = QUAD + 'v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n';
+
+  test('faces before any group statement go to default; g, o and usemtl open groups', () => {
+    const m = parseObj(FOUR + 'f 1 2 3\ng hull\nf 1 3 4\no deck\nf 5 6 7\nusemtl paint\nf 5 7 8 6\n');
+    expect(m.groups).toEqual([
+      { name: 'default', first: 0, count: 3 },
+      { name: 'hull', first: 3, count: 3 },
+      { name: 'deck', first: 6, count: 3 },
+      { name: 'paint', first: 9, count: 6 },
+    ]);
+    expect(m.vertexCount).toBe(15);
+    expect(m.groupBounds('deck')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
+    expect(m.groupBounds('hull')).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+    expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 1] });
+  });
+
+  test('a name seen again joins its earlier group, keeping groups contiguous in first-appearance order', () => {
+    const m = parseObj(FOUR + 'g a\nf 1 2 3\ng b\nf 5 6 7\ng a\nf 1 3 4\nusemtl b\nf 5 7 8\n');
+    expect(m.groups).toEqual([
+      { name: 'a', first: 0, count: 6 },
+      { name: 'b', first: 6, count: 6 },
+    ]);
+    expect(positions(m)).toEqual([
+      [0, 0, 0], [1, 0, 0], [1, 1, 0],
+      [0, 0, 0], [1, 1, 0], [0, 1, 0],
+      [0, 0, 1], [1, 0, 1], [1, 1, 1],
+      [0, 0, 1], [1, 1, 1], [0, 1, 1],
+    ]);
+  });
+
+  test('g with several names uses the first; g with none is default; empty groups are left out', () => {
+    const m = parseObj(FOUR + 'g empty\ng first second\nf 1 2 3\ng\nf 5 6 7\ng first\nf 1 3 4\n');
+    expect(m.groups).toEqual([
+      { name: 'first', first: 0, count: 6 },
+      { name: 'default', first: 6, count: 3 },
+    ]);
+    expect(m.groupBounds('empty')).toBeNull();
+    expect(m.groupBounds('second')).toBeNull();
+  });
+
+  test('groupBounds returns a copy', () => {
+    const m = parseObj(TRI + 'f 1 2 3\n');
+    m.groupBounds('default')!.min[0] = 99;
+    expect(m.groupBounds('default')!.min[0]).toBe(0);
+  });
+
+  test('bounds cover drawn positions only', () => {
+    const m = parseObj(TRI + 'v 100 100 100\nf 1 2 3\n');
+    expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+  });
+});
+
+test.describe('parseObj: normals', () => {
+  // Positions: 1 origin, 2 (2,0,0), 3 (0,2,0), 4 (0,0,1). Face 1 2 3 has area 2 facing +z,
+  // face 1 4 2 has area 1 facing +y.
+  const WEDGE = 'v 0 0 0\nv 2 0 0\nv 0 2 0\nv 0 0 1\n';
+
+  test('missing normals are the area-weighted average of the faces sharing the position', () => {
+    const m = parseObj(WEDGE + 'f 1 2 3\nf 1 4 2\n');
+    const shared = [0, 1 / Math.sqrt(5), 2 / Math.sqrt(5)];
+    expectVec(at(m, 0).n, shared); // position 1
+    expectVec(at(m, 1).n, shared); // position 2
+    expectVec(at(m, 2).n, [0, 0, 1]); // position 3, only in the +z face
+    expectVec(at(m, 3).n, shared);
+    expectVec(at(m, 4).n, [0, 1, 0]); // position 4, only in the +y face
+    expectVec(at(m, 5).n, shared);
+  });
+
+  test('polygons weigh by their whole area', () => {
+    // A 2x2 quad facing +z (area 4) and a unit triangle facing +y sharing positions 1 and 2.
+    const m = parseObj('v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nv 0 0 2\nf 1 2 3 4\nf 1 5 2\n');
+    const shared = [0, 2 / Math.sqrt(20), 4 / Math.sqrt(20)];
+    expectVec(at(m, 0).n, shared);
+    expectVec(at(m, 1).n, shared);
+    expectVec(at(m, 2).n, [0, 0, 1]);
+  });
+
+  test('faces of different groups never smooth together (inner and outer hull)', () => {
+    const m = parseObj(WEDGE + 'g outer\nf 1 2 3\ng inner\nf 1 3 2\n');
+    for (let i = 0; i < 3; i++) expectVec(at(m, i).n, [0, 0, 1]);
+    for (let i = 3; i < 6; i++) expectVec(at(m, i).n, [0, 0, -1]);
+  });
+
+  test('usemtl groups do not smooth together either', () => {
+    const m = parseObj(WEDGE + 'usemtl a\nf 1 2 3\nusemtl b\nf 1 4 2\n');
+    expectVec(at(m, 0).n, [0, 0, 1]);
+    expectVec(at(m, 3).n, [0, 1, 0]);
+  });
+
+  test('normals that cancel out fall back to the face normal', () => {
+    const m = parseObj(WEDGE + 'f 1 2 3\nf 1 3 2\n');
+    for (let i = 0; i < 3; i++) expectVec(at(m, i).n, [0, 0, 1]);
+    for (let i = 3; i < 6; i++) expectVec(at(m, i).n, [0, 0, -1]);
+  });
+
+  test('a degenerate face gets (0, 1, 0)', () => {
+    const m = parseObj('v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\nf 1 1 1\n');
+    for (let i = 0; i < 6; i++) expect(at(m, i).n).toEqual([0, 1, 0]);
+  });
+
+  test('faces with explicit normals still count toward their neighbours\u2019 smoothing', () => {
+    const m = parseObj(WEDGE + 'vn 1 0 0\nf 1//1 2//1 3//1\nf 1 4 2\n');
+    expectVec(at(m, 0).n, [1, 0, 0]);
+    const shared = [0, 1 / Math.sqrt(5), 2 / Math.sqrt(5)];
+    expectVec(at(m, 3).n, shared);
+    expectVec(at(m, 4).n, [0, 1, 0]);
+  });
+
+  test('a zero-length vn falls back to the face normal', () => {
+    const m = parseObj(TRI + 'vn 0 0 0\nf 1//1 2//1 3//1\n');
+    for (let i = 0; i < 3; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
+  });
+
+  test('large coordinates still give unit normals', () => {
+    const m = parseObj('v 0 0 0\nv 3e38 0 0\nv 0 3e38 0\nvn 3e38 3e38 0\nf 1 2 3\nf 1//1 2//1 3//1\n');
+    expectVec(at(m, 0).n, [0, 0, 1]);
+    expectVec(at(m, 3).n, [Math.SQRT1_2, Math.SQRT1_2, 0]);
+  });
+});
+
+test.describe('parseObj: errors', () => {
+  test('errors are ObjParseError, a WakefieldError of kind obj, with file, line and reason', () => {
+    const err = parseError(
+      'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n# the deck\n\nf 1 2 3\nf 1 2 9\n',
+      12,
+      'face index 9 is out of range (the file has 8 vertices so far)',
+    );
+    expect(err).toBeInstanceOf(WakefieldError);
+    expect(err).toBeInstanceOf(Error);
+    expect(err.kind).toBe('obj');
+    expect(err.name).toBe('ObjParseError');
+    expect(err.message).toBe('boat.obj:12: face index 9 is out of range (the file has 8 vertices so far)');
+  });
+
+  test('face index zero', () => {
+    parseError(TRI + 'f 1 0 2\n', 4, 'face index 0 is not valid (indices start at 1; negative ones count back from the last)');
+    parseError(TRI + 'f 1 2 -0\n', 4, /^face index 0 is not valid/);
+    parseError(TRI + 'vt 0 0\nf 1/0 2/1 3/1\n', 5, /^texture coordinate index 0 is not valid/);
+    parseError(TRI + 'vn 0 0 1\nf 1//1 2//0 3//1\n', 5, /^normal index 0 is not valid/);
+  });
+
+  test('face index out of range: beyond the count so far', () => {
+    parseError('v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\n', 2, 'face index 2 is out of range (the file has 1 vertex so far)');
+    parseError('f 1 2 3\n', 1, 'face index 1 is out of range (the file has 0 vertices so far)');
+    parseError(TRI + 'f 1 2 99999999999999999999999\n', 4, 'face index 99999999999999999999999 is out of range (the file has 3 vertices so far)');
+  });
+
+  test('face index out of range: negative reaching before the first', () => {
+    parseError(TRI + 'f -1 -2 -4\n', 4, 'face index -4 is out of range (the file has 3 vertices so far)');
+  });
+
+  test('texture coordinate and normal indices out of range', () => {
+    parseError(TRI + 'vt 0 0\nf 1/1 2/2 3/1\n', 5, 'texture coordinate index 2 is out of range (the file has 1 texture coordinate so far)');
+    parseError(TRI + 'f 1//1 2//1 3//1\n', 4, 'normal index 1 is out of range (the file has 0 normals so far)');
+    parseError(TRI + 'vn 0 0 1\nvn 0 1 0\nf 1//-3 2//1 3//1\n', 6, 'normal index -3 is out of range (the file has 2 normals so far)');
+  });
+
+  test('a non-numeric coordinate', () => {
+    parseError('v 0 zero 0\n', 1, 'the y coordinate of a vertex (v) is "zero", which is not a number');
+    parseError('vt 0.5 1..5\n', 1, 'the v coordinate of a texture coordinate (vt) is "1..5", which is not a number');
+    parseError('vn 0 0 0x1\n', 1, 'the z coordinate of a normal (vn) is "0x1", which is not a number');
+    parseError('v 1e 0 0\n', 1, /x coordinate .* "1e", which is not a number/);
+    parseError('v 1,5 0 0\n', 1, /"1,5", which is not a number/);
+    parseError('v . 0 0\n', 1, /"\.", which is not a number/);
+    parseError('v 0 0 -\n', 1, /"-", which is not a number/);
+  });
+
+  test('a missing coordinate', () => {
+    parseError('v 0 0\n', 1, 'a vertex (v) needs 3 coordinates (x y z), but this one has 2');
+    parseError('\nvt\n', 2, 'a texture coordinate (vt) needs 1 coordinate (u), but this one has 0');
+    parseError('vn 0 1 # z\n', 1, 'a normal (vn) needs 3 coordinates (x y z), but this one has 2');
+  });
+
+  test('NaN and infinite numbers, including overflow', () => {
+    parseError('v NaN 0 0\n', 1, 'the x coordinate of a vertex (v) is "NaN", which is not a finite number');
+    parseError('v 0 -inf 0\n', 1, 'the y coordinate of a vertex (v) is "-inf", which is not a finite number');
+    parseError('vn 0 0 Infinity\n', 1, /"Infinity", which is not a finite number/);
+    parseError('v 1e999 0 0\n', 1, 'the x coordinate of a vertex (v) is "1e999", which is too large (it overflows to infinity)');
+    // Finite as a double but not as the 32-bit float the GPU gets.
+    parseError('vt 0 1e39\n', 1, /"1e39", which is too large/);
+  });
+
+  test('a face with fewer than 3 vertices', () => {
+    parseError(TRI + 'f 1 2\n', 4, 'a face needs at least 3 vertices, but this one has 2');
+    parseError(TRI + 'f\n', 4, 'a face needs at least 3 vertices, but this one has 0');
+    parseError(TRI + 'f 1 # 2 3\n', 4, 'a face needs at least 3 vertices, but this one has 1');
+  });
+
+  test('malformed index tokens', () => {
+    for (const tok of ['1//', 'a/b', '1/2/3/4', '/', '//', '1/', '/1', '1x', '1/2/', '1.5', '1/-', '+', '1\\2']) {
+      parseError(
+        TRI + `vt 0 0\nvn 0 0 1\nf 1 2 ${tok}\n`,
+        6,
+        `the face vertex ${JSON.stringify(tok)} is malformed (expected v, v/vt, v//vn or v/vt/vn, each a whole number)`,
+      );
+    }
+  });
+
+  test('long tokens are shortened in messages', () => {
+    const err = parseError(`v ${'9'.repeat(50)}x 0 0\n`, 1, /which is not a number$/);
+    expect(err.reason).toContain(`"${'9'.repeat(40)}…"`);
+  });
+
+  test('a file with no faces', () => {
+    parseError('', 1, 'the file has no faces (f statements), so there is nothing to draw');
+    parseError(TRI, 3, /^the file has no faces/);
+    parseError('# only a comment\n\n# and another', 3, /^the file has no faces/);
+    parseError('\uFEFF', 1, /^the file has no faces/);
+  });
+
+  test('the first error in the file wins', () => {
+    parseError('v 0 0 0\nv x 0 0\nf 1 2 0\n', 2, /x coordinate/);
+  });
+});
+
+test.describe('parseObj: performance', () => {
+  test('a 100k-line file parses in well under a second', () => {
+    const lines: string[] = [];
+    const side = 150;
+    for (let j = 0; j < side; j++) {
+      for (let i = 0; i < side; i++) lines.push(`v ${i * 0.01} ${Math.sin(i * 0.1) * 0.3} ${j * 0.01}`);
+    }
+    for (let j = 0; j < side; j++) {
+      for (let i = 0; i < side; i++) lines.push(`vt ${i / side} ${j / side}`);
+    }
+    let g = 0;
+    while (lines.length < 100_000) {
+      const i = g % (side - 1);
+      const j = Math.floor(g / (side - 1)) % (side - 1);
+      const a = j * side + i + 1;
+      if (g % 5000 === 0) lines.push(`g part${g / 5000}`);
+      lines.push(`f ${a}/${a} ${a + 1}/${a + 1} ${a + side + 1}/${a + side + 1} ${a + side}/${a + side}`);
+      g++;
+    }
+    const text = lines.join('\n');
+    // The first parse includes JIT warm-up; the best of three shows the steady cost without
+    // the noise of a busy machine. Both bounds are loose enough for a slow CI runner.
+    const times: number[] = [];
+    for (let k = 0; k < 3; k++) {
+      const t0 = performance.now();
+      const m = parseObj(text);
+      times.push(performance.now() - t0);
+      expect(m.vertexCount).toBe(g * 6);
+    }
+    expect(times[0]).toBeLessThan(2000);
+    expect(Math.min(...times)).toBeLessThan(500);
+  });
+});
+
+test.describe('loadObj', () => {
+  const OBJ = TRI + 'f 1 2 3\n';
+  const fakeFetch =
+    (make: (url: string) => Response | Promise<Response>): typeof fetch =>
+    async (input) =>
+      make(String(input));
+
+  test('loads and parses, naming the file after the last path segment', async () => {
+    let asked = '';
+    const mesh = await loadObj(
+      'models/boat.obj?v=3#top',
+      fakeFetch((url) => {
+        asked = url;
+        return new Response(OBJ, { headers: { 'content-type': 'text/plain' } });
+      }),
+    );
+    expect(asked).toBe('models/boat.obj?v=3#top');
+    expect(mesh.name).toBe('boat.obj');
+    expect(mesh.vertexCount).toBe(3);
+  });
+
+  test('HTTP 404 is a LoadError naming status and statusText', async () => {
+    const url = 'https://example.test/models/missing.obj';
+    const notFound = fakeFetch(() => new Response('nope', { status: 404, statusText: 'Not Found' }));
+    const err = await loadObj(url, notFound).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).url).toBe(url);
+    expect((err as LoadError).kind).toBe('load');
+    expect((err as LoadError).message).toBe(`Could not fetch the model at ${url}: the server answered HTTP 404 Not Found.`);
+  });
+
+  test('a network failure is a LoadError with the reason', async () => {
+    const err = await loadObj(
+      'boat.obj',
+      fakeFetch(() => {
+        throw new TypeError('Failed to fetch');
+      }),
+    ).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).message).toBe('Could not fetch the model at boat.obj: Failed to fetch');
+  });
+
+  test('an HTML page is a LoadError, detected by body or by content type', async () => {
+    const page = '\n  <!doctype html><html><body>index</body></html>';
+    const byBody = await loadObj('boat.obj', fakeFetch(() => new Response(page))).catch((e: unknown) => e);
+    expect(byBody).toBeInstanceOf(LoadError);
+    expect((byBody as LoadError).message).toMatch(/^The model at boat\.obj is not an OBJ file \(got an HTML page\)/);
+    const byType = await loadObj(
+      'boat.obj',
+      fakeFetch(() => new Response(OBJ, { headers: { 'Content-Type': 'text/html; charset=utf-8' } })),
+    ).catch((e: unknown) => e);
+    expect(byType).toBeInstanceOf(LoadError);
+    expect((byType as LoadError).message).toContain('is not an OBJ file (got an HTML page)');
+  });
+
+  test('an ObjParseError passes through, naming the file', async () => {
+    const bad = fakeFetch(() => new Response('v 0 0 0\nf 1 2 3\n'));
+    const err = await loadObj('/a/b/hull.obj', bad).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(ObjParseError);
+    expect((err as ObjParseError).message).toBe('hull.obj:2: face index 2 is out of range (the file has 1 vertex so far)');
+  });
+});

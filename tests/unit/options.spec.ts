@@ -1,0 +1,54 @@
+import { test, expect } from '@playwright/test';
+import { OptionError } from '../../src/errors.ts';
+import { parseTextOptions, resolveOptions, QUALITY_SIM_SIZE } from '../../src/options.ts';
+
+test('defaults: realtime, chase, medium, sim size from quality', () => {
+  const o = resolveOptions(undefined);
+  expect(o).toMatchObject({ clock: 'realtime', camera: 'chase', quality: 'medium', simSize: 512, controls: true, hud: true, debug: 'none' });
+  expect(resolveOptions({ quality: 'low' }).simSize).toBe(QUALITY_SIM_SIZE.low);
+  expect(resolveOptions({ quality: 'high' }).simSize).toBe(1024);
+  expect(resolveOptions({ quality: 'low', simSize: 128 }).simSize).toBe(128);
+});
+
+test('text options are typed: integers, booleans, enums', () => {
+  const o = parseTextOptions(new URLSearchParams('clock=manual&seed=42&hud=false&controls&simSize=64&camera=first').entries());
+  expect(o).toEqual({ clock: 'manual', seed: 42, hud: false, controls: true, simSize: 64, camera: 'first' });
+  // Attribute names are case-insensitive in HTML.
+  expect(parseTextOptions([['simsize', '96']])).toEqual({ simSize: 96 });
+});
+
+function optionError(fn: () => unknown): OptionError {
+  try {
+    fn();
+  } catch (e) {
+    expect(e).toBeInstanceOf(OptionError);
+    return e as OptionError;
+  }
+  throw new Error('expected an OptionError');
+}
+
+test('an unknown option is named, with the known ones listed', () => {
+  const e = optionError(() => resolveOptions({ qualty: 'low' } as never));
+  expect(e.option).toBe('qualty');
+  expect(e.message).toContain('Unknown option "qualty"');
+  expect(e.message).toContain('quality');
+  expect(optionError(() => parseTextOptions([['foo', '1']])).message).toContain('"foo"');
+});
+
+test('a malformed value names the option and the allowed values', () => {
+  const q = optionError(() => resolveOptions({ quality: 'ultra' as never }));
+  expect(q.message).toBe(`Option "quality" must be one of 'low', 'medium', 'high' (got "ultra").`);
+  const c = optionError(() => parseTextOptions([['clock', 'fast']]));
+  expect(c.message).toContain(`'realtime', 'manual'`);
+  for (const bad of ['abc', '-1', '1.5', '4294967296', '']) {
+    expect(optionError(() => parseTextOptions([['seed', bad]])).option).toBe('seed');
+  }
+  for (const bad of ['8', '100', '4096', 'x']) {
+    const e = optionError(() => parseTextOptions([['simSize', bad]]));
+    expect(e.message).toContain('multiple of 16');
+  }
+  expect(optionError(() => parseTextOptions([['hud', 'yes']])).message).toContain('true or false');
+  expect(optionError(() => resolveOptions({ seed: 1.5 })).option).toBe('seed');
+  expect(optionError(() => resolveOptions({ model: '' })).option).toBe('model');
+  expect(optionError(() => resolveOptions({ hud: 'false' as never })).option).toBe('hud');
+});
