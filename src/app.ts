@@ -1,4 +1,7 @@
 import { createContext, type GLContext } from './gl/context.ts';
+import { FullscreenTriangle } from './gl/fullscreen.ts';
+import { defaultSimParams } from './sim/params.ts';
+import { WaterSim, type WaterSnapshot } from './sim/water-sim.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { Loop, STEP_SECONDS } from './loop.ts';
 import { MAX_PIXEL_RATIO, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
@@ -36,6 +39,8 @@ export class Wakefield {
   private readonly ctx: GLContext;
   private readonly scene: Scene;
   private readonly renderer: Renderer;
+  private readonly tri: FullscreenTriangle;
+  private readonly sim: WaterSim;
   private readonly timer: GpuTimer;
   private readonly loop: Loop;
   private readonly boatState = new Boat();
@@ -57,7 +62,10 @@ export class Wakefield {
     this.ctx = createContext(canvas);
     this.scene = createScene(this.options.seed);
     this.timer = new GpuTimer(this.ctx);
-    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer);
+    this.tri = new FullscreenTriangle(this.ctx);
+    this.sim = new WaterSim(this.ctx, defaultSimParams(this.options.simSize), this.tri);
+    this.sim.reset(this.boatState.x, this.boatState.z);
+    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim, this.tri);
     this.loop = new Loop({
       step: (n) => this.runSteps(n),
       render: (alpha, frameSeconds) => this.renderFrame(alpha, frameSeconds),
@@ -120,6 +128,12 @@ export class Wakefield {
     this.cameraState.set(state);
   }
 
+  /** A CPU copy of the water (read back from the GPU: for tests and tools, not per frame). */
+  readWater(): WaterSnapshot {
+    if (this.destroyed) throw new Error('readWater(): this Wakefield was destroyed.');
+    return this.sim.read();
+  }
+
   get stats(): Stats {
     const s = this.statsState;
     s.liveObjects = this.ctx.resources.live();
@@ -143,6 +157,8 @@ export class Wakefield {
     this.resizeObserver?.disconnect();
     this.timer.dispose();
     this.renderer.dispose();
+    this.sim.dispose();
+    this.tri.dispose();
     this.errorListeners.clear();
   }
 
@@ -153,6 +169,9 @@ export class Wakefield {
       this.prevBoat.z = boat.z;
       this.prevBoat.headingRad = boat.headingRad;
       boat.step(STEP_SECONDS);
+      this.timer.begin('sim');
+      this.sim.step(boat.x, boat.z, boat.headingRad, this.prevBoat.x, this.prevBoat.z, this.prevBoat.headingRad);
+      this.timer.end();
       this.statsState.simSteps++;
     }
   }

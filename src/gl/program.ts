@@ -82,6 +82,16 @@ export class Program {
     if (l) this.ctx.gl.uniform1i(l, v);
     return this;
   }
+  floatv(name: string, v: Float32Array): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform1fv(l, v);
+    return this;
+  }
+  ivec2(name: string, x: number, y: number): this {
+    const l = this.location(name);
+    if (l) this.ctx.gl.uniform2i(l, x, y);
+    return this;
+  }
   vec2(name: string, x: number, y: number): this {
     const l = this.location(name);
     if (l) this.ctx.gl.uniform2f(l, x, y);

@@ -4,6 +4,10 @@ import fullscreenVert from '../../shaders/fullscreen.vert?raw';
 import skyBakeFrag from '../../shaders/sky-bake.frag?raw';
 import skyVert from '../../shaders/sky.vert?raw';
 import skyFrag from '../../shaders/sky.frag?raw';
+import simStepFrag from '../../shaders/sim-step.frag?raw';
+import simSurfaceFrag from '../../shaders/sim-surface.frag?raw';
+import simDebugFrag from '../../shaders/sim-debug.frag?raw';
+import hullGlsl from '../../shaders/hull.glsl?raw';
 import noiseGlsl from '../../shaders/noise.glsl?raw';
 import skyColorGlsl from '../../shaders/sky-color.glsl?raw';
 import tonemapGlsl from '../../shaders/tonemap.glsl?raw';
@@ -16,10 +20,14 @@ export const SHADERS = {
   skyBakeFrag: file('sky-bake.frag', skyBakeFrag),
   skyVert: file('sky.vert', skyVert),
   skyFrag: file('sky.frag', skyFrag),
+  simStepFrag: file('sim-step.frag', simStepFrag),
+  simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
+  simDebugFrag: file('sim-debug.frag', simDebugFrag),
 } as const;
 
 export const CHUNKS: Readonly<Record<string, string>> = {
   'noise.glsl': noiseGlsl,
   'sky-color.glsl': skyColorGlsl,
   'tonemap.glsl': tonemapGlsl,
+  'hull.glsl': hullGlsl,
 };

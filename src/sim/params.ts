@@ -1,0 +1,79 @@
+import { SimulationError } from '../errors.ts';
+import { STEP_SECONDS } from '../loop.ts';
+
+/**
+ * Physical parameters of the water. The spring stiffness of the report's columns is given as a
+ * wave speed: k = 4c²/dx² turns the "pull toward the neighbours' mean" into the 2-D wave
+ * equation h_tt = c²∇²h (PHYSICS.md).
+ */
+export interface SimParams {
+  /** Cells per side. */
+  size: number;
+  /** Cell spacing (m). */
+  cellSizeM: number;
+  /** Fixed time step (s). */
+  dtS: number;
+  /** Wave speed (m/s). Under cruising speed, so a moving boat leaves a Mach V of half-angle asin(c/U). */
+  waveSpeedMps: number;
+  /** Velocity damping rate γ (1/s): v ← v·(1 − γ·dt). */
+  dampingPerS: number;
+  /** Width of the absorbing border band (cells). */
+  spongeCells: number;
+  /** Damping rate at the very edge of the band (1/s); it ramps up quadratically across the band. */
+  spongeRatePerS: number;
+  /** Spray grows where |velocity| exceeds this (m/s)… */
+  sprayThresholdMps: number;
+  /** …at this rate per (m/s) of excess (1/s)… */
+  sprayGrowthPerS: number;
+  /** …decays at this rate (1/s)… */
+  sprayDecayPerS: number;
+  /** …and spreads to neighbours (fraction of the difference to their mean per step). */
+  sprayDiffusion: number;
+  /** Volume exchange kernel width (cells): displaced water goes to the cells around the hull. */
+  displacementSigmaCells: number;
+}
+
+export function defaultSimParams(size: number): SimParams {
+  return {
+    size,
+    cellSizeM: 0.5,
+    dtS: STEP_SECONDS,
+    waveSpeedMps: 3.6,
+    dampingPerS: 0.12,
+    spongeCells: Math.max(4, Math.round(size / 16)),
+    spongeRatePerS: 6,
+    sprayThresholdMps: 0.7,
+    sprayGrowthPerS: 4,
+    sprayDecayPerS: 0.6,
+    sprayDiffusion: 0.06,
+    displacementSigmaCells: 1.2,
+  };
+}
+
+/** The 2-D five-point stencil with symplectic Euler is stable for c·dt/dx ≤ 1/√2 (CFL). */
+export const CFL_LIMIT = Math.SQRT1_2;
+
+/** Refuses parameters the scheme cannot integrate stably, with a sentence saying which and why. */
+export function validateSimParams(p: SimParams): void {
+  const positive: (keyof SimParams)[] = ['cellSizeM', 'dtS', 'waveSpeedMps'];
+  for (const k of positive) {
+    if (!(Number.isFinite(p[k]) && p[k] > 0)) throw new SimulationError(`Simulation parameter ${k} must be a positive number (got ${p[k]}).`);
+  }
+  for (const k of Object.keys(p) as (keyof SimParams)[]) {
+    if (!Number.isFinite(p[k]) || p[k] < 0) throw new SimulationError(`Simulation parameter ${k} must be a finite number ≥ 0 (got ${p[k]}).`);
+  }
+  if (!Number.isInteger(p.size) || p.size < 16) throw new SimulationError(`Simulation size must be an integer of at least 16 cells (got ${p.size}).`);
+  const courant = (p.waveSpeedMps * p.dtS) / p.cellSizeM;
+  if (courant > CFL_LIMIT) {
+    const maxC = (CFL_LIMIT * p.cellSizeM) / p.dtS;
+    throw new SimulationError(
+      `The water simulation would be unstable: wave speed ${p.waveSpeedMps} m/s with a ${(p.dtS * 1000).toFixed(2)} ms step ` +
+        `and ${p.cellSizeM} m cells gives a Courant number c·dt/dx = ${courant.toFixed(3)}, above the limit 1/√2 ≈ 0.707. ` +
+        `Use a wave speed up to ${maxC.toFixed(1)} m/s, larger cells or a shorter step.`,
+    );
+  }
+  if ((p.dampingPerS + p.spongeRatePerS) * p.dtS >= 1) {
+    throw new SimulationError(`Damping rates must stay below 1/dt = ${(1 / p.dtS).toFixed(0)} per second, or a step would reverse the velocity.`);
+  }
+  if (p.spongeCells * 2 >= p.size) throw new SimulationError(`The absorbing border (${p.spongeCells} cells) must be narrower than half the domain (${p.size} cells).`);
+}

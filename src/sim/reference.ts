@@ -1,0 +1,84 @@
+import { displacementKernel } from './domain.ts';
+import { hullDepthAt, type HullPose, type HullShape } from './hull.ts';
+import { validateSimParams, type SimParams } from './params.ts';
+
+/**
+ * The same step as shaders/sim-step.frag (with wave-spring.glsl), on the CPU, term for term.
+ * It is the reference the GPU is tested against, and the place to read the scheme in plain code.
+ * Arrays are row-major, i along +x, j along +z, each N×N.
+ */
+export class ReferenceSim {
+  readonly p: SimParams;
+  height: Float32Array;
+  velocity: Float32Array;
+  spray: Float32Array;
+  private nh: Float32Array;
+  private nv: Float32Array;
+  private ns: Float32Array;
+  private readonly kernel: Float32Array;
+
+  constructor(p: SimParams) {
+    validateSimParams(p);
+    this.p = p;
+    const n = p.size * p.size;
+    this.height = new Float32Array(n);
+    this.velocity = new Float32Array(n);
+    this.spray = new Float32Array(n);
+    this.nh = new Float32Array(n);
+    this.nv = new Float32Array(n);
+    this.ns = new Float32Array(n);
+    this.kernel = displacementKernel(p.displacementSigmaCells);
+  }
+
+  /** One step. Poses are relative to the new domain's texel (0,0) centre; shift as in Domain. */
+  step(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
+    const { size: n, dtS: dt, cellSizeM: dx } = this.p;
+    const K = (this.p.waveSpeedMps * this.p.waveSpeedMps * dt) / (dx * dx);
+    const forceRadius = hull.halfLengthM + 3 * dx;
+    const H = this.height;
+    const V = this.velocity;
+    const S = this.spray;
+    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]);
+    for (let j = 0; j < n; j++) {
+      for (let i = 0; i < n; i++) {
+        const si = i + shiftX;
+        const sj = j + shiftZ;
+        const ch = at(H, si, sj);
+        const cv = at(V, si, sj);
+        const cs = at(S, si, sj);
+        const lap = at(H, si + 1, sj) + at(H, si - 1, sj) + at(H, si, sj + 1) + at(H, si, sj - 1) - 4 * ch;
+        let v = cv + K * lap;
+        const edge = Math.min(i, j, n - 1 - i, n - 1 - j);
+        const band = Math.min(Math.max(1 - edge / this.p.spongeCells, 0), 1);
+        const sponge = this.p.spongeRatePerS * band * band;
+        v *= 1 - (this.p.dampingPerS + sponge) * dt;
+        let h = ch + dt * v;
+        h *= 1 - sponge * dt;
+        h += this.displacement(i * dx, j * dx, dx, forceRadius, hull, now, prev);
+        const sprayMean = 0.25 * (at(S, si + 1, sj) + at(S, si - 1, sj) + at(S, si, sj + 1) + at(S, si, sj - 1));
+        let s = cs + this.p.sprayDiffusion * (sprayMean - cs);
+        s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
+        s *= 1 - this.p.sprayDecayPerS * dt;
+        const k = j * n + i;
+        this.nh[k] = h;
+        this.nv[k] = v;
+        this.ns[k] = Math.min(Math.max(s, 0), 1);
+      }
+    }
+    [this.height, this.nh] = [this.nh, this.height];
+    [this.velocity, this.nv] = [this.nv, this.velocity];
+    [this.spray, this.ns] = [this.ns, this.spray];
+  }
+
+  private displacement(x: number, z: number, dx: number, radius: number, hull: HullShape, now: HullPose, prev: HullPose): number {
+    if (Math.min(Math.hypot(x - now.x, z - now.z), Math.hypot(x - prev.x, z - prev.z)) > radius) return 0;
+    const dc = hullDepthAt(hull, now, x, z) - hullDepthAt(hull, prev, x, z);
+    let spread = 0;
+    for (let k = 0; k < 25; k++) {
+      const qx = x + ((k % 5) - 2) * dx;
+      const qz = z + (Math.floor(k / 5) - 2) * dx;
+      spread += this.kernel[k] * (hullDepthAt(hull, now, qx, qz) - hullDepthAt(hull, prev, qx, qz));
+    }
+    return spread - dc;
+  }
+}

@@ -1,0 +1,230 @@
+import type { GLContext } from '../gl/context.ts';
+import { Framebuffer } from '../gl/framebuffer.ts';
+import type { FullscreenTriangle } from '../gl/fullscreen.ts';
+import { PingPong } from '../gl/ping-pong.ts';
+import { Program } from '../gl/program.ts';
+import { Texture2D } from '../gl/texture.ts';
+import { CHUNKS, SHADERS } from '../render/shaders.ts';
+import { Domain, displacementKernel } from './domain.ts';
+import { DEFAULT_HULL, type HullPose, type HullShape } from './hull.ts';
+import { validateSimParams, type SimParams } from './params.ts';
+import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
+
+/**
+ * A CPU copy of the simulation (DESIGN.md): row-major N×N arrays, i along +x, j along +z;
+ * (originX, originZ) is the world position of texel (0,0)'s centre.
+ */
+export interface WaterSnapshot {
+  size: number;
+  cellSizeM: number;
+  originX: number;
+  originZ: number;
+  /** Surface height above still water (m). */
+  height: Float32Array;
+  /** Vertical velocity of the surface (m/s). */
+  velocity: Float32Array;
+  /** Spray concentration (0..1). */
+  spray: Float32Array;
+}
+
+/** A state target: the texture and the framebuffer that writes it. */
+class StateTarget {
+  readonly texture: Texture2D;
+  readonly fb: Framebuffer;
+  constructor(ctx: GLContext, size: number, label: string) {
+    const { gl } = ctx;
+    const f32 = ctx.caps.simFormat === 'rgba32f';
+    this.texture = new Texture2D(ctx, {
+      width: size,
+      height: size,
+      internalFormat: f32 ? gl.RGBA32F : gl.RGBA16F,
+      format: gl.RGBA,
+      type: f32 ? gl.FLOAT : gl.HALF_FLOAT,
+      filter: gl.NEAREST,
+    });
+    this.fb = new Framebuffer(ctx, label, [this.texture]);
+  }
+  dispose(): void {
+    this.fb.dispose();
+    this.texture.dispose();
+  }
+}
+
+/**
+ * The water on the GPU. State texture, one RGBA float texel per column:
+ *   R height above still water (m) · G vertical velocity (m/s) · B spray (0..1) · A unused.
+ * One pass per fixed step (shaders/sim-step.frag) does scrolling, the wave operator, damping,
+ * the absorbing border, the hull's forcing and spray. Once per frame, `updateSurface()` writes
+ * the half-float surface texture the sea renderer samples:
+ *   R height (m) · G ∂h/∂x · B ∂h/∂z · A spray.
+ */
+export class WaterSim {
+  readonly params: SimParams;
+  readonly domain: Domain;
+  readonly operator: WaveOperator;
+  readonly surface: Texture2D;
+  hull: HullShape = { ...DEFAULT_HULL };
+  private readonly ctx: GLContext;
+  private readonly state: PingPong<StateTarget>;
+  private readonly surfaceFb: Framebuffer;
+  private readonly stepProgram: Program;
+  private readonly surfaceProgram: Program;
+  private readonly tri: FullscreenTriangle;
+  private readonly kernel: Float32Array;
+  private readonly now: HullPose = { x: 0, z: 0, headingRad: 0 };
+  private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
+  private surfaceDirty = true;
+  private readback: Float32Array | null = null;
+
+  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, operator: WaveOperator = SPRING_OPERATOR) {
+    validateSimParams(params);
+    operator.validate(params);
+    this.ctx = ctx;
+    this.params = params;
+    this.operator = operator;
+    this.tri = tri;
+    const { gl } = ctx;
+    if (params.size > ctx.caps.maxTextureSize) {
+      throw new RangeError(`simSize ${params.size} is larger than this GPU's largest texture (${ctx.caps.maxTextureSize}).`);
+    }
+    this.domain = new Domain(params.size, params.cellSizeM);
+    this.kernel = displacementKernel(params.displacementSigmaCells);
+    this.state = new PingPong(new StateTarget(ctx, params.size, 'water state A'), new StateTarget(ctx, params.size, 'water state B'));
+    this.surface = new Texture2D(ctx, {
+      width: params.size,
+      height: params.size,
+      internalFormat: gl.RGBA16F,
+      format: gl.RGBA,
+      type: gl.HALF_FLOAT,
+      filter: gl.LINEAR,
+    });
+    this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
+    const chunks = { ...CHUNKS, 'wave-op.glsl': operator.chunk };
+    this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks });
+    this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
+    this.setConstantUniforms();
+    this.clear();
+  }
+
+  private setConstantUniforms(): void {
+    const p = this.params;
+    const prog = this.stepProgram.use();
+    prog
+      .float('uDt', p.dtS)
+      .float('uCellSize', p.cellSizeM)
+      .float('uDamping', p.dampingPerS)
+      .float('uSpongeCells', p.spongeCells)
+      .float('uSpongeRate', p.spongeRatePerS)
+      .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
+      .floatv('uKernel', this.kernel);
+    this.operator.setUniforms(prog, p);
+    this.surfaceProgram.use().float('uCellSize', p.cellSizeM);
+  }
+
+  /** Calm water everywhere. */
+  clear(): void {
+    const { gl } = this.ctx;
+    gl.clearColor(0, 0, 0, 0);
+    for (const t of [this.state.read, this.state.write]) {
+      t.fb.bind();
+      gl.clear(gl.COLOR_BUFFER_BIT);
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.surfaceDirty = true;
+  }
+
+  /** Centres the domain on (x, z) and calms the water (start-up and teleports). */
+  reset(x: number, z: number): void {
+    this.domain.reset(x, z);
+    this.clear();
+  }
+
+  /**
+   * One fixed step. The boat's pose before and after its own step (world space) gives the
+   * hull's forcing; the domain first re-centres on the new pose.
+   */
+  step(x: number, z: number, headingRad: number, prevX: number, prevZ: number, prevHeadingRad: number): void {
+    const { gl } = this.ctx;
+    const d = this.domain;
+    d.update(x, z);
+    d.toLocal(this.now, x, z, headingRad);
+    d.toLocal(this.prev, prevX, prevZ, prevHeadingRad);
+    const prog = this.stepProgram.use();
+    prog
+      .ivec2('uShift', d.shiftX, d.shiftZ)
+      .vec4('uPoseNow', this.now.x, this.now.z, Math.cos(headingRad), Math.sin(headingRad))
+      .vec4('uPosePrev', this.prev.x, this.prev.z, Math.cos(prevHeadingRad), Math.sin(prevHeadingRad))
+      .vec3('uHull', this.hull.halfLengthM, this.hull.halfBeamM, this.hull.draftM)
+      .float('uForceRadius', this.hull.halfLengthM + 3 * this.params.cellSizeM)
+      .texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.BLEND);
+    this.state.write.fb.bind();
+    this.tri.draw();
+    this.state.swap();
+    this.surfaceDirty = true;
+  }
+
+  /** Writes the surface texture from the current state, once per frame at most. */
+  updateSurface(): void {
+    if (!this.surfaceDirty) return;
+    const { gl } = this.ctx;
+    this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.BLEND);
+    this.surfaceFb.bind();
+    this.tri.draw();
+    this.surfaceDirty = false;
+  }
+
+  /** Reads the state back (a GPU→CPU copy: for tests and context-loss snapshots, not per frame). */
+  read(): WaterSnapshot {
+    const { gl } = this.ctx;
+    const n = this.params.size;
+    this.readback ??= new Float32Array(n * n * 4);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.state.read.fb.handle);
+    gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, this.readback);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    const height = new Float32Array(n * n);
+    const velocity = new Float32Array(n * n);
+    const spray = new Float32Array(n * n);
+    const r = this.readback;
+    for (let k = 0; k < n * n; k++) {
+      height[k] = r[k * 4];
+      velocity[k] = r[k * 4 + 1];
+      spray[k] = r[k * 4 + 2];
+    }
+    return { size: n, cellSizeM: this.params.cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
+  }
+
+  /** Replaces the state (context-loss restore, tests). Arrays as in WaterSnapshot. */
+  write(height: Float32Array, velocity: Float32Array, spray: Float32Array): void {
+    const { gl } = this.ctx;
+    const n = this.params.size;
+    const data = new Float32Array(n * n * 4);
+    for (let k = 0; k < n * n; k++) {
+      data[k * 4] = height[k];
+      data[k * 4 + 1] = velocity[k];
+      data[k * 4 + 2] = spray[k];
+    }
+    const t = this.state.read.texture;
+    gl.bindTexture(gl.TEXTURE_2D, t.handle);
+    // FLOAT data is accepted for both RGBA32F and RGBA16F textures.
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, n, gl.RGBA, gl.FLOAT, data);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    this.surfaceDirty = true;
+  }
+
+  /** The state texture the renderer may sample (debug view). */
+  get stateTexture(): Texture2D {
+    return this.state.read.texture;
+  }
+
+  dispose(): void {
+    this.state.dispose();
+    this.surfaceFb.dispose();
+    this.surface.dispose();
+    this.stepProgram.dispose();
+    this.surfaceProgram.dispose();
+  }
+}

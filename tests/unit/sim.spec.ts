@@ -1,0 +1,101 @@
+import { test, expect } from '@playwright/test';
+import { SimulationError } from '../../src/errors.ts';
+import { Domain, displacementKernel } from '../../src/sim/domain.ts';
+import { DEFAULT_HULL, hullDepth, hullDepthAt } from '../../src/sim/hull.ts';
+import { defaultSimParams, validateSimParams } from '../../src/sim/params.ts';
+import { ReferenceSim } from '../../src/sim/reference.ts';
+
+test('the CFL bound is checked: an unstable wave speed is refused with a sentence', () => {
+  const ok = defaultSimParams(256);
+  expect(() => validateSimParams(ok)).not.toThrow();
+  // dx = 0.5 m, dt = 1/60 s: c·dt/dx ≤ 1/√2 allows c up to ~21.2 m/s.
+  expect(() => validateSimParams({ ...ok, waveSpeedMps: 21 })).not.toThrow();
+  let err: unknown;
+  try {
+    validateSimParams({ ...ok, waveSpeedMps: 22 });
+  } catch (e) {
+    err = e;
+  }
+  expect(err).toBeInstanceOf(SimulationError);
+  expect((err as Error).message).toContain('Courant number');
+  expect((err as Error).message).toContain('up to 21.2 m/s');
+  expect(() => validateSimParams({ ...ok, cellSizeM: 0 })).toThrow(SimulationError);
+  expect(() => validateSimParams({ ...ok, dampingPerS: Number.NaN })).toThrow(SimulationError);
+  expect(() => new ReferenceSim({ ...ok, waveSpeedMps: 40 })).toThrow(SimulationError);
+});
+
+test('an unstable scheme really does blow up (the bound is the real one)', () => {
+  // Past the bound the checkerboard mode grows; under it, it stays bounded.
+  const grow = (c: number): number => {
+    const p = { ...defaultSimParams(16), waveSpeedMps: c, dampingPerS: 0, spongeRatePerS: 0, spongeCells: 1 };
+    const n = 16;
+    const h = new Float64Array(n * n), v = new Float64Array(n * n);
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) h[j * n + i] = (i + j) % 2 ? 0.01 : -0.01;
+    const K = (c * c * p.dtS) / (p.cellSizeM * p.cellSizeM);
+    for (let s = 0; s < 400; s++) {
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+        const at = (a: number, b: number) => h[((b + n) % n) * n + ((a + n) % n)];
+        const k = j * n + i;
+        v[k] += K * (at(i + 1, j) + at(i - 1, j) + at(i, j + 1) + at(i, j - 1) - 4 * h[k]);
+      }
+      for (let k = 0; k < n * n; k++) h[k] += p.dtS * v[k];
+    }
+    return Math.max(...h.map(Math.abs));
+  };
+  expect(grow(20)).toBeLessThan(0.05);
+  expect(grow(23)).toBeGreaterThan(1);
+});
+
+test('the hull footprint: deepest at the keel, zero outside, pointed bow', () => {
+  const hull = DEFAULT_HULL;
+  expect(hullDepth(hull, 0, 0)).toBeCloseTo(hull.draftM, 6);
+  expect(hullDepth(hull, hull.halfLengthM + 0.01, 0)).toBe(0);
+  expect(hullDepth(hull, 0, hull.halfBeamM + 0.01)).toBe(0);
+  // Narrower toward the bow than toward the stern at the same distance from midships.
+  expect(hullDepth(hull, 1.8, 0.4)).toBeLessThan(hullDepth(hull, -1.8, 0.4));
+  // A pose turned by heading h: forward is (−sin h, −cos h).
+  const pose = { x: 10, z: 5, headingRad: Math.PI / 2 }; // bow toward −x
+  expect(hullDepthAt(hull, pose, 10 - 1.5, 5)).toBeCloseTo(hullDepth(hull, 1.5, 0), 9);
+  expect(hullDepthAt(hull, pose, 10, 5 - 0.5)).toBeCloseTo(hullDepth(hull, 0, 0.5), 9); // starboard is −z
+});
+
+test('the displacement kernel sums to one and is symmetric', () => {
+  const k = displacementKernel(1.2);
+  expect(k.reduce((a, b) => a + b, 0)).toBeCloseTo(1, 6);
+  for (let i = 0; i < 25; i++) expect(k[i]).toBeCloseTo(k[24 - i], 7);
+  expect(k[12]).toBe(Math.max(...k));
+});
+
+test('the domain stays centred on the boat and scrolls by whole cells', () => {
+  const d = new Domain(64, 0.5);
+  d.reset(0, 0);
+  expect([d.originX, d.originZ]).toEqual([-16, -16]);
+  expect(d.update(0.2, -0.2)).toBe(false);
+  expect(d.update(0.3, -0.3)).toBe(true);
+  expect([d.shiftX, d.shiftZ]).toEqual([1, -1]);
+  d.update(100, 0);
+  expect(d.shiftX).toBe(199);
+  expect(d.originX + 32 * 0.5).toBe(100);
+});
+
+test('reference: forcing conserves volume while the waves are inside the domain', () => {
+  const p = defaultSimParams(64);
+  const sim = new ReferenceSim(p);
+  const d = new Domain(64, p.cellSizeM);
+  d.reset(0, 0);
+  const now = { x: 0, z: 0, headingRad: 0 };
+  const prev = { x: 0, z: 0, headingRad: 0 };
+  let x = 0;
+  for (let s = 0; s < 60; s++) {
+    const px = x;
+    x += 4 * p.dtS;
+    d.update(x, 0);
+    d.toLocal(now, x, 0, Math.PI / 2);
+    d.toLocal(prev, px, 0, Math.PI / 2);
+    sim.step(d.shiftX, d.shiftZ, DEFAULT_HULL, now, prev);
+  }
+  const vol = sim.height.reduce((a, b) => a + b, 0) * p.cellSizeM ** 2;
+  const peak = Math.max(...sim.height.map(Math.abs));
+  expect(peak).toBeGreaterThan(0.01);
+  expect(Math.abs(vol)).toBeLessThan(1e-5);
+});
