@@ -201,7 +201,7 @@ export class Wakefield {
     if (dh < -Math.PI) dh += 2 * Math.PI;
     const heading = p.headingRad + dh * alpha;
     this.timer.poll();
-    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, x, z, heading);
+    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, x, z, heading, this.statsState.simSteps * STEP_SECONDS);
     const s = this.statsState;
     s.frames++;
     if (this.options.clock === 'realtime') {

@@ -6,6 +6,7 @@ import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
 import type { WaterSim } from '../sim/water-sim.ts';
+import { SeaRenderer } from './sea.ts';
 import { SkyRenderer } from './sky.ts';
 import { CHUNKS, SHADERS } from './shaders.ts';
 
@@ -19,6 +20,7 @@ export class Renderer {
   private readonly ctx: GLContext;
   private readonly timer: GpuTimer;
   private readonly sky: SkyRenderer;
+  readonly sea: SeaRenderer;
   private readonly sim: WaterSim;
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
@@ -29,6 +31,7 @@ export class Renderer {
     this.sim = sim;
     this.tri = tri;
     this.sky = new SkyRenderer(ctx, scene, options.quality === 'low' ? 256 : 512);
+    this.sea = new SeaRenderer(ctx, scene, options.quality, options.seed);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
   }
 
@@ -46,7 +49,7 @@ export class Renderer {
     this.tri.draw();
   }
 
-  render(width: number, height: number, camera: CameraState, boatX: number, boatZ: number, headingRad: number): void {
+  render(width: number, height: number, camera: CameraState, boatX: number, boatZ: number, headingRad: number, timeS: number): void {
     const { gl } = this.ctx;
     this.sim.updateSurface();
     if (this.debugProgram) {
@@ -62,6 +65,10 @@ export class Renderer {
     gl.clearColor(0, 0, 0, 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
 
+    this.timer.begin('sea');
+    this.sea.draw(this.view, this.sim, this.sky.cube.handle, timeS);
+    this.timer.end();
+
     this.timer.begin('sky');
     this.sky.draw(this.view.viewRotProj);
     this.timer.end();
@@ -69,6 +76,7 @@ export class Renderer {
 
   dispose(): void {
     this.sky.dispose();
+    this.sea.dispose();
     this.debugProgram?.dispose();
   }
 }

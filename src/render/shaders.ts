@@ -7,6 +7,8 @@ import skyFrag from '../../shaders/sky.frag?raw';
 import simStepFrag from '../../shaders/sim-step.frag?raw';
 import simSurfaceFrag from '../../shaders/sim-surface.frag?raw';
 import simDebugFrag from '../../shaders/sim-debug.frag?raw';
+import seaVert from '../../shaders/sea.vert?raw';
+import seaFrag from '../../shaders/sea.frag?raw';
 import hullGlsl from '../../shaders/hull.glsl?raw';
 import noiseGlsl from '../../shaders/noise.glsl?raw';
 import skyColorGlsl from '../../shaders/sky-color.glsl?raw';
@@ -20,6 +22,8 @@ export const SHADERS = {
   skyBakeFrag: file('sky-bake.frag', skyBakeFrag),
   skyVert: file('sky.vert', skyVert),
   skyFrag: file('sky.frag', skyFrag),
+  seaVert: file('sea.vert', seaVert),
+  seaFrag: file('sea.frag', seaFrag),
   simStepFrag: file('sim-step.frag', simStepFrag),
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
   simDebugFrag: file('sim-debug.frag', simDebugFrag),

@@ -22,7 +22,10 @@ export const FOV_Y_RAD = (55 * Math.PI) / 180;
 
 /** The pose the renderer needs; written into, never reallocated. */
 export interface View {
-  readonly eye: Float32Array;
+  /** Eye position, world, in doubles: the renderers subtract their origins from it. */
+  readonly eye: Float64Array;
+  /** Unit view direction (world). */
+  readonly dir: Float32Array;
   readonly view: Float32Array;
   readonly proj: Float32Array;
   readonly viewProj: Float32Array;
@@ -35,7 +38,8 @@ export interface View {
 
 export function createView(): View {
   return {
-    eye: new Float32Array(3),
+    eye: new Float64Array(3),
+    dir: new Float32Array(3),
     view: mat4.create(),
     proj: mat4.create(),
     viewProj: mat4.create(),
@@ -110,10 +114,14 @@ export function updateView(
     out.eye[2] = boatZ - dz * cam.distanceM;
     out.near = 0.25;
   }
+  out.dir[0] = dx;
+  out.dir[1] = dy;
+  out.dir[2] = dz;
   tmpTarget[0] = out.eye[0] + dx;
   tmpTarget[1] = out.eye[1] + dy;
   tmpTarget[2] = out.eye[2] + dz;
-  mat4.lookAt(out.view, out.eye, tmpTarget, UP);
+  // lookAt only reads the eye's three numbers; a Float64Array serves.
+  mat4.lookAt(out.view, out.eye as unknown as Float32Array, tmpTarget, UP);
   out.aspect = aspect;
   mat4.perspective(out.proj, FOV_Y_RAD, aspect, out.near, out.far);
   mat4.multiply(out.viewProj, out.proj, out.view);

@@ -1,0 +1,63 @@
+#version 300 es
+// The sea grid: one P×P patch, placed per node (src/render/sea-grid.ts), morphed toward the
+// next coarser lattice with distance (CDLOD), displaced by the simulation's height.
+// Positions are relative to the render origin uOrigin (a multiple of every node size), so
+// float32 keeps millimetres however far the boat has gone.
+precision highp float;
+precision highp int;
+
+layout(location = 0) in vec3 aGrid;  // lattice i, j (0..P) and slot (eye-plane nodes)
+layout(location = 1) in vec4 aNode;  // x, z relative to the origin (m), size (m), level
+
+uniform mat4 uViewProjRel;   // view-projection for positions relative to the origin
+uniform vec3 uEyeRel;        // the eye relative to the origin
+uniform float uPatch;        // P
+uniform vec2 uMorph;         // morph start, end as fractions of ... (start fraction, range factor × leaf size)
+uniform int uLevels;
+uniform bool uSplit;         // drawing eye-plane nodes: node data from uSlots
+uniform vec4 uSlots[8];
+
+// The surface texture (sim-surface.frag): R height (m), G ∂h/∂x, B ∂h/∂z, A spray.
+uniform sampler2D uSurface;
+uniform vec2 uSimOffset;     // texel (0,0)'s centre relative to the origin (m)
+uniform float uSimCell;      // m
+uniform float uSimSize;      // cells
+
+out vec3 vPos;               // relative to the origin
+out vec2 vSimUv;
+out float vSimFade;
+
+// 1 inside the simulated square, fading to 0 over its absorbing band's width at the border,
+// where the sponge has already calmed the water: no seam where the domain ends.
+float simFade(vec2 uv) {
+  vec2 e = min(uv, 1.0 - uv) * uSimSize;
+  return smoothstep(0.0, uSimSize / 16.0, min(e.x, e.y));
+}
+
+void main() {
+  vec4 node = uSplit ? uSlots[int(aGrid.z)] : aNode;
+  float spacing = node.z / uPatch;
+  vec2 pos = node.xy + aGrid.xy * spacing;
+  // Cascade: morph toward level l+1's lattice by the distance; a vertex fully morphed is on
+  // that lattice and may morph on toward l+2 (morph bands of neighbouring levels do not overlap),
+  // so the vertex's place depends only on where it is, not on which node drew it.
+  for (int l = int(node.w); l < 16; l++) {
+    if (l >= uLevels - 1) break;
+    float range = uMorph.y * exp2(float(l));
+    float d = distance(vec3(pos.x, 0.0, pos.y), uEyeRel);
+    float m = clamp((d - uMorph.x * range) / ((1.0 - uMorph.x) * range), 0.0, 1.0);
+    if (m <= 0.0) break;
+    float s = spacing * exp2(float(l) - node.w);
+    vec2 g = floor(pos / s + 0.5);
+    vec2 odd = g - 2.0 * floor(g * 0.5);
+    pos -= odd * s * m;
+    if (m < 1.0) break;
+  }
+  vec2 uv = ((pos - uSimOffset) / uSimCell + 0.5) / uSimSize;
+  float fade = simFade(uv);
+  float h = fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0;
+  vPos = vec3(pos.x, h, pos.y);
+  vSimUv = uv;
+  vSimFade = fade;
+  gl_Position = uViewProjRel * vec4(vPos, 1.0);
+}
