@@ -5,6 +5,9 @@ import { WaterSim, type WaterSnapshot } from './sim/water-sim.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { Loop, STEP_SECONDS } from './loop.ts';
 import { MAX_PIXEL_RATIO, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
+import { loadObj } from './model/load.ts';
+import type { ObjMesh } from './model/obj.ts';
+import type { BoatPose } from './render/boat.ts';
 import { Renderer } from './render/renderer.ts';
 import { Boat, type BoatState } from './world/boat.ts';
 import { Camera, type CameraState } from './world/camera.ts';
@@ -21,6 +24,8 @@ export interface Stats {
   gpuMs: number | null;
   /** GPU milliseconds per pass (sky, sim, boat, sea …), where measured. */
   gpuPassMs: Record<string, number>;
+  /** Sea-grid triangles drawn in the last frame. */
+  seaTriangles: number;
   /** Live GL objects this instance holds; 0 after destroy(). */
   liveObjects: number;
   /** Drawing-buffer size in pixels. */
@@ -45,9 +50,10 @@ export class Wakefield {
   private readonly loop: Loop;
   private readonly boatState = new Boat();
   private readonly prevBoat = { x: 0, z: 0, headingRad: 0 };
+  private readonly pose: BoatPose = { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, rudder: 0, propellerRad: 0 };
   private readonly cameraState = new Camera();
   private readonly resizeObserver: ResizeObserver | null;
-  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, gpuMs: null, gpuPassMs: {}, liveObjects: 0, width: 0, height: 0 };
+  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
   private sizeDirty = true;
   private fpsFrames = 0;
   private fpsSince = -1;
@@ -80,8 +86,25 @@ export class Wakefield {
   }
 
   private async init(): Promise<void> {
+    const url = new URL(this.options.model, document.baseURI).href;
+    const mesh = await loadObj(url);
+    if (this.destroyed) return;
+    this.useMesh(mesh);
     this.renderFrame(1, 0);
     if (this.options.clock === 'realtime') this.start();
+  }
+
+  /** The boat's mesh: its GPU side, and the hull footprint the water feels. */
+  private useMesh(mesh: ObjMesh): void {
+    this.renderer.setBoatMesh(mesh);
+    const b = mesh.groupBounds('outer_hull') ?? mesh.bounds;
+    // The waterline footprint: a little inside the hull's extremes (the bow rakes, the
+    // sheer flares), and as deep as the keel reaches below y = 0.
+    this.sim.hull = {
+      halfLengthM: ((b.max[2] - b.min[2]) / 2) * 0.95,
+      halfBeamM: ((b.max[0] - b.min[0]) / 2) * 0.92,
+      draftM: Math.max(0.05, -b.min[1]),
+    };
   }
 
   /** Starts the real-time loop (the default unless clock is 'manual'). */
@@ -137,6 +160,7 @@ export class Wakefield {
   get stats(): Stats {
     const s = this.statsState;
     s.liveObjects = this.ctx.resources.live();
+    s.seaTriangles = this.renderer.sea.selection.triangles;
     s.gpuPassMs = this.timer.all();
     const passes = Object.values(s.gpuPassMs);
     s.gpuMs = passes.length ? passes.reduce((a, b) => a + b, 0) : null;
@@ -199,9 +223,16 @@ export class Wakefield {
     let dh = b.headingRad - p.headingRad;
     if (dh > Math.PI) dh -= 2 * Math.PI;
     if (dh < -Math.PI) dh += 2 * Math.PI;
-    const heading = p.headingRad + dh * alpha;
+    const pose = this.pose;
+    pose.x = x;
+    pose.z = z;
+    pose.headingRad = p.headingRad + dh * alpha;
+    pose.rollRad = b.rollRad;
+    pose.trimRad = b.trimRad;
+    pose.rudder = b.rudder;
+    pose.propellerRad = b.propellerRad;
     this.timer.poll();
-    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, x, z, heading, this.statsState.simSteps * STEP_SECONDS);
+    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, pose, this.statsState.simSteps * STEP_SECONDS);
     const s = this.statsState;
     s.frames++;
     if (this.options.clock === 'realtime') {

@@ -6,6 +6,9 @@ import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
 import type { WaterSim } from '../sim/water-sim.ts';
+import * as mat4 from '../math/mat4.ts';
+import type { ObjMesh } from '../model/obj.ts';
+import { BoatRenderer, type BoatPose } from './boat.ts';
 import { SeaRenderer } from './sea.ts';
 import { SkyRenderer } from './sky.ts';
 import { CHUNKS, SHADERS } from './shaders.ts';
@@ -21,18 +24,34 @@ export class Renderer {
   private readonly timer: GpuTimer;
   private readonly sky: SkyRenderer;
   readonly sea: SeaRenderer;
+  boat: BoatRenderer | null = null;
+  private readonly scene: Scene;
+  private readonly seed: number;
+  private readonly viewEye = mat4.create();
+  private readonly viewProjEye = mat4.create();
+  private readonly zero = new Float32Array(3);
+  private readonly up = new Float32Array([0, 1, 0]);
   private readonly sim: WaterSim;
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
 
   constructor(ctx: GLContext, scene: Scene, options: ResolvedOptions, timer: GpuTimer, sim: WaterSim, tri: FullscreenTriangle) {
     this.ctx = ctx;
+    this.scene = scene;
+    this.seed = options.seed;
     this.timer = timer;
     this.sim = sim;
     this.tri = tri;
     this.sky = new SkyRenderer(ctx, scene, options.quality === 'low' ? 256 : 512);
     this.sea = new SeaRenderer(ctx, scene, options.quality, options.seed);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
+  }
+
+  /** Builds the boat's GPU side from its mesh (replacing any earlier one). */
+  setBoatMesh(mesh: ObjMesh): BoatRenderer {
+    this.boat?.dispose();
+    this.boat = new BoatRenderer(this.ctx, this.scene, mesh, this.seed);
+    return this.boat;
   }
 
   /** ?debug=sim: the height and spray textures over the whole canvas. */
@@ -49,14 +68,17 @@ export class Renderer {
     this.tri.draw();
   }
 
-  render(width: number, height: number, camera: CameraState, boatX: number, boatZ: number, headingRad: number, timeS: number): void {
+  render(width: number, height: number, camera: CameraState, pose: BoatPose, timeS: number): void {
     const { gl } = this.ctx;
     this.sim.updateSurface();
     if (this.debugProgram) {
       this.drawSimDebug(width, height);
       return;
     }
-    updateView(this.view, camera, boatX, boatZ, headingRad, width / height);
+    updateView(this.view, camera, pose.x, pose.z, pose.headingRad, width / height);
+    // The same view with the eye at the origin, for geometry given relative to the eye.
+    mat4.lookAt(this.viewEye, this.zero, this.view.dir, this.up);
+    mat4.multiply(this.viewProjEye, this.view.proj, this.viewEye);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, width, height);
     gl.enable(gl.DEPTH_TEST);
@@ -64,6 +86,12 @@ export class Renderer {
     gl.depthMask(true);
     gl.clearColor(0, 0, 0, 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+
+    if (this.boat) {
+      this.timer.begin('boat');
+      this.boat.draw(pose, this.view.eye, this.viewProjEye, this.sky.cube.handle);
+      this.timer.end();
+    }
 
     this.timer.begin('sea');
     this.sea.draw(this.view, this.sim, this.sky.cube.handle, timeS);
@@ -77,6 +105,7 @@ export class Renderer {
   dispose(): void {
     this.sky.dispose();
     this.sea.dispose();
+    this.boat?.dispose();
     this.debugProgram?.dispose();
   }
 }

@@ -9,6 +9,8 @@ import simSurfaceFrag from '../../shaders/sim-surface.frag?raw';
 import simDebugFrag from '../../shaders/sim-debug.frag?raw';
 import seaVert from '../../shaders/sea.vert?raw';
 import seaFrag from '../../shaders/sea.frag?raw';
+import boatVert from '../../shaders/boat.vert?raw';
+import boatFrag from '../../shaders/boat.frag?raw';
 import hullGlsl from '../../shaders/hull.glsl?raw';
 import noiseGlsl from '../../shaders/noise.glsl?raw';
 import skyColorGlsl from '../../shaders/sky-color.glsl?raw';
@@ -24,6 +26,8 @@ export const SHADERS = {
   skyFrag: file('sky.frag', skyFrag),
   seaVert: file('sea.vert', seaVert),
   seaFrag: file('sea.frag', seaFrag),
+  boatVert: file('boat.vert', boatVert),
+  boatFrag: file('boat.frag', boatFrag),
   simStepFrag: file('sim-step.frag', simStepFrag),
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
   simDebugFrag: file('sim-debug.frag', simDebugFrag),

@@ -42,9 +42,9 @@ export function defaultSimParams(size: number): SimParams {
     dampingPerS: 0.12,
     spongeCells: Math.max(4, Math.round(size / 16)),
     spongeRatePerS: 6,
-    sprayThresholdMps: 0.7,
+    sprayThresholdMps: 0.9,
     sprayGrowthPerS: 4,
-    sprayDecayPerS: 0.6,
+    sprayDecayPerS: 0.9,
     sprayDiffusion: 0.06,
     displacementSigmaCells: 1.2,
   };

@@ -1,0 +1,182 @@
+import type { GLContext } from '../gl/context.ts';
+import { GLBuffer } from '../gl/buffer.ts';
+import { Program } from '../gl/program.ts';
+import { Texture2D } from '../gl/texture.ts';
+import { VertexArray } from '../gl/vertex-array.ts';
+import * as mat4 from '../math/mat4.ts';
+import type { ObjMesh } from '../model/obj.ts';
+import type { Scene } from '../world/scene.ts';
+import { makeMetalTexels, makeWoodTexels } from './boat-textures.ts';
+import { CHUNKS, SHADERS } from './shaders.ts';
+
+/** How each named group is lit and textured: the report's "different strength per part". */
+interface PartStyle {
+  color: [number, number, number];
+  /** Diffuse strength, specular strength, shininess. */
+  material: [number, number, number];
+  texture: 'wood' | 'metal';
+  texScale: [number, number];
+  /** Thin parts are seen from both sides; the hull's two skins cull each other's back faces. */
+  twoSided: boolean;
+}
+
+const WOOD = 'wood' as const;
+const METAL = 'metal' as const;
+export const PART_STYLES: Record<string, PartStyle> = {
+  outer_hull: { color: [0.035, 0.09, 0.22], material: [0.9, 0.35, 60], texture: WOOD, texScale: [1, 1.6], twoSided: false },
+  inner_hull: { color: [0.52, 0.3, 0.13], material: [0.85, 0.15, 24], texture: WOOD, texScale: [1, 1.6], twoSided: false },
+  trim: { color: [0.8, 0.77, 0.7], material: [0.9, 0.25, 40], texture: WOOD, texScale: [2, 2], twoSided: true },
+  motor: { color: [0.05, 0.05, 0.055], material: [0.8, 0.9, 90], texture: METAL, texScale: [1, 1], twoSided: false },
+  tiller: { color: [0.09, 0.09, 0.1], material: [0.8, 0.6, 60], texture: METAL, texScale: [1, 1], twoSided: true },
+  propeller: { color: [0.6, 0.6, 0.62], material: [0.7, 1.2, 120], texture: METAL, texScale: [1, 1], twoSided: true },
+};
+const DEFAULT_STYLE: PartStyle = { color: [0.6, 0.6, 0.6], material: [0.9, 0.2, 30], texture: WOOD, texScale: [1, 1], twoSided: true };
+
+/** The most a motor turns either way at full rudder (rad). */
+export const MOTOR_MAX_ANGLE_RAD = 0.5;
+
+/** What the renderer needs of the boat's pose this frame (interpolated). */
+export interface BoatPose {
+  x: number;
+  z: number;
+  headingRad: number;
+  rollRad: number;
+  trimRad: number;
+  rudder: number;
+  propellerRad: number;
+}
+
+/**
+ * The boat: every group of the OBJ in one vertex buffer and one vertex array, drawn group by
+ * group. The motor and tiller turn about the motor's mount on the transom; the propeller spins
+ * about its shaft behind them; the clip plane is drawn last writing depth only, so the sea is
+ * never drawn inside the hull.
+ */
+export class BoatRenderer {
+  readonly mesh: ObjMesh;
+  private readonly ctx: GLContext;
+  private readonly program: Program;
+  private readonly vbo: GLBuffer;
+  private readonly vao: VertexArray;
+  private readonly wood: Texture2D;
+  private readonly metal: Texture2D;
+  /** Steering axis (vertical) through (x, z) in the boat's frame; the propeller shaft along z through (x, y). */
+  readonly motorPivot: [number, number];
+  readonly propAxis: [number, number];
+  private readonly boatM = mat4.create();
+  private readonly motorM = mat4.create();
+  private readonly propM = mat4.create();
+  private readonly partM = mat4.create();
+  private readonly tmp = mat4.create();
+  private readonly normal3 = new Float32Array(9);
+  private readonly v3 = new Float32Array(3);
+
+  constructor(ctx: GLContext, scene: Scene, mesh: ObjMesh, seed: number) {
+    this.ctx = ctx;
+    this.mesh = mesh;
+    const { gl } = ctx;
+    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: mesh.vertices });
+    const stride = 32;
+    this.vao = new VertexArray(ctx, [
+      { location: 0, buffer: this.vbo, size: 3, strideBytes: stride, offsetBytes: 0 },
+      { location: 1, buffer: this.vbo, size: 3, strideBytes: stride, offsetBytes: 12 },
+      { location: 2, buffer: this.vbo, size: 2, strideBytes: stride, offsetBytes: 24 },
+    ]);
+    const tex = (data: Uint8Array) =>
+      new Texture2D(ctx, { width: 256, height: 256, internalFormat: gl.RGBA8, format: gl.RGBA, type: gl.UNSIGNED_BYTE, wrap: gl.REPEAT, mipmaps: true, data });
+    this.wood = tex(makeWoodTexels(256, seed));
+    this.metal = tex(makeMetalTexels(256, seed));
+    this.program = new Program(ctx, { vert: SHADERS.boatVert, frag: SHADERS.boatFrag, chunks: CHUNKS });
+    this.program.use().vec3v('uSunDir', scene.sunDir).vec3v('uSunColor', scene.sunColor);
+
+    // Pivots from the geometry, so another model with the same groups moves right too: the
+    // motor steers about the vertical through its bounding box's centre in x and its front
+    // (minimum z, the clamp on the transom); the propeller spins about the z-parallel line
+    // through its bounding box's centre.
+    const motor = mesh.groupBounds('motor');
+    this.motorPivot = motor ? [(motor.min[0] + motor.max[0]) / 2, motor.min[2]] : [0, 0];
+    const prop = mesh.groupBounds('propeller');
+    this.propAxis = prop ? [(prop.min[0] + prop.max[0]) / 2, (prop.min[1] + prop.max[1]) / 2] : [0, 0];
+  }
+
+  /**
+   * Draws the boat for a view whose eye is at `eye` (world, doubles) with `viewProjRel` the
+   * view-projection for eye-relative positions. Leaves depth written, colour untouched by the
+   * clip plane.
+   */
+  draw(pose: BoatPose, eye: ArrayLike<number>, viewProjRel: Float32Array, sky: WebGLTexture | null): void {
+    const { gl } = this.ctx;
+    const M = this.boatM;
+    mat4.fromTranslation(M, [pose.x - eye[0], -eye[1], pose.z - eye[2]] as unknown as Float32Array);
+    mat4.rotateY(M, M, pose.headingRad);
+    mat4.rotateX(M, M, pose.trimRad);
+    mat4.rotateZ(M, M, -pose.rollRad);
+    // Motor: about the vertical through its mount. A positive rudder (turn right) swings the
+    // propeller to starboard, so the thrust pushes the stern to port and the bow to starboard.
+    const [mx, mz] = this.motorPivot;
+    mat4.fromTranslation(this.tmp, this.vec(mx, 0, mz));
+    mat4.rotateY(this.tmp, this.tmp, pose.rudder * MOTOR_MAX_ANGLE_RAD);
+    mat4.translate(this.tmp, this.tmp, this.vec(-mx, 0, -mz));
+    mat4.multiply(this.motorM, M, this.tmp);
+    const [px, py] = this.propAxis;
+    mat4.fromTranslation(this.tmp, this.vec(px, py, 0));
+    mat4.rotateZ(this.tmp, this.tmp, pose.propellerRad);
+    mat4.translate(this.tmp, this.tmp, this.vec(-px, -py, 0));
+    mat4.multiply(this.propM, this.motorM, this.tmp);
+
+    const p = this.program.use();
+    p.mat4('uViewProj', viewProjRel).texture('uSky', gl.TEXTURE_CUBE_MAP, sky);
+    this.vao.bind();
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.cullFace(gl.BACK);
+    let clip: { first: number; count: number } | null = null;
+    for (const g of this.mesh.groups) {
+      if (g.name === 'clip_plane') {
+        clip = g;
+        continue;
+      }
+      const model = g.name === 'motor' || g.name === 'tiller' ? this.motorM : g.name === 'propeller' ? this.propM : M;
+      const style = PART_STYLES[g.name] ?? DEFAULT_STYLE;
+      this.setModel(model);
+      p.vec3('uColor', style.color[0], style.color[1], style.color[2])
+        .vec3('uMaterial', style.material[0], style.material[1], style.material[2])
+        .vec2('uTexScale', style.texScale[0], style.texScale[1])
+        .texture('uTex', gl.TEXTURE_2D, style.texture === 'wood' ? this.wood.handle : this.metal.handle);
+      if (style.twoSided) gl.disable(gl.CULL_FACE);
+      else gl.enable(gl.CULL_FACE);
+      gl.drawArrays(gl.TRIANGLES, g.first, g.count);
+    }
+    gl.disable(gl.CULL_FACE);
+    if (clip) {
+      // Depth only: the plane over the hull's opening hides whatever lies below it — the sea
+      // inside the hull — and shows nothing itself.
+      this.setModel(M);
+      gl.colorMask(false, false, false, false);
+      gl.drawArrays(gl.TRIANGLES, clip.first, clip.count);
+      gl.colorMask(true, true, true, true);
+    }
+    gl.bindVertexArray(null);
+  }
+
+  private vec(x: number, y: number, z: number): Float32Array {
+    this.v3[0] = x;
+    this.v3[1] = y;
+    this.v3[2] = z;
+    return this.v3;
+  }
+
+  private setModel(m: Float32Array): void {
+    mat4.copy(this.partM, m);
+    mat4.normalMatrix3(this.normal3, m);
+    this.program.mat4('uModel', this.partM).mat3('uNormalMat', this.normal3);
+  }
+
+  dispose(): void {
+    this.program.dispose();
+    this.vao.dispose();
+    this.vbo.dispose();
+    this.wood.dispose();
+    this.metal.dispose();
+  }
+}
