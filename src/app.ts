@@ -1,5 +1,6 @@
 import { createContext, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
+import { hullFromBounds } from './sim/hull.ts';
 import { defaultSimParams } from './sim/params.ts';
 import { WaterSim, type WaterSnapshot } from './sim/water-sim.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
@@ -9,7 +10,13 @@ import { loadObj } from './model/load.ts';
 import type { ObjMesh } from './model/obj.ts';
 import type { BoatPose } from './render/boat.ts';
 import { Renderer } from './render/renderer.ts';
+import { Controls } from './input/controls.ts';
+import { createInputState } from './input/input-state.ts';
+import { Hud } from './ui/hud.ts';
+import { TouchControls } from './ui/touch-controls.ts';
+import { wrapAngle } from './math/scalar.ts';
 import { Boat, type BoatState } from './world/boat.ts';
+import { applyInput, createDriveState } from './world/drive.ts';
 import { Camera, type CameraState } from './world/camera.ts';
 import { createScene, type Scene } from './world/scene.ts';
 
@@ -52,6 +59,15 @@ export class Wakefield {
   private readonly prevBoat = { x: 0, z: 0, headingRad: 0 };
   private readonly pose: BoatPose = { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, rudder: 0, propellerRad: 0 };
   private readonly cameraState = new Camera();
+  /** The heading the chase camera follows: the boat's, eased, so turns sweep rather than snap. */
+  private follow = 0;
+  private prevFollow = 0;
+  private readonly controls: Controls | null;
+  private readonly input = createInputState();
+  private readonly drive = createDriveState();
+  private readonly hud: Hud | null;
+  private touch: TouchControls | null = null;
+  private hudShownAt = -1;
   private readonly resizeObserver: ResizeObserver | null;
   private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
   private sizeDirty = true;
@@ -77,6 +93,16 @@ export class Wakefield {
       render: (alpha, frameSeconds) => this.renderFrame(alpha, frameSeconds),
       error: (e) => this.fail(e),
     });
+    const host = canvas.parentElement;
+    this.controls = this.options.controls ? new Controls(canvas, () => this.cameraState.mode === 'first') : null;
+    if (this.controls && host) {
+      const showTouch = () => {
+        if (!this.touch && !this.destroyed) this.touch = new TouchControls(host, this.controls!.state);
+      };
+      this.controls.onTouch = showTouch;
+      if (globalThis.matchMedia?.('(pointer: coarse)').matches) showTouch();
+    }
+    this.hud = this.options.hud && host ? new Hud(host) : null;
     this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => (this.sizeDirty = true)) : null;
     this.resizeObserver?.observe(canvas);
     this.ready = this.init();
@@ -97,14 +123,7 @@ export class Wakefield {
   /** The boat's mesh: its GPU side, and the hull footprint the water feels. */
   private useMesh(mesh: ObjMesh): void {
     this.renderer.setBoatMesh(mesh);
-    const b = mesh.groupBounds('outer_hull') ?? mesh.bounds;
-    // The waterline footprint: a little inside the hull's extremes (the bow rakes, the
-    // sheer flares), and as deep as the keel reaches below y = 0.
-    this.sim.hull = {
-      halfLengthM: ((b.max[2] - b.min[2]) / 2) * 0.95,
-      halfBeamM: ((b.max[0] - b.min[0]) / 2) * 0.92,
-      draftM: Math.max(0.05, -b.min[1]),
-    };
+    this.sim.hull = hullFromBounds(mesh.groupBounds('outer_hull') ?? mesh.bounds);
   }
 
   /** Starts the real-time loop (the default unless clock is 'manual'). */
@@ -137,10 +156,12 @@ export class Wakefield {
 
   setBoat(state: Partial<BoatState>): void {
     this.boatState.set(state);
+    if (state.rudder !== undefined) this.drive.rudderHeld = false;
     // A teleport is not motion: the interpolated pose starts at the new place.
     this.prevBoat.x = this.boatState.x;
     this.prevBoat.z = this.boatState.z;
     this.prevBoat.headingRad = this.boatState.headingRad;
+    this.follow = this.prevFollow = this.boatState.headingRad;
   }
 
   get camera(): CameraState {
@@ -149,6 +170,9 @@ export class Wakefield {
 
   setCamera(state: Partial<CameraState>): void {
     this.cameraState.set(state);
+    // A camera placed by code stays where it was put: no easing back, no lag to catch up.
+    this.drive.easeBack = false;
+    this.follow = this.prevFollow = this.boatState.headingRad;
   }
 
   /** A CPU copy of the water (read back from the GPU: for tests and tools, not per frame). */
@@ -179,6 +203,9 @@ export class Wakefield {
     this.destroyed = true;
     this.loop.stop();
     this.resizeObserver?.disconnect();
+    this.controls?.dispose();
+    this.touch?.dispose();
+    this.hud?.dispose();
     this.timer.dispose();
     this.renderer.dispose();
     this.sim.dispose();
@@ -188,11 +215,15 @@ export class Wakefield {
 
   private runSteps(n: number): void {
     const boat = this.boatState;
+    const input = this.controls ? this.controls.state : this.input;
     for (let i = 0; i < n; i++) {
+      applyInput(input, boat, this.cameraState, this.drive, STEP_SECONDS);
       this.prevBoat.x = boat.x;
       this.prevBoat.z = boat.z;
       this.prevBoat.headingRad = boat.headingRad;
       boat.step(STEP_SECONDS);
+      this.prevFollow = this.follow;
+      this.follow = wrapAngle(this.follow + wrapAngle(boat.headingRad - this.follow) * (1 - Math.exp(-3 * STEP_SECONDS)));
       this.timer.begin('sim');
       this.sim.step(boat.x, boat.z, boat.headingRad, this.prevBoat.x, this.prevBoat.z, this.prevBoat.headingRad);
       this.timer.end();
@@ -216,6 +247,7 @@ export class Wakefield {
   private renderFrame(alpha: number, _frameSeconds: number): void {
     if (this.destroyed) return;
     this.applySize();
+    const s0 = this.statsState;
     const b = this.boatState;
     const p = this.prevBoat;
     const x = p.x + (b.x - p.x) * alpha;
@@ -231,8 +263,21 @@ export class Wakefield {
     pose.trimRad = b.trimRad;
     pose.rudder = b.rudder;
     pose.propellerRad = b.propellerRad;
+    const follow = this.prevFollow + wrapAngle(this.follow - this.prevFollow) * alpha;
     this.timer.poll();
-    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, pose, this.statsState.simSteps * STEP_SECONDS);
+    this.renderer.render(this.canvas.width, this.canvas.height, this.cameraState, pose, follow, this.statsState.simSteps * STEP_SECONDS);
+    if (this.hud) {
+      while (this.drive.helpToggles > 0) {
+        this.hud.toggleHelp();
+        this.drive.helpToggles--;
+      }
+      const now = performance.now();
+      // A few times a second is all a read-out needs; manual-clock frames always update.
+      if (this.options.clock === 'manual' || now - this.hudShownAt > 200) {
+        this.hudShownAt = now;
+        this.hud.update({ speedMps: b.speedMps, throttle: b.throttle, headingRad: b.headingRad, camera: this.cameraState.mode, fps: s0.fps });
+      }
+    }
     const s = this.statsState;
     s.frames++;
     if (this.options.clock === 'realtime') {

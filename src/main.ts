@@ -25,6 +25,8 @@ try {
   const options = parseTextOptions(new URLSearchParams(location.search).entries());
   const wf = createWakefield(canvas, options);
   window.wakefield = wf;
+  // The page is the app: its canvas takes the keys from the start.
+  canvas.focus({ preventScroll: true });
   wf.onError(report);
   wf.ready.then(
     () => (document.documentElement.dataset.state = 'ready'),

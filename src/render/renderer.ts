@@ -68,14 +68,15 @@ export class Renderer {
     this.tri.draw();
   }
 
-  render(width: number, height: number, camera: CameraState, pose: BoatPose, timeS: number): void {
+  /** `followRad`: the heading the chase camera trails (first person rides the boat's own). */
+  render(width: number, height: number, camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
     const { gl } = this.ctx;
     this.sim.updateSurface();
     if (this.debugProgram) {
       this.drawSimDebug(width, height);
       return;
     }
-    updateView(this.view, camera, pose.x, pose.z, pose.headingRad, width / height);
+    updateView(this.view, camera, pose.x, pose.z, camera.mode === 'first' ? pose.headingRad : followRad, width / height);
     // The same view with the eye at the origin, for geometry given relative to the eye.
     mat4.lookAt(this.viewEye, this.zero, this.view.dir, this.up);
     mat4.multiply(this.viewProjEye, this.view.proj, this.viewEye);

@@ -49,3 +49,12 @@ export function hullDepthAt(hull: HullShape, pose: HullPose, x: number, z: numbe
   const stb = rx * c - rz * s;
   return hullDepth(hull, fwd, stb);
 }
+
+/** The waterline footprint of a hull with these bounds (the OBJ's outer hull): a little inside its extremes (the bow rakes, the sheer flares), as deep as the keel reaches below y = 0. */
+export function hullFromBounds(b: { min: ArrayLike<number>; max: ArrayLike<number> }): HullShape {
+  return {
+    halfLengthM: ((b.max[2] - b.min[2]) / 2) * 0.95,
+    halfBeamM: ((b.max[0] - b.min[0]) / 2) * 0.92,
+    draftM: Math.max(0.05, -b.min[1]),
+  };
+}

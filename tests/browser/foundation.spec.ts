@@ -89,11 +89,15 @@ test.describe('foundation', () => {
   test('the canvas follows the window size, capped pixel ratio, at the quality scale', async ({ page, open }) => {
     await open({ clock: 'manual', quality: 'low', hud: false });
     await page.setViewportSize({ width: 300, height: 200 });
-    await page.waitForTimeout(100);
-    const s = await page.evaluate(() => {
-      window.wakefield!.step(0);
-      return window.wakefield!.stats;
-    });
-    expect([s.width, s.height]).toEqual([150, 100]);
+    // The ResizeObserver reports after the next layout; a frame then applies the new size.
+    await expect
+      .poll(() =>
+        page.evaluate(() => {
+          window.wakefield!.step(0);
+          const s = window.wakefield!.stats;
+          return [s.width, s.height];
+        }),
+      )
+      .toEqual([150, 100]);
   });
 });

@@ -2,7 +2,9 @@ import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
 import { Boat } from '../../src/world/boat.ts';
 import { Domain } from '../../src/sim/domain.ts';
-import { DEFAULT_HULL } from '../../src/sim/hull.ts';
+import { readFileSync } from 'node:fs';
+import { hullFromBounds } from '../../src/sim/hull.ts';
+import { parseObj } from '../../src/model/obj.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
 import { ReferenceSim } from '../../src/sim/reference.ts';
 
@@ -82,6 +84,9 @@ test.describe('water simulation', () => {
       { steps: 30, set: { rudder: 0.4, throttle: 0.5 } },
     ];
     const params = defaultSimParams(size);
+    // The footprint the page takes from the boat model's outer hull.
+    const mesh = parseObj(readFileSync('public/models/boat.obj', 'utf8'), 'boat.obj');
+    const hull = hullFromBounds(mesh.groupBounds('outer_hull')!);
     const ref = new ReferenceSim(params);
     const boat = new Boat();
     const domain = new Domain(size, params.cellSizeM);
@@ -97,7 +102,7 @@ test.describe('water simulation', () => {
         domain.update(boat.x, boat.z);
         domain.toLocal(now, boat.x, boat.z, boat.headingRad);
         domain.toLocal(prev, px, pz, ph);
-        ref.step(domain.shiftX, domain.shiftZ, DEFAULT_HULL, now, prev);
+        ref.step(domain.shiftX, domain.shiftZ, hull, now, prev);
       }
     }
     const gpu = await snap(page);

@@ -1,0 +1,85 @@
+import type { InputState } from '../input/input-state.ts';
+
+/**
+ * On-screen controls for phones and tablets: a throttle lever on the left (it stays where it
+ * is left) and a rudder pad on the right (it centres when released). Made on the first touch,
+ * so none of it shows with a mouse. They write only into the InputState.
+ */
+export class TouchControls {
+  readonly root: HTMLElement;
+  private readonly off: (() => void)[] = [];
+
+  constructor(host: HTMLElement, input: InputState) {
+    const doc = host.ownerDocument;
+    this.root = doc.createElement('div');
+    this.root.className = 'wf-touch';
+    Object.assign(this.root.style, { position: 'absolute', inset: '0', pointerEvents: 'none' });
+    const track = (vertical: boolean) => {
+      const t = doc.createElement('div');
+      Object.assign(t.style, {
+        position: 'absolute', bottom: '24px', [vertical ? 'left' : 'right']: '24px',
+        width: vertical ? '56px' : '180px', height: vertical ? '180px' : '56px', borderRadius: '28px',
+        background: 'rgba(10, 20, 35, 0.35)', border: '2px solid rgba(255, 255, 255, 0.5)', pointerEvents: 'auto', touchAction: 'none',
+      });
+      const knob = doc.createElement('div');
+      Object.assign(knob.style, {
+        position: 'absolute', width: '48px', height: '48px', borderRadius: '24px', background: 'rgba(255, 255, 255, 0.85)',
+        left: vertical ? '2px' : '64px', top: vertical ? '64px' : '2px', pointerEvents: 'none',
+      });
+      t.append(knob);
+      this.root.append(t);
+      return { t, knob };
+    };
+    const lever = track(true);
+    const pad = track(false);
+    const value = (e: PointerEvent, el: HTMLElement, vertical: boolean): number => {
+      const r = el.getBoundingClientRect();
+      const f = vertical ? 1 - (e.clientY - r.top) / r.height : (e.clientX - r.left) / r.width;
+      return Math.max(-1, Math.min(1, f * 2 - 1));
+    };
+    const place = (knob: HTMLElement, v: number, vertical: boolean) => {
+      const px = `${Math.round(((vertical ? -v : v) + 1) * 0.5 * 132 - 0)}px`;
+      if (vertical) knob.style.top = px;
+      else knob.style.left = px;
+    };
+    const bind = (el: HTMLElement, knob: HTMLElement, vertical: boolean, set: (v: number | null) => void, centre: boolean) => {
+      const move = (e: PointerEvent) => {
+        if (!el.hasPointerCapture(e.pointerId)) return;
+        const v = value(e, el, vertical);
+        set(v);
+        place(knob, v, vertical);
+      };
+      const down = (e: PointerEvent) => {
+        e.stopPropagation();
+        el.setPointerCapture(e.pointerId);
+        move(e);
+      };
+      const up = (e: PointerEvent) => {
+        if (el.hasPointerCapture(e.pointerId)) el.releasePointerCapture(e.pointerId);
+        // The lever stays where it was left (its value stands); the pad centres.
+        if (centre) {
+          set(null);
+          place(knob, 0, vertical);
+        }
+      };
+      el.addEventListener('pointerdown', down);
+      el.addEventListener('pointermove', move);
+      el.addEventListener('pointerup', up);
+      el.addEventListener('pointercancel', up);
+      this.off.push(() => {
+        el.removeEventListener('pointerdown', down);
+        el.removeEventListener('pointermove', move);
+        el.removeEventListener('pointerup', up);
+        el.removeEventListener('pointercancel', up);
+      });
+    };
+    bind(lever.t, lever.knob, true, (v) => (input.touchThrottle = v), false);
+    bind(pad.t, pad.knob, false, (v) => (input.touchRudder = v), true);
+    host.append(this.root);
+  }
+
+  dispose(): void {
+    for (const f of this.off) f();
+    this.root.remove();
+  }
+}

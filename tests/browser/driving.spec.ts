@@ -1,0 +1,174 @@
+import { test, expect, expectReady } from './fixtures.ts';
+
+// Real input events (Playwright keyboard, mouse and touch); the manual clock advances the
+// fixed steps that read the input state.
+
+const boat = (page: import('@playwright/test').Page) => page.evaluate(() => window.wakefield!.boat);
+const step = (page: import('@playwright/test').Page, n: number) => page.evaluate((n) => window.wakefield!.step(n), n);
+
+test.describe('driving', () => {
+  test.beforeEach(async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await expectReady(page);
+    await page.locator('canvas').focus();
+  });
+
+  test('holding W moves the boat forward and leaves a wake', async ({ page }) => {
+    await page.keyboard.down('KeyW');
+    await step(page, 240);
+    await page.keyboard.up('KeyW');
+    await step(page, 60);
+    const b = await boat(page);
+    expect(b.throttle).toBeGreaterThan(0.9);
+    expect(b.speedMps).toBeGreaterThan(5);
+    expect(b.z).toBeLessThan(-15); // heading 0 is −z
+    expect(Math.abs(b.x)).toBeLessThan(0.01);
+    const wake = await page.evaluate(() => {
+      const w = window.wakefield!.readWater();
+      return Math.max(...Array.from(w.height, Math.abs));
+    });
+    expect(wake).toBeGreaterThan(0.02);
+    await expect(page.locator('.wf-hud')).toContainText('kn');
+    await expect(page.locator('.wf-hud')).toContainText('throttle  100%');
+  });
+
+  test('A turns left (heading grows), D turns right, the rudder centres on release', async ({ page }) => {
+    await page.keyboard.down('ArrowUp');
+    await step(page, 180);
+    await page.keyboard.up('ArrowUp');
+    const h0 = (await boat(page)).headingRad;
+    await page.keyboard.down('KeyA');
+    await step(page, 60);
+    await page.keyboard.up('KeyA');
+    const h1 = (await boat(page)).headingRad;
+    expect(h1 - h0).toBeGreaterThan(0.2);
+    await step(page, 30);
+    expect((await boat(page)).rudder).toBe(0);
+    const h2 = (await boat(page)).headingRad;
+    await page.keyboard.down('KeyD');
+    await step(page, 60);
+    await page.keyboard.up('KeyD');
+    expect((await boat(page)).headingRad - h2).toBeLessThan(-0.2);
+  });
+
+  test('no turning on the spot at rest, and Space cuts the throttle', async ({ page }) => {
+    await page.keyboard.down('KeyD');
+    await step(page, 120);
+    expect((await boat(page)).headingRad).toBe(0);
+    await page.keyboard.up('KeyD');
+    await page.keyboard.down('KeyW');
+    await step(page, 60);
+    await page.keyboard.up('KeyW');
+    expect((await boat(page)).throttle).toBeGreaterThan(0.5);
+    await page.keyboard.press('Space');
+    await step(page, 1);
+    expect((await boat(page)).throttle).toBe(0);
+  });
+
+  test('C switches the camera and the picture changes', async ({ page }) => {
+    await step(page, 1);
+    const before = await page.locator('canvas').screenshot();
+    expect((await page.evaluate(() => window.wakefield!.camera)).mode).toBe('chase');
+    await page.keyboard.press('KeyC');
+    await step(page, 1);
+    expect((await page.evaluate(() => window.wakefield!.camera)).mode).toBe('first');
+    const after = await page.locator('canvas').screenshot();
+    expect(after.equals(before)).toBe(false);
+    await expect(page.locator('.wf-hud')).toContainText('first person');
+  });
+
+  test('a drag changes the camera yaw; the chase orbit eases back when released', async ({ page }) => {
+    const box = (await page.locator('canvas').boundingBox())!;
+    await page.mouse.move(box.x + 100, box.y + 100);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 180, box.y + 110, { steps: 4 });
+    await step(page, 1);
+    const during = await page.evaluate(() => window.wakefield!.camera);
+    expect(during.yawRad).toBeCloseTo(-80 * 0.005, 3); // right looks right (yaw is positive left)
+    expect(during.pitchRad).toBeLessThan(-0.22);
+    await page.mouse.up();
+    await step(page, 300);
+    expect(Math.abs((await page.evaluate(() => window.wakefield!.camera)).yawRad)).toBeLessThan(0.05);
+  });
+
+  test('the wheel sets the chase distance within limits', async ({ page }) => {
+    const box = (await page.locator('canvas').boundingBox())!;
+    await page.mouse.move(box.x + 50, box.y + 50);
+    await page.mouse.wheel(0, 4000);
+    await step(page, 1);
+    expect((await page.evaluate(() => window.wakefield!.camera)).distanceM).toBe(40);
+    await page.mouse.wheel(0, -8000);
+    await step(page, 1);
+    expect((await page.evaluate(() => window.wakefield!.camera)).distanceM).toBe(5);
+  });
+
+  test('H shows the help overlay listing the controls', async ({ page }) => {
+    await expect(page.locator('.wf-help')).toBeHidden();
+    await page.keyboard.press('KeyH');
+    await step(page, 1);
+    await expect(page.locator('.wf-help')).toBeVisible();
+    for (const k of ['W / ↑', 'A / ←', 'Space', 'C', 'Wheel', 'Touch']) await expect(page.locator('.wf-help')).toContainText(k);
+  });
+
+  test('keys typed into a text field of the page do not move the boat', async ({ page }) => {
+    await page.evaluate(() => {
+      const input = document.createElement('input');
+      input.id = 'host-field';
+      document.body.append(input);
+    });
+    await page.locator('#host-field').focus();
+    await page.keyboard.type('wwwwaaaassssdddd c h');
+    await page.keyboard.down('KeyW');
+    await step(page, 60);
+    await page.keyboard.up('KeyW');
+    const b = await boat(page);
+    expect(b.throttle).toBe(0);
+    expect(b.z).toBe(0);
+    expect((await page.evaluate(() => window.wakefield!.camera)).mode).toBe('chase');
+    expect(await page.locator('#host-field').inputValue()).toContain('wwww');
+  });
+
+  test('no on-screen touch controls with a mouse', async ({ page }) => {
+    await page.mouse.click(60, 60);
+    await expect(page.locator('.wf-touch')).toHaveCount(0);
+  });
+});
+
+test.describe('touch', () => {
+  test.use({ hasTouch: true, isMobile: true, viewport: { width: 400, height: 300 } });
+
+  test('on-screen throttle and rudder drive the boat; a drag looks around', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await expectReady(page);
+    await expect(page.locator('.wf-touch')).toHaveCount(1);
+    const tracks = page.locator('.wf-touch > div');
+    const lever = (await tracks.nth(0).boundingBox())!;
+    const pad = (await tracks.nth(1).boundingBox())!;
+    // Touch emulation through CDP: push the lever to the top, hold the pad to the left.
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: { x: number; y: number; id: number }[]) =>
+      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p) => ({ x: p.x, y: p.y, id: p.id })) });
+    await touch('touchStart', [{ x: lever.x + lever.width / 2, y: lever.y + lever.height - 10, id: 1 }]);
+    await touch('touchMove', [{ x: lever.x + lever.width / 2, y: lever.y + 4, id: 1 }]);
+    await touch('touchEnd', []);
+    await step(page, 120);
+    const b1 = await page.evaluate(() => window.wakefield!.boat);
+    expect(b1.throttle).toBeGreaterThan(0.9);
+    expect(b1.speedMps).toBeGreaterThan(3);
+    await touch('touchStart', [{ x: pad.x + pad.width / 2, y: pad.y + pad.height / 2, id: 2 }]);
+    await touch('touchMove', [{ x: pad.x + 4, y: pad.y + pad.height / 2, id: 2 }]);
+    await step(page, 60);
+    const b2 = await page.evaluate(() => window.wakefield!.boat);
+    expect(b2.rudder).toBeLessThan(-0.9);
+    expect(b2.headingRad).toBeGreaterThan(b1.headingRad + 0.1);
+    await touch('touchEnd', []);
+    await step(page, 30);
+    expect((await page.evaluate(() => window.wakefield!.boat)).rudder).toBe(0);
+    // Drag on the open water to look.
+    await touch('touchStart', [{ x: 200, y: 100, id: 3 }]);
+    await touch('touchMove', [{ x: 140, y: 100, id: 3 }]);
+    await step(page, 1);
+    expect((await page.evaluate(() => window.wakefield!.camera)).yawRad).toBeGreaterThan(0.2);
+    await touch('touchEnd', []);
+  });
+});
