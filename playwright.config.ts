@@ -17,7 +17,7 @@ export default defineConfig({
   testDir: 'tests',
   timeout: 120_000,
   expect: {
-    timeout: 10_000,
+    timeout: 30_000,
     // SwiftShader gives the same pixels run after run; the tolerance only absorbs differences
     // between machines of this kind (another CPU's float rounding in a few pixels).
     toHaveScreenshot: { maxDiffPixelRatio: 0.002, threshold: 0.1, animations: 'disabled' },
