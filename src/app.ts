@@ -252,9 +252,7 @@ export class Wakefield {
     const p = this.prevBoat;
     const x = p.x + (b.x - p.x) * alpha;
     const z = p.z + (b.z - p.z) * alpha;
-    let dh = b.headingRad - p.headingRad;
-    if (dh > Math.PI) dh -= 2 * Math.PI;
-    if (dh < -Math.PI) dh += 2 * Math.PI;
+    const dh = wrapAngle(b.headingRad - p.headingRad);
     const pose = this.pose;
     pose.x = x;
     pose.z = z;

@@ -42,12 +42,6 @@ export class ResourceCounter {
     for (const c of this.counts.values()) n += c;
     return n;
   }
-
-  byKind(): Record<string, number> {
-    const out: Record<string, number> = {};
-    for (const [k, v] of this.counts) if (v !== 0) out[k] = v;
-    return out;
-  }
 }
 
 export interface GLContext {

@@ -31,15 +31,6 @@ export class TextureCube {
     gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
   }
 
-  /** Rebuilds the mip chain after the faces were rendered. */
-  generateMipmaps(): void {
-    if (!this.desc.mipmaps) return;
-    const { gl } = this.ctx;
-    gl.bindTexture(gl.TEXTURE_CUBE_MAP, this.handle);
-    gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
-    gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
-  }
-
   dispose(): void {
     if (!this.handle) return;
     this.ctx.gl.deleteTexture(this.handle);

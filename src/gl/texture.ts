@@ -69,16 +69,6 @@ export class Texture2D {
     gl.bindTexture(gl.TEXTURE_2D, null);
   }
 
-  /** Uploads the whole level 0 (same size and format as allocated). */
-  upload(data: ArrayBufferView): void {
-    const { gl } = this.ctx;
-    gl.bindTexture(gl.TEXTURE_2D, this.handle);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, this.width, this.height, this.desc.format, this.desc.type, data);
-    if (this.desc.mipmaps) gl.generateMipmap(gl.TEXTURE_2D);
-    gl.bindTexture(gl.TEXTURE_2D, null);
-  }
-
   dispose(): void {
     if (!this.handle) return;
     this.ctx.gl.deleteTexture(this.handle);

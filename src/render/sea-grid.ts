@@ -97,7 +97,16 @@ export function selectSea(cfg: SeaGridConfig, cam: SeaCamera, out: SeaSelection)
   out.splitCount = 0;
   out.splitIndexCount = 0;
   out.triangles = 0;
-  const ctx: Ctx = { cfg, cam, out, ex: ex - ox, ey, ez: ez - oz, ox, oz };
+  // One scratch context reused every frame: the selection allocates nothing.
+  const ctx = scratch;
+  ctx.cfg = cfg;
+  ctx.cam = cam;
+  ctx.out = out;
+  ctx.ex = ex - ox;
+  ctx.ey = ey;
+  ctx.ez = ez - oz;
+  ctx.ox = ox;
+  ctx.oz = oz;
   for (let j = -1; j <= 1; j++) for (let i = -1; i <= 1; i++) visit(ctx, i * root, j * root, cfg.levels - 1);
 }
 
@@ -112,6 +121,8 @@ interface Ctx {
   ox: number;
   oz: number;
 }
+
+const scratch = { ex: 0, ey: 0, ez: 0, ox: 0, oz: 0 } as Ctx;
 
 function visit(c: Ctx, x: number, z: number, level: number): void {
   const { cfg } = c;

@@ -137,11 +137,10 @@ export class SeaRenderer {
       gl.drawElementsInstanced(gl.TRIANGLES, this.patchIndexCount, gl.UNSIGNED_SHORT, 0, sel.nodeCount);
     }
     if (sel.splitIndexCount > 0) {
-      p.int('uSplit', 1);
-      const l = p.location('uSlots');
-      if (l) gl.uniform4fv(l, sel.splitNodes);
+      p.int('uSplit', 1).vec4v('uSlots', sel.splitNodes);
+      // Bound first: an element buffer's binding belongs to the vertex array in use.
       this.splitVao.bind();
-      gl.bufferSubData(gl.ELEMENT_ARRAY_BUFFER, 0, sel.splitIndices, 0, sel.splitIndexCount);
+      this.splitIndexBuffer.write(sel.splitIndices, 0, 0, sel.splitIndexCount);
       gl.drawElements(gl.TRIANGLES, sel.splitIndexCount, gl.UNSIGNED_SHORT, 0);
     }
     gl.bindVertexArray(null);

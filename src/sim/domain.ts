@@ -27,21 +27,22 @@ export class Domain {
     return this.originCellZ * this.cellSizeM;
   }
 
-  /** The origin that centres the domain on (x, z). */
-  private target(x: number, z: number): [number, number] {
-    const half = this.size / 2;
-    return [Math.round(x / this.cellSizeM) - half, Math.round(z / this.cellSizeM) - half];
+  /** The origin cell (one axis) that centres the domain on coordinate v. */
+  private target(v: number): number {
+    return Math.round(v / this.cellSizeM) - this.size / 2;
   }
 
-  /** Places the domain on (x, z) without carrying the water (start-up, teleports). */
+  /** Places the domain on (x, z) without carrying the water (start-up). */
   reset(x: number, z: number): void {
-    [this.originCellX, this.originCellZ] = this.target(x, z);
+    this.originCellX = this.target(x);
+    this.originCellZ = this.target(z);
     this.shiftX = this.shiftZ = 0;
   }
 
   /** Re-centres on the boat; returns whether it moved. */
   update(x: number, z: number): boolean {
-    const [cx, cz] = this.target(x, z);
+    const cx = this.target(x);
+    const cz = this.target(z);
     this.shiftX = cx - this.originCellX;
     this.shiftZ = cz - this.originCellZ;
     this.originCellX = cx;

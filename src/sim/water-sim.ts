@@ -215,11 +215,6 @@ export class WaterSim {
     this.surfaceDirty = true;
   }
 
-  /** The state texture the renderer may sample (debug view). */
-  get stateTexture(): Texture2D {
-    return this.state.read.texture;
-  }
-
   dispose(): void {
     this.state.dispose();
     this.surfaceFb.dispose();

@@ -46,11 +46,11 @@ test.describe('the sea', () => {
     await expect(page.locator('canvas')).toHaveScreenshot('wake-first-horizon.png');
   });
 
-  test('a wake from the helm seat, looking down over the side', async ({ page }) => {
+  test('a wake from the helm seat, looking down over the quarter at the turn', async ({ page }) => {
     await scene(page, (wf) => {
       wf.setBoat({ throttle: 1, rudder: -0.6 });
       wf.step(300);
-      wf.setCamera({ mode: 'first', yawRad: 2.2, pitchRad: -0.6 });
+      wf.setCamera({ mode: 'first', yawRad: 2.45, pitchRad: -0.45 });
       wf.step(1);
     });
     await expect(page.locator('canvas')).toHaveScreenshot('wake-first-down.png');
