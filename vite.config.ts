@@ -5,6 +5,8 @@ import { resolve } from 'node:path';
 // any static host and from a sub-path.
 export default defineConfig({
   base: './',
+  // A missing file is a 404, not index.html: the page and the examples are separate pages.
+  appType: 'mpa',
   build: {
     outDir: 'dist',
     target: 'es2022',
@@ -12,6 +14,8 @@ export default defineConfig({
     rollupOptions: {
       input: {
         main: resolve(import.meta.dirname, 'index.html'),
+        embed: resolve(import.meta.dirname, 'examples/embed.html'),
+        csp: resolve(import.meta.dirname, 'examples/csp.html'),
       },
     },
   },

@@ -1,4 +1,5 @@
-import { createContext, type GLContext } from './gl/context.ts';
+import { createContext, probeCapabilities, type GLContext } from './gl/context.ts';
+import { WakefieldError } from './errors.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { hullFromBounds } from './sim/hull.ts';
 import { defaultSimParams } from './sim/params.ts';
@@ -19,6 +20,9 @@ import { Boat, type BoatState } from './world/boat.ts';
 import { applyInput, createDriveState } from './world/drive.ts';
 import { Camera, type CameraState } from './world/camera.ts';
 import { createScene, type Scene } from './world/scene.ts';
+
+/** Steps between CPU copies of the water (5 s): a 256² read-back costs about a frame here. */
+const SNAPSHOT_STEPS = 300;
 
 export interface Stats {
   /** Frames rendered. */
@@ -48,13 +52,25 @@ export class Wakefield {
   readonly ready: Promise<void>;
   readonly options: Readonly<ResolvedOptions>;
   readonly canvas: HTMLCanvasElement;
-  private readonly ctx: GLContext;
+  // The GL side, rebuilt from descriptors (options, scene, mesh) when a lost context returns.
+  private ctx: GLContext;
   private readonly scene: Scene;
-  private readonly renderer: Renderer;
-  private readonly tri: FullscreenTriangle;
-  private readonly sim: WaterSim;
-  private readonly timer: GpuTimer;
+  private renderer!: Renderer;
+  private tri!: FullscreenTriangle;
+  private sim!: WaterSim;
+  private timer!: GpuTimer;
+  private mesh: ObjMesh | null = null;
   private readonly loop: Loop;
+  /** The last CPU copy of the water, taken every SNAPSHOT_STEPS, for context-loss restore. */
+  private snapshot: WaterSnapshot | null = null;
+  private lost = false;
+  /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
+  private wantRunning = false;
+  private hidden = false;
+  private offScreen = false;
+  private readonly intersection: IntersectionObserver | null;
+  private readonly off: (() => void)[] = [];
+  private readonly noticeListeners = new Set<(message: string | null) => void>();
   private readonly boatState = new Boat();
   private readonly prevBoat = { x: 0, z: 0, headingRad: 0 };
   private readonly pose: BoatPose = { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, rudder: 0, propellerRad: 0 };
@@ -83,11 +99,8 @@ export class Wakefield {
     this.cameraState.mode = this.options.camera;
     this.ctx = createContext(canvas);
     this.scene = createScene(this.options.seed);
-    this.timer = new GpuTimer(this.ctx);
-    this.tri = new FullscreenTriangle(this.ctx);
-    this.sim = new WaterSim(this.ctx, defaultSimParams(this.options.simSize), this.tri);
+    this.buildGpu();
     this.sim.reset(this.boatState.x, this.boatState.z);
-    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim, this.tri);
     this.loop = new Loop({
       step: (n) => this.runSteps(n),
       render: (alpha, frameSeconds) => this.renderFrame(alpha, frameSeconds),
@@ -105,6 +118,28 @@ export class Wakefield {
     this.hud = this.options.hud && host ? new Hud(host) : null;
     this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => (this.sizeDirty = true)) : null;
     this.resizeObserver?.observe(canvas);
+    const listen = (t: EventTarget, type: string, fn: (e: Event) => void) => {
+      t.addEventListener(type, fn);
+      this.off.push(() => t.removeEventListener(type, fn));
+    };
+    listen(canvas, 'webglcontextlost', (e) => this.handleContextLost(e));
+    listen(canvas, 'webglcontextrestored', () => this.handleContextRestored());
+    // Pausing: nothing runs while the page is hidden or the canvas is scrolled out of view.
+    const doc = canvas.ownerDocument;
+    listen(doc, 'visibilitychange', () => {
+      this.hidden = doc.visibilityState === 'hidden';
+      this.updateRunning();
+    });
+    this.intersection =
+      typeof IntersectionObserver === 'function'
+        ? new IntersectionObserver((entries) => {
+            const last = entries[entries.length - 1];
+            if (!last) return;
+            this.offScreen = !last.isIntersecting;
+            this.updateRunning();
+          })
+        : null;
+    this.intersection?.observe(canvas);
     this.ready = this.init();
     // A rejected ready that nobody awaits must not surface as an unhandled rejection: the
     // failure is also reported through onError.
@@ -112,12 +147,34 @@ export class Wakefield {
   }
 
   private async init(): Promise<void> {
-    const url = new URL(this.options.model, document.baseURI).href;
-    const mesh = await loadObj(url);
+    const url = new URL(this.options.model, this.canvas.ownerDocument.baseURI).href;
+    let mesh: ObjMesh;
+    try {
+      mesh = await loadObj(url);
+    } catch (e) {
+      this.fail(e);
+      throw e;
+    }
     if (this.destroyed) return;
+    this.mesh = mesh;
     this.useMesh(mesh);
     this.renderFrame(1, 0);
     if (this.options.clock === 'realtime') this.start();
+  }
+
+  /** Makes every GL object from its descriptor: at start-up and when a lost context returns. */
+  private buildGpu(): void {
+    this.timer = new GpuTimer(this.ctx);
+    this.tri = new FullscreenTriangle(this.ctx);
+    this.sim = new WaterSim(this.ctx, defaultSimParams(this.options.simSize), this.tri);
+    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim, this.tri);
+  }
+
+  private disposeGpu(): void {
+    this.timer.dispose();
+    this.renderer.dispose();
+    this.sim.dispose();
+    this.tri.dispose();
   }
 
   /** The boat's mesh: its GPU side, and the hull footprint the water feels. */
@@ -126,14 +183,72 @@ export class Wakefield {
     this.sim.hull = hullFromBounds(mesh.groupBounds('outer_hull') ?? mesh.bounds);
   }
 
+  private handleContextLost(e: Event): void {
+    // Without preventDefault the browser never hands the context back.
+    e.preventDefault();
+    this.lost = true;
+    // Every handle died with the context: settle the books now (deleting on a lost context
+    // does nothing), and make everything again from descriptors on restore.
+    this.disposeGpu();
+    this.updateRunning();
+    this.notice('The graphics context was lost (the GPU was reset or is busy). Waiting for the browser to restore it…');
+  }
+
+  private handleContextRestored(): void {
+    if (this.destroyed) return;
+    // All is made again from descriptors, and the water from its last CPU copy.
+    try {
+      this.ctx = { gl: this.ctx.gl, caps: probeCapabilities(this.ctx.gl), resources: this.ctx.resources };
+      this.buildGpu();
+      if (this.mesh) this.useMesh(this.mesh);
+      this.lost = false;
+      const snap = this.snapshot;
+      if (snap && snap.size === this.sim.params.size) {
+        this.sim.restore(snap);
+        this.notice(null);
+      } else {
+        this.sim.reset(this.boatState.x, this.boatState.z);
+        this.notice('The graphics context was restored; the wake was reset.');
+      }
+      this.renderFrame(1, 0);
+      this.updateRunning();
+    } catch (err) {
+      this.fail(err);
+    }
+  }
+
   /** Starts the real-time loop (the default unless clock is 'manual'). */
   start(): void {
     if (this.destroyed || this.failure) return;
-    this.loop.start();
+    this.wantRunning = true;
+    this.updateRunning();
   }
 
   stop(): void {
-    this.loop.stop();
+    this.wantRunning = false;
+    this.updateRunning();
+  }
+
+  /** Whether the real-time loop is wanted but paused (page hidden, off-screen, context lost). */
+  get paused(): boolean {
+    return this.wantRunning && !this.loop.running;
+  }
+
+  private updateRunning(): void {
+    const run = this.wantRunning && !this.hidden && !this.offScreen && !this.lost && !this.failure && !this.destroyed;
+    // Loop.start() counts no time for its first frame, so a resume never jumps.
+    if (run) this.loop.start();
+    else this.loop.stop();
+  }
+
+  /** Listens for notices (context lost, wake reset); null clears the last one. */
+  onNotice(listener: (message: string | null) => void): () => void {
+    this.noticeListeners.add(listener);
+    return () => this.noticeListeners.delete(listener);
+  }
+
+  private notice(message: string | null): void {
+    for (const l of this.noticeListeners) l(message);
   }
 
   get running(): boolean {
@@ -148,6 +263,11 @@ export class Wakefield {
     }
     this.runSteps(frames);
     this.renderFrame(1, frames * STEP_SECONDS);
+  }
+
+  /** Whether the GL context is lost (nothing is drawn until the browser restores it). */
+  get contextLost(): boolean {
+    return this.lost;
   }
 
   get boat(): BoatState {
@@ -178,6 +298,10 @@ export class Wakefield {
   /** A CPU copy of the water (read back from the GPU: for tests and tools, not per frame). */
   readWater(): WaterSnapshot {
     if (this.destroyed) throw new Error('readWater(): this Wakefield was destroyed.');
+    if (this.lost) {
+      if (this.snapshot) return this.snapshot;
+      throw new WakefieldError('contextlost', 'readWater(): the graphics context is lost and no copy of the water was taken yet.');
+    }
     return this.sim.read();
   }
 
@@ -203,13 +327,14 @@ export class Wakefield {
     this.destroyed = true;
     this.loop.stop();
     this.resizeObserver?.disconnect();
+    this.intersection?.disconnect();
+    for (const f of this.off) f();
+    this.off.length = 0;
+    this.noticeListeners.clear();
     this.controls?.dispose();
     this.touch?.dispose();
     this.hud?.dispose();
-    this.timer.dispose();
-    this.renderer.dispose();
-    this.sim.dispose();
-    this.tri.dispose();
+    this.disposeGpu();
     this.errorListeners.clear();
   }
 
@@ -222,12 +347,15 @@ export class Wakefield {
       this.prevBoat.z = boat.z;
       this.prevBoat.headingRad = boat.headingRad;
       boat.step(STEP_SECONDS);
+      this.statsState.simSteps++;
       this.prevFollow = this.follow;
       this.follow = wrapAngle(this.follow + wrapAngle(boat.headingRad - this.follow) * (1 - Math.exp(-3 * STEP_SECONDS)));
+      if (this.lost) continue;
       this.timer.begin('sim');
       this.sim.step(boat.x, boat.z, boat.headingRad, this.prevBoat.x, this.prevBoat.z, this.prevBoat.headingRad);
       this.timer.end();
-      this.statsState.simSteps++;
+      // Cheap insurance against context loss: a CPU copy every few seconds of sim time.
+      if (this.statsState.simSteps % SNAPSHOT_STEPS === 0) this.snapshot = this.sim.read();
     }
   }
 
@@ -245,7 +373,7 @@ export class Wakefield {
   }
 
   private renderFrame(alpha: number, _frameSeconds: number): void {
-    if (this.destroyed) return;
+    if (this.destroyed || this.lost) return;
     this.applySize();
     const s0 = this.statsState;
     const b = this.boatState;

@@ -197,7 +197,15 @@ export class WaterSim {
     return { size: n, cellSizeM: this.params.cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
   }
 
-  /** Replaces the state (context-loss restore, tests). Arrays as in WaterSnapshot. */
+  /** Puts back a snapshot (after a context loss): the domain's place and the water in it. */
+  restore(s: WaterSnapshot): void {
+    this.domain.originCellX = Math.round(s.originX / s.cellSizeM);
+    this.domain.originCellZ = Math.round(s.originZ / s.cellSizeM);
+    this.domain.shiftX = this.domain.shiftZ = 0;
+    this.write(s.height, s.velocity, s.spray);
+  }
+
+  /** Replaces the state. Arrays as in WaterSnapshot. */
   write(height: Float32Array, velocity: Float32Array, spray: Float32Array): void {
     const { gl } = this.ctx;
     const n = this.params.size;

@@ -423,8 +423,9 @@ test.describe('parseObj: errors', () => {
   });
 });
 
-test.describe('parseObj: performance', () => {
-  test('a 100k-line file parses in well under a second', () => {
+test.describe('parseObj: a large file', () => {
+  // Its speed is measured by the benchmark (npm run bench), never asserted in a test.
+  test('a 100k-line file parses whole, into one group per g statement', () => {
     const lines: string[] = [];
     const side = 150;
     for (let j = 0; j < side; j++) {
@@ -443,17 +444,10 @@ test.describe('parseObj: performance', () => {
       g++;
     }
     const text = lines.join('\n');
-    // The first parse includes JIT warm-up; the best of three shows the steady cost without
-    // the noise of a busy machine. Both bounds are loose enough for a slow CI runner.
-    const times: number[] = [];
-    for (let k = 0; k < 3; k++) {
-      const t0 = performance.now();
-      const m = parseObj(text);
-      times.push(performance.now() - t0);
-      expect(m.vertexCount).toBe(g * 6);
-    }
-    expect(times[0]).toBeLessThan(2000);
-    expect(Math.min(...times)).toBeLessThan(500);
+    const m = parseObj(text);
+    expect(m.vertexCount).toBe(g * 6);
+    expect(m.groups.length).toBe(Math.ceil(g / 5000));
+    expect(m.groups.reduce((n, gr) => n + gr.count, 0)).toBe(m.vertexCount);
   });
 });
 

@@ -1,0 +1,2 @@
+// The library defines <wake-field> on import; this page adds nothing else.
+import '../src/index.ts';

@@ -1,0 +1,146 @@
+import { createWakefield, type Wakefield } from './app.ts';
+import { OPTION_NAMES, parseTextOptions, type WakefieldOptions } from './options.ts';
+import { showError } from './ui/error-panel.ts';
+
+/**
+ * `<wake-field>`: Wakefield as an element, in the habits of `<model-viewer>`. Attributes are the
+ * options; it fills its box; its canvas lives in an open shadow root (host CSS neither leaks in
+ * nor out); `element.wakefield` is its instance once connected; it fires `load` when ready and
+ * `error` (a CustomEvent whose detail is the error) when something fails. Changing an attribute
+ * rebuilds the instance with the new options (the boat's and camera's state carry over), or, if
+ * the value is invalid, is refused with an error while the running instance stays.
+ */
+export class WakeFieldElement extends HTMLElement {
+  static get observedAttributes(): string[] {
+    return OPTION_NAMES.map((n) => n.toLowerCase());
+  }
+
+  /** The running instance, or null before connection, after removal, or after a failure. */
+  wakefield: Wakefield | null = null;
+  private readonly root: ShadowRoot;
+  private readonly frame: HTMLDivElement;
+  private canvas: HTMLCanvasElement | null = null;
+  private noticeEl: HTMLDivElement | null = null;
+  private rebuildQueued = false;
+
+  constructor() {
+    super();
+    // delegatesFocus: focusing the element (click, tab, element.focus()) focuses its canvas,
+    // which is where the keys are read.
+    this.root = this.attachShadow({ mode: 'open', delegatesFocus: true });
+    // CSSOM only: works under a Content Security Policy without 'unsafe-inline' styles.
+    this.frame = this.ownerDocument.createElement('div');
+    Object.assign(this.frame.style, { position: 'relative', width: '100%', height: '100%', overflow: 'hidden', background: '#8fb3d6', color: '#fff', font: '14px/1.4 system-ui, sans-serif' });
+    this.root.append(this.frame);
+  }
+
+  connectedCallback(): void {
+    // A custom element is inline by default; make it fill the box the host gives it.
+    if (!this.style.display) this.style.display = 'block';
+    if (!this.style.position) this.style.position = 'relative';
+    if (!this.style.minHeight) this.style.minHeight = '150px';
+    this.build();
+  }
+
+  disconnectedCallback(): void {
+    this.teardown();
+  }
+
+  attributeChangedCallback(_name: string, oldValue: string | null, newValue: string | null): void {
+    if (oldValue === newValue || !this.isConnected || !this.wakefield) return;
+    // Several attributes set in one task rebuild once.
+    if (this.rebuildQueued) return;
+    this.rebuildQueued = true;
+    queueMicrotask(() => {
+      this.rebuildQueued = false;
+      if (!this.isConnected) return;
+      let options: WakefieldOptions;
+      try {
+        options = this.readOptions();
+      } catch (e) {
+        // Refused: the running instance stays as it was.
+        this.report(e, false);
+        return;
+      }
+      this.build(options);
+    });
+  }
+
+  private readOptions(): WakefieldOptions {
+    const entries: [string, string][] = [];
+    for (const a of Array.from(this.attributes)) {
+      if (WakeFieldElement.observedAttributes.includes(a.name)) entries.push([a.name, a.value]);
+    }
+    return parseTextOptions(entries);
+  }
+
+  private build(options?: WakefieldOptions): void {
+    const before = this.wakefield;
+    const boat = before?.boat;
+    const camera = before?.camera;
+    this.teardown();
+    this.frame.querySelector('.wf-error')?.remove();
+    const doc = this.ownerDocument;
+    const canvas = doc.createElement('canvas');
+    Object.assign(canvas.style, { display: 'block', width: '100%', height: '100%', outline: 'none', touchAction: 'none' });
+    canvas.tabIndex = 0;
+    this.frame.prepend(canvas);
+    this.canvas = canvas;
+    let wf: Wakefield;
+    try {
+      wf = createWakefield(canvas, options ?? this.readOptions());
+    } catch (e) {
+      this.report(e, true);
+      return;
+    }
+    this.wakefield = wf;
+    if (boat) wf.setBoat(boat);
+    if (camera) wf.setCamera(camera);
+    wf.onError((e) => this.report(e, true));
+    wf.onNotice((m) => this.showNotice(m));
+    wf.ready.then(
+      () => {
+        if (this.wakefield === wf) this.dispatchEvent(new Event('load'));
+      },
+      () => undefined, // reported through onError
+    );
+  }
+
+  private report(e: unknown, fatal: boolean): void {
+    if (fatal) this.teardown(true);
+    showError(this.frame, e);
+    this.dispatchEvent(new CustomEvent('error', { detail: e }));
+  }
+
+  private showNotice(message: string | null): void {
+    if (!message) {
+      this.noticeEl?.remove();
+      this.noticeEl = null;
+      return;
+    }
+    if (!this.noticeEl) {
+      this.noticeEl = this.ownerDocument.createElement('div');
+      this.noticeEl.className = 'wf-notice';
+      this.noticeEl.setAttribute('role', 'status');
+      Object.assign(this.noticeEl.style, { position: 'absolute', left: '50%', bottom: '12px', transform: 'translateX(-50%)', padding: '6px 12px', borderRadius: '6px', background: 'rgba(10, 20, 35, 0.85)', maxWidth: '90%' });
+      this.frame.append(this.noticeEl);
+    }
+    this.noticeEl.textContent = message;
+  }
+
+  private teardown(keepCanvas = false): void {
+    this.wakefield?.destroy();
+    this.wakefield = null;
+    this.noticeEl?.remove();
+    this.noticeEl = null;
+    if (!keepCanvas) {
+      this.canvas?.remove();
+      this.canvas = null;
+    }
+  }
+}
+
+/** Defines `<wake-field>` once (a second copy of the library on the page reuses the first). */
+export function defineWakeField(name = 'wake-field'): void {
+  if (typeof customElements !== 'undefined' && !customElements.get(name)) customElements.define(name, WakeFieldElement);
+}

@@ -1,0 +1,17 @@
+/**
+ * Wakefield, the library: `createWakefield` for a canvas of your own, or the `<wake-field>`
+ * element (defined on import). It adds nothing to `window`.
+ */
+import { defineWakeField } from './element.ts';
+
+export { createWakefield, Wakefield, type Stats } from './app.ts';
+export { WakeFieldElement, defineWakeField } from './element.ts';
+export { parseObj, ObjParseError, type ObjMesh, type ObjGroup } from './model/obj.ts';
+export { loadObj } from './model/load.ts';
+export type { WakefieldOptions } from './options.ts';
+export type { BoatState } from './world/boat.ts';
+export type { CameraState } from './world/camera.ts';
+export type { WaterSnapshot } from './sim/water-sim.ts';
+export { WakefieldError, UnsupportedError, ShaderError, FramebufferError, OptionError, SimulationError, LoadError } from './errors.ts';
+
+defineWakeField();

@@ -1,0 +1,322 @@
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures.ts';
+
+type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | null };
+
+async function loaded(page: Page, selector: string): Promise<void> {
+  await page.waitForFunction((sel) => {
+    const el = document.querySelector(sel) as El | null;
+    return !!el?.wakefield && el.wakefield.stats.frames > 0;
+  }, selector, { timeout: 60_000 });
+}
+
+test.describe('embedding', () => {
+  test('two elements in an article run independently; keys go only to the focused one', async ({ page }) => {
+    await page.setViewportSize({ width: 900, height: 800 });
+    await page.goto('examples/embed.html');
+    await loaded(page, '#left');
+    await loaded(page, '#right');
+    // The library adds nothing to window (only index.html sets window.wakefield).
+    expect(await page.evaluate(() => Object.keys(window).filter((k) => /wake/i.test(k)))).toEqual([]);
+    // Switch both to the manual clock through their attribute (the instance is rebuilt), so
+    // the picture below does not depend on how many real-time frames ran first.
+    await page.evaluate(() =>
+      Promise.all(
+        ['left', 'right'].map((id) => {
+          const el = document.getElementById(id) as El;
+          const done = new Promise((res) => el.addEventListener('load', res, { once: true }));
+          el.setAttribute('clock', 'manual');
+          return done;
+        }),
+      ),
+    );
+    await page.locator('#left').focus();
+    await page.keyboard.down('KeyW');
+    await page.evaluate(() => (document.getElementById('left') as El).wakefield!.step(90));
+    await page.evaluate(() => (document.getElementById('right') as El).wakefield!.step(90));
+    await page.keyboard.up('KeyW');
+    const [l, r] = await page.evaluate(() => ['left', 'right'].map((id) => (document.getElementById(id) as El).wakefield!.boat));
+    expect(l.speedMps).toBeGreaterThan(2);
+    expect(r.speedMps).toBe(0);
+    // Typing in the host's text field moves neither.
+    await page.locator('#note').focus();
+    await page.keyboard.type('sssddd');
+    await page.evaluate(() => (document.getElementById('right') as El).wakefield!.step(30));
+    expect((await page.evaluate(() => (document.getElementById('right') as El).wakefield!.boat)).throttle).toBe(0);
+    await expect(page.locator('article')).toHaveScreenshot('embed-article.png', { maxDiffPixelRatio: 0.05 });
+  });
+
+  test('removing the element frees every GL object, listener and timer', async ({ page }) => {
+    await page.goto('examples/embed.html');
+    await loaded(page, '#left');
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('left') as El;
+      const wf = el.wakefield!;
+      const live = wf.stats.liveObjects;
+      el.remove();
+      const frames = wf.stats.frames;
+      await new Promise((res) => setTimeout(res, 400));
+      return { live, after: wf.stats.liveObjects, framesGrew: wf.stats.frames - frames, instance: el.wakefield };
+    });
+    expect(r.live).toBeGreaterThan(10);
+    expect(r.after).toBe(0);
+    expect(r.framesGrew).toBe(0);
+    expect(r.instance).toBeNull();
+  });
+
+  test('an attribute change takes effect, and a bad one is refused with an error while the boat runs on', async ({ page }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('csp') as El;
+      el.wakefield!.setBoat({ x: 12, throttle: 0.5 });
+      const first = el.wakefield!;
+      el.setAttribute('quality', 'medium');
+      await new Promise((res) => el.addEventListener('load', res, { once: true }));
+      const second = el.wakefield!;
+      const errors: string[] = [];
+      el.addEventListener('error', (e) => errors.push(((e as unknown as CustomEvent).detail as Error).message));
+      el.setAttribute('quality', 'ultra');
+      await new Promise((res) => setTimeout(res, 50));
+      return {
+        rebuilt: first !== second,
+        quality: second.options.quality,
+        boatKept: second.boat.x,
+        errors,
+        stillSame: el.wakefield === second,
+        panel: el.shadowRoot!.querySelector('.wf-error')?.textContent ?? '',
+      };
+    });
+    expect(r.rebuilt).toBe(true);
+    expect(r.quality).toBe('medium');
+    expect(r.boatKept).toBe(12);
+    expect(r.errors).toEqual([`Option "quality" must be one of 'low', 'medium', 'high' (got "ultra").`]);
+    expect(r.stillSame).toBe(true);
+    expect(r.panel).toContain('must be one of');
+  });
+
+  test('under a strict Content Security Policy it runs with no violation', async ({ page }) => {
+    const violations: string[] = [];
+    await page.exposeFunction('reportViolation', (v: string) => violations.push(v));
+    await page.addInitScript(() => {
+      document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { reportViolation(v: string): void }).reportViolation(`${e.violatedDirective} ${e.blockedURI}`));
+    });
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    const px = await page.evaluate(() => {
+      const el = document.getElementById('csp') as El;
+      el.wakefield!.step(1);
+      const gl = el.shadowRoot!.querySelector('canvas')!.getContext('webgl2')!;
+      const p = new Uint8Array(4);
+      gl.readPixels(4, 4, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
+      return Array.from(p);
+    });
+    expect(violations).toEqual([]);
+    expect(px[2]).toBeGreaterThan(40); // the sea, not a blank canvas
+  });
+
+  test('a model that 404s or is an HTML page gives a message in the element and an error event', async ({ page }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    for (const [model, words] of [
+      ['../models/missing.obj', 'HTTP 404'],
+      ['../index.html', 'not an OBJ file'],
+    ] as const) {
+      const r = await page.evaluate(async (model) => {
+        const el = document.createElement('wake-field') as El;
+        el.setAttribute('model', model);
+        el.setAttribute('quality', 'low');
+        el.setAttribute('clock', 'manual');
+        const got = new Promise<string>((res) => el.addEventListener('error', (e) => res(((e as unknown as CustomEvent).detail as Error).message), { once: true }));
+        document.body.append(el);
+        const message = await got;
+        const panel = el.shadowRoot!.querySelector('.wf-error')?.textContent ?? '';
+        el.remove();
+        return { message, panel };
+      }, model);
+      expect(r.message).toContain(words);
+      expect(r.panel).toContain(words);
+    }
+  });
+
+  test('a 0×0 element and one resized every frame raise no error', async ({ page, problems }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    await page.evaluate(async () => {
+      const el = document.getElementById('csp') as El;
+      el.style.width = '0px';
+      el.style.height = '0px';
+      el.style.minHeight = '0px';
+      el.wakefield!.step(2);
+      await new Promise((r) => setTimeout(r, 100));
+      el.wakefield!.step(1);
+      el.wakefield!.start();
+      for (let i = 0; i < 20; i++) {
+        el.style.width = `${100 + ((i * 37) % 300)}px`;
+        el.style.height = `${80 + ((i * 53) % 200)}px`;
+        await new Promise((r) => requestAnimationFrame(r));
+      }
+      el.wakefield!.stop();
+    });
+    expect(problems).toEqual([]);
+    const gl = await page.evaluate(() => (document.getElementById('csp') as El).shadowRoot!.querySelector('canvas')!.getContext('webgl2')!.getError());
+    expect(gl).toBe(0);
+  });
+
+  test('the loop pauses off-screen and resumes without a jump', async ({ page }) => {
+    await page.setViewportSize({ width: 800, height: 600 });
+    await page.goto('examples/embed.html');
+    await loaded(page, '#left');
+    const r = await page.evaluate(async () => {
+      const wf = (document.getElementById('left') as El).wakefield!;
+      const wait = (ms: number) => new Promise((res) => setTimeout(res, ms));
+      const spacer = document.createElement('div');
+      spacer.style.height = '5000px';
+      document.body.append(spacer);
+      await wait(500);
+      window.scrollTo(0, 4000);
+      await wait(600);
+      const a = wf.stats.simSteps;
+      const pausedFlag = wf.paused;
+      await wait(1000);
+      const b = wf.stats.simSteps;
+      window.scrollTo(0, 0);
+      await wait(600);
+      const c = wf.stats.simSteps;
+      return { pausedFlag, whilePaused: b - a, afterResume: c - b };
+    });
+    expect(r.pausedFlag).toBe(true);
+    expect(r.whilePaused).toBe(0);
+    expect(r.afterResume).toBeGreaterThan(0);
+    // No catch-up: at most the 0.6 s of real time since resuming (36 steps), not the pause.
+    expect(r.afterResume).toBeLessThan(60);
+  });
+
+  test('the loop pauses while the page is hidden', async ({ page }) => {
+    await page.setViewportSize({ width: 900, height: 800 });
+    await page.goto('examples/embed.html');
+    await loaded(page, '#left');
+    const r = await page.evaluate(async () => {
+      const wf = (document.getElementById('left') as El).wakefield!;
+      Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => 'hidden' });
+      document.dispatchEvent(new Event('visibilitychange'));
+      const paused = wf.paused;
+      const a = wf.stats.simSteps;
+      await new Promise((res) => setTimeout(res, 600));
+      const b = wf.stats.simSteps;
+      Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => 'visible' });
+      document.dispatchEvent(new Event('visibilitychange'));
+      return { paused, hiddenSteps: b - a, resumed: !wf.paused };
+    });
+    expect(r.paused).toBe(true);
+    expect(r.hiddenSteps).toBe(0);
+    expect(r.resumed).toBe(true);
+  });
+});
+
+test.describe('context loss', () => {
+  test('the element says so, and on restore the wake comes back from its last copy', async ({ page }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('csp') as El;
+      const wf = el.wakefield!;
+      wf.setBoat({ throttle: 1 });
+      wf.step(300); // a copy is taken every 300 steps
+      const before = wf.readWater();
+      const gl = el.shadowRoot!.querySelector('canvas')!.getContext('webgl2')!;
+      const ext = gl.getExtension('WEBGL_lose_context')!;
+      const lost = new Promise((res) => el.shadowRoot!.querySelector('canvas')!.addEventListener('webglcontextlost', res, { once: true }));
+      ext.loseContext();
+      await lost;
+      await new Promise((res) => setTimeout(res, 100));
+      const notice = el.shadowRoot!.querySelector('.wf-notice')?.textContent ?? '';
+      const restored = new Promise((res) => el.shadowRoot!.querySelector('canvas')!.addEventListener('webglcontextrestored', res, { once: true }));
+      ext.restoreContext();
+      await restored;
+      await new Promise((res) => setTimeout(res, 50));
+      const after = wf.readWater();
+      let maxDiff = 0, maxH = 0;
+      for (let k = 0; k < before.height.length; k++) {
+        maxDiff = Math.max(maxDiff, Math.abs(after.height[k] - before.height[k]));
+        maxH = Math.max(maxH, Math.abs(before.height[k]));
+      }
+      wf.step(10);
+      return {
+        notice,
+        noticeAfter: el.shadowRoot!.querySelector('.wf-notice')?.textContent ?? null,
+        maxDiff,
+        maxH,
+        sameOrigin: after.originX === before.originX && after.originZ === before.originZ,
+        live: wf.stats.liveObjects,
+        glError: gl.getError(),
+      };
+    });
+    expect(r.notice).toContain('graphics context was lost');
+    expect(r.noticeAfter).toBeNull();
+    expect(r.maxH).toBeGreaterThan(0.02);
+    expect(r.maxDiff).toBeLessThan(1e-6);
+    expect(r.sameOrigin).toBe(true);
+    expect(r.live).toBeGreaterThan(10);
+    expect(r.glError).toBe(0);
+  });
+});
+
+test.describe('capability fallbacks', () => {
+  test('without 32-bit float render targets the sim runs in half float', async ({ page, open }) => {
+    await page.addInitScript(() => {
+      const get = WebGL2RenderingContext.prototype.getExtension;
+      WebGL2RenderingContext.prototype.getExtension = function (name: string) {
+        if (name === 'EXT_color_buffer_float') return null;
+        return get.call(this, name);
+      };
+    });
+    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false });
+    const state = await page.evaluate(() => document.documentElement.dataset.state);
+    const text = state === 'error' ? await page.locator('.wf-error').textContent() : '';
+    expect(state, text ?? '').toBe('ready');
+    const r = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      wf.setBoat({ throttle: 1 });
+      wf.step(120);
+      const w = wf.readWater();
+      return { max: Math.max(...Array.from(w.height, Math.abs)), finite: w.height.every(Number.isFinite) };
+    });
+    expect(r.finite).toBe(true);
+    expect(r.max).toBeGreaterThan(0.02);
+  });
+
+  test('without any float render target, a clear message', async ({ page, open }) => {
+    await page.addInitScript(() => {
+      const get = WebGL2RenderingContext.prototype.getExtension;
+      WebGL2RenderingContext.prototype.getExtension = function (name: string) {
+        if (name === 'EXT_color_buffer_float' || name === 'EXT_color_buffer_half_float') return null;
+        return get.call(this, name);
+      };
+    });
+    await open({ quality: 'low' });
+    await expect(page.locator('.wf-error')).toContainText('cannot render to floating-point textures');
+  });
+
+  test('without WebGL2, the element shows a clear message and fires error', async ({ page }) => {
+    await page.addInitScript(() => {
+      const get = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (type === 'webgl2') return null;
+        return (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      } as typeof HTMLCanvasElement.prototype.getContext;
+    });
+    const errors: string[] = [];
+    await page.exposeFunction('reportError', (m: string) => errors.push(m));
+    await page.addInitScript(() => {
+      document.addEventListener('error', (e) => {
+        const d = (e as unknown as CustomEvent).detail as Error | undefined;
+        if (d) (window as unknown as { reportError(m: string): void }).reportError(d.message);
+      }, true);
+    });
+    await page.goto('examples/csp.html');
+    const panel = page.locator('wake-field').locator('.wf-error');
+    await expect(panel).toContainText('no WebGL2');
+    expect(errors.some((m) => m.includes('no WebGL2'))).toBe(true);
+  });
+});
