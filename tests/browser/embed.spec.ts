@@ -175,21 +175,28 @@ test.describe('embedding', () => {
       document.body.append(spacer);
       await wait(500);
       window.scrollTo(0, 4000);
-      await wait(600);
+      // The observer reports on a rendering step; give it a few seconds on a busy machine.
+      for (let i = 0; i < 50 && !wf.paused; i++) await wait(100);
       const a = wf.stats.simSteps;
       const pausedFlag = wf.paused;
       await wait(1000);
       const b = wf.stats.simSteps;
       window.scrollTo(0, 0);
-      await wait(600);
-      const c = wf.stats.simSteps;
-      return { pausedFlag, whilePaused: b - a, afterResume: c - b };
+      for (let i = 0; i < 50 && wf.paused; i++) await new Promise((res) => requestAnimationFrame(res));
+      const t0 = performance.now();
+      const s0 = wf.stats.simSteps;
+      await wait(500);
+      const steps = wf.stats.simSteps - s0;
+      const realSteps = (performance.now() - t0) / (1000 / 60);
+      return { pausedFlag, whilePaused: b - a, resumedAt: s0 - b, steps, realSteps };
     });
     expect(r.pausedFlag).toBe(true);
     expect(r.whilePaused).toBe(0);
-    expect(r.afterResume).toBeGreaterThan(0);
-    // No catch-up: at most the 0.6 s of real time since resuming (36 steps), not the pause.
-    expect(r.afterResume).toBeLessThan(60);
+    // No jump: resuming ran nothing for the time it was paused, and after it the steps follow
+    // the real time elapsed since (within a frame or two).
+    expect(r.resumedAt).toBe(0);
+    expect(r.steps).toBeGreaterThan(0);
+    expect(r.steps).toBeLessThanOrEqual(Math.ceil(r.realSteps) + 2);
   });
 
   test('the loop pauses while the page is hidden', async ({ page }) => {

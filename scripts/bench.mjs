@@ -1,0 +1,144 @@
+// npm run bench: frame and sim timings, start-up, heap growth and JS size of the built page in
+// headless Chromium. Software rendering by default (the test flags); WAKEFIELD_BENCH_GPU=1
+// uses the GPU through EGL on a machine that has one. Prints JSON lines, then a table.
+import { chromium } from '@playwright/test';
+import { spawn } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { join } from 'node:path';
+
+const gpu = process.env.WAKEFIELD_BENCH_GPU === '1';
+const args = gpu
+  ? ['--use-angle=gl-egl', '--use-gl=egl', '--ignore-gpu-blocklist', '--no-sandbox', '--enable-precise-memory-info']
+  : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking',
+     '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-precise-memory-info'];
+const port = 4179;
+const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: 'ignore' });
+const rows = [];
+const emit = (r) => {
+  rows.push(r);
+  console.log(JSON.stringify(r));
+};
+const pct = (a, p) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(a.length * p))];
+
+try {
+  await new Promise((r) => setTimeout(r, 2500));
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args });
+  // Counts per frame by wrapping the context's methods before the page runs.
+  const counting = () => {
+    const c = { draws: 0, triangles: 0, uploads: 0, uploadBytes: 0 };
+    window.__glCounts = c;
+    const P = WebGL2RenderingContext.prototype;
+    const wrap = (name, f) => {
+      const orig = P[name];
+      P[name] = function (...a) {
+        f(a);
+        return orig.apply(this, a);
+      };
+    };
+    wrap('drawArrays', (a) => { c.draws++; c.triangles += a[0] === 4 ? a[2] / 3 : 0; });
+    wrap('drawElements', (a) => { c.draws++; c.triangles += a[0] === 4 ? a[1] / 3 : 0; });
+    wrap('drawArraysInstanced', (a) => { c.draws++; c.triangles += a[0] === 4 ? (a[2] / 3) * a[3] : 0; });
+    wrap('drawElementsInstanced', (a) => { c.draws++; c.triangles += a[0] === 4 ? (a[1] / 3) * a[4] : 0; });
+    for (const n of ['bufferData', 'bufferSubData', 'texImage2D', 'texSubImage2D', 'texStorage2D']) {
+      wrap(n, (a) => {
+        c.uploads++;
+        const data = a.find((x) => ArrayBuffer.isView(x));
+        if (data) c.uploadBytes += data.byteLength;
+      });
+    }
+  };
+  for (const quality of ['low', 'medium', 'high']) {
+    for (const [w, h] of [[1280, 720], [640, 360]]) {
+      const page = await browser.newPage({ viewport: { width: w, height: h } });
+      await page.addInitScript(counting);
+      const t0 = Date.now();
+      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=${quality}`);
+      await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
+      const startupMs = Date.now() - t0;
+      const r = await page.evaluate(() => {
+        const wf = window.wakefield;
+        const gl = wf.canvas.getContext('webgl2');
+        const px = new Uint8Array(4);
+        wf.setBoat({ throttle: 1, rudder: 0.3 });
+        const frame = () => {
+          const t = performance.now();
+          wf.step(1);
+          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+          return performance.now() - t;
+        };
+        for (let i = 0; i < 5; i++) frame();
+        const c = window.__glCounts;
+        const c0 = { ...c };
+        const ms = [];
+        const n = 25;
+        for (let i = 0; i < n; i++) ms.push(frame());
+        const per = (k) => (c[k] - c0[k]) / n;
+        return {
+          ms, sea: wf.stats.seaTriangles, width: wf.stats.width, height: wf.stats.height,
+          draws: per('draws'), triangles: Math.round(per('triangles')), uploads: per('uploads'), uploadKB: +(per('uploadBytes') / 1024).toFixed(1),
+          gpu: wf.stats.gpuPassMs,
+        };
+      });
+      const gpuPassMs = Object.fromEntries(Object.entries(r.gpu).map(([k, v]) => [k, +v.toFixed(2)]));
+      emit({ kind: 'frame', quality, viewport: `${w}x${h}`, buffer: `${r.width}x${r.height}`, medianMs: +pct(r.ms, 0.5).toFixed(1), p95Ms: +pct(r.ms, 0.95).toFixed(1), drawCalls: r.draws, triangles: r.triangles, uploads: r.uploads, uploadKB: r.uploadKB, gpuPassMs, startupMs });
+      await page.close();
+    }
+  }
+  for (const size of [256, 512, 1024]) {
+    const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
+    await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&simSize=${size}`);
+    await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
+    const ms = await page.evaluate(() => {
+      const wf = window.wakefield;
+      const gl = wf.canvas.getContext('webgl2');
+      const px = new Uint8Array(4);
+      wf.setBoat({ throttle: 1 });
+      const run = (n) => {
+        const t = performance.now();
+        wf.step(n);
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return performance.now() - t;
+      };
+      run(5);
+      const one = Math.min(run(1), run(1), run(1));
+      const many = Math.min(run(21), run(21));
+      return (many - one) / 20;
+    });
+    emit({ kind: 'sim', size, msPerStep: +ms.toFixed(2), cellUpdatesPerS: Math.round((size * size) / (ms / 1000)) });
+    await page.close();
+  }
+  {
+    const page = await browser.newPage({ viewport: { width: 640, height: 360 } });
+    await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low`);
+    await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
+    const heap = await page.evaluate(() => {
+      const wf = window.wakefield;
+      wf.setBoat({ throttle: 1, rudder: 0.4 });
+      wf.step(60);
+      const used = () => performance.memory?.usedJSHeapSize ?? NaN;
+      const a = used();
+      for (let i = 0; i < 1000; i++) wf.step(1);
+      return { before: a, after: used() };
+    });
+    emit({ kind: 'heap', frames: 1000, growthKB: +((heap.after - heap.before) / 1024).toFixed(1) });
+    await page.close();
+  }
+  await browser.close();
+  // The page's JS: the scripts and module preloads index.html names; and the library.
+  const html = readFileSync('dist/index.html', 'utf8');
+  const files = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.js)"/g)].map((m) => join('dist', m[1]));
+  const size = (fs) => fs.reduce((a, f) => { const b = readFileSync(f); return [a[0] + b.length, a[1] + gzipSync(b).length]; }, [0, 0]);
+  const [raw, gz] = size(files);
+  const [lraw, lgz] = size(['dist/wakefield.js']);
+  emit({ kind: 'size', jsKB: +(raw / 1024).toFixed(1), jsGzipKB: +(gz / 1024).toFixed(1), libKB: +(lraw / 1024).toFixed(1), libGzipKB: +(lgz / 1024).toFixed(1) });
+  console.log('\n| what | figure |\n|---|---|');
+  for (const r of rows) {
+    if (r.kind === 'frame') console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, ${r.uploads} uploads (${r.uploadKB} KB); GPU ${Object.entries(r.gpuPassMs).map(([k, v]) => `${k} ${v}`).join(', ')} ms; start-up ${r.startupMs} ms |`);
+    if (r.kind === 'sim') console.log(`| sim step ${r.size}² | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
+    if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
+    if (r.kind === 'size') console.log(`| JS | page ${r.jsKB} KB raw, ${r.jsGzipKB} KB gzipped; library ${r.libKB} KB, ${r.libGzipKB} KB gzipped |`);
+  }
+} finally {
+  server.kill();
+}
