@@ -12,8 +12,14 @@ const args = gpu
   ? ['--use-angle=gl-egl', '--use-gl=egl', '--ignore-gpu-blocklist', '--no-sandbox', '--enable-precise-memory-info']
   : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking',
      '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-precise-memory-info'];
+// The heap is read after a forced collection, so what it shows is what stays, not garbage.
+args.push('--js-flags=--expose-gc');
+// WAKEFIELD_BENCH_ONLY=frame,sim,heap,size runs only those parts.
+const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,sim,heap,size').split(','));
 const port = 4179;
-const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: 'ignore' });
+// vite's own entry, run by this node: killing it then really stops the server (npx would
+// leave its child running, and Vite refuses a second preview server for the same project).
+const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: 'ignore' });
 const rows = [];
 const emit = (r) => {
   rows.push(r);
@@ -48,7 +54,7 @@ try {
       });
     }
   };
-  for (const quality of ['low', 'medium', 'high']) {
+  for (const quality of only.has('frame') ? ['low', 'medium', 'high'] : []) {
     for (const [w, h] of [[1280, 720], [640, 360]]) {
       const page = await browser.newPage({ viewport: { width: w, height: h } });
       await page.addInitScript(counting);
@@ -85,7 +91,7 @@ try {
       await page.close();
     }
   }
-  for (const size of [256, 512, 1024]) {
+  for (const size of only.has('sim') ? [256, 512, 1024] : []) {
     const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
     await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&simSize=${size}`);
     await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
@@ -108,7 +114,7 @@ try {
     emit({ kind: 'sim', size, msPerStep: +ms.toFixed(2), cellUpdatesPerS: Math.round((size * size) / (ms / 1000)) });
     await page.close();
   }
-  {
+  if (only.has('heap')) {
     const page = await browser.newPage({ viewport: { width: 640, height: 360 } });
     await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low`);
     await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
@@ -116,7 +122,12 @@ try {
       const wf = window.wakefield;
       wf.setBoat({ throttle: 1, rudder: 0.4 });
       wf.step(60);
-      const used = () => performance.memory?.usedJSHeapSize ?? NaN;
+      const used = () => {
+        window.gc?.();
+        return performance.memory?.usedJSHeapSize ?? NaN;
+      };
+      // Past the first snapshot (step 300), so its one-time arrays are not counted as growth.
+      wf.step(300);
       const a = used();
       for (let i = 0; i < 1000; i++) wf.step(1);
       return { before: a, after: used() };
@@ -125,6 +136,7 @@ try {
     await page.close();
   }
   await browser.close();
+  if (only.has('size')) {
   // The page's JS: the scripts and module preloads index.html names; and the library.
   const html = readFileSync('dist/index.html', 'utf8');
   const files = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.js)"/g)].map((m) => join('dist', m[1]));
@@ -132,6 +144,7 @@ try {
   const [raw, gz] = size(files);
   const [lraw, lgz] = size(['dist/wakefield.js']);
   emit({ kind: 'size', jsKB: +(raw / 1024).toFixed(1), jsGzipKB: +(gz / 1024).toFixed(1), libKB: +(lraw / 1024).toFixed(1), libGzipKB: +(lgz / 1024).toFixed(1) });
+  }
   console.log('\n| what | figure |\n|---|---|');
   for (const r of rows) {
     if (r.kind === 'frame') console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, ${r.uploads} uploads (${r.uploadKB} KB); GPU ${Object.entries(r.gpuPassMs).map(([k, v]) => `${k} ${v}`).join(', ')} ms; start-up ${r.startupMs} ms |`);

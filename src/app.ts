@@ -299,7 +299,7 @@ export class Wakefield {
   readWater(): WaterSnapshot {
     if (this.destroyed) throw new Error('readWater(): this Wakefield was destroyed.');
     if (this.lost) {
-      if (this.snapshot) return this.snapshot;
+      if (this.snapshot) return { ...this.snapshot, height: this.snapshot.height.slice(), velocity: this.snapshot.velocity.slice(), spray: this.snapshot.spray.slice() };
       throw new WakefieldError('contextlost', 'readWater(): the graphics context is lost and no copy of the water was taken yet.');
     }
     return this.sim.read();
@@ -355,7 +355,8 @@ export class Wakefield {
       this.sim.step(boat.x, boat.z, boat.headingRad, this.prevBoat.x, this.prevBoat.z, this.prevBoat.headingRad);
       this.timer.end();
       // Cheap insurance against context loss: a CPU copy every few seconds of sim time.
-      if (this.statsState.simSteps % SNAPSHOT_STEPS === 0) this.snapshot = this.sim.read();
+      // The arrays are reused, so the loop allocates nothing for it.
+      if (this.statsState.simSteps % SNAPSHOT_STEPS === 0) this.snapshot = this.sim.read(this.snapshot ?? undefined);
     }
   }
 

@@ -9,8 +9,9 @@ import type { GLContext, TimerQueryExt } from './context.ts';
 export class GpuTimer {
   private readonly ctx: GLContext;
   private readonly ext: TimerQueryExt | null;
+  // Entries are recycled with their queries, so timing a pass allocates nothing per frame.
   private readonly pending: { label: string; query: WebGLQuery }[] = [];
-  private readonly free: WebGLQuery[] = [];
+  private readonly free: { label: string; query: WebGLQuery }[] = [];
   private readonly averages = new Map<string, number>();
   private active = false;
 
@@ -28,13 +29,14 @@ export class GpuTimer {
     // Bounded: if results never come back (a stalled driver), stop issuing new queries.
     if (this.pending.length > 32) return;
     const { gl } = this.ctx;
-    let q = this.free.pop();
-    if (!q) {
-      q = gl.createQuery();
+    let entry = this.free.pop();
+    if (!entry) {
+      entry = { label, query: gl.createQuery() };
       this.ctx.resources.add('query');
     }
-    gl.beginQuery(this.ext.TIME_ELAPSED_EXT, q);
-    this.pending.push({ label, query: q });
+    entry.label = label;
+    gl.beginQuery(this.ext.TIME_ELAPSED_EXT, entry.query);
+    this.pending.push(entry);
     this.active = true;
   }
 
@@ -55,7 +57,7 @@ export class GpuTimer {
       if (!gl.getQueryParameter(head.query, gl.QUERY_RESULT_AVAILABLE)) break;
       const ns = gl.getQueryParameter(head.query, gl.QUERY_RESULT) as number;
       this.pending.shift();
-      this.free.push(head.query);
+      this.free.push(head);
       if (disjoint) continue;
       const ms = ns / 1e6;
       const prev = this.averages.get(head.label);
@@ -76,10 +78,10 @@ export class GpuTimer {
     const { gl } = this.ctx;
     if (this.active && this.ext) gl.endQuery(this.ext.TIME_ELAPSED_EXT);
     this.active = false;
-    for (const p of this.pending) this.free.push(p.query);
+    for (const p of this.pending) this.free.push(p);
     this.pending.length = 0;
-    for (const q of this.free) {
-      gl.deleteQuery(q);
+    for (const { query } of this.free) {
+      gl.deleteQuery(query);
       this.ctx.resources.remove('query');
     }
     this.free.length = 0;

@@ -177,22 +177,31 @@ export class WaterSim {
     this.surfaceDirty = false;
   }
 
-  /** Reads the state back (a GPU→CPU copy: for tests and context-loss snapshots, not per frame). */
-  read(): WaterSnapshot {
+  /**
+   * Reads the state back (a GPU→CPU copy: for tests and context-loss snapshots, not per frame).
+   * With `into` (a snapshot of the same size) its arrays are reused instead of allocated.
+   */
+  read(into?: WaterSnapshot): WaterSnapshot {
     const { gl } = this.ctx;
     const n = this.params.size;
     this.readback ??= new Float32Array(n * n * 4);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.state.read.fb.handle);
     gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, this.readback);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    const height = new Float32Array(n * n);
-    const velocity = new Float32Array(n * n);
-    const spray = new Float32Array(n * n);
+    const reuse = into !== undefined && into.size === n;
+    const height = reuse ? into.height : new Float32Array(n * n);
+    const velocity = reuse ? into.velocity : new Float32Array(n * n);
+    const spray = reuse ? into.spray : new Float32Array(n * n);
     const r = this.readback;
     for (let k = 0; k < n * n; k++) {
       height[k] = r[k * 4];
       velocity[k] = r[k * 4 + 1];
       spray[k] = r[k * 4 + 2];
+    }
+    if (reuse) {
+      into.originX = this.domain.originX;
+      into.originZ = this.domain.originZ;
+      return into;
     }
     return { size: n, cellSizeM: this.params.cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
   }
