@@ -55,18 +55,30 @@ void main() {
   vec3 col = mix(body, sky, fresnel);
 
   // The sun's glint: a sharp lobe about the mirror direction, broadened by the ripples.
+  // Away from the lobe both terms are below 1e-7 (0.9^160): skip the pow()s there, which in
+  // software rendering is most of the screen.
   vec3 H = normalize(uSunDir + V);
-  float spec = pow(max(dot(N, H), 0.0), 1600.0) * 40.0 + pow(max(dot(N, H), 0.0), 160.0) * 0.4;
-  col += uSunColor * spec * fresnel * 4.0;
+  float nh = dot(N, H);
+  if (nh > 0.9) {
+    float spec = pow(nh, 1600.0) * 40.0 + pow(nh, 160.0) * 0.4;
+    col += uSunColor * spec * fresnel * 4.0;
+  }
 
   // Foam and spray: white where the spray passes the threshold, broken up by two scales of noise.
   float spray = surf.a * vSimFade;
-  // Periods of 8 m and 2 m divide the render origin's spacing, so the pattern never jumps.
-  float n1 = texture(uDetail, vPos.xz / 8.0).b;
-  float n2 = texture(uDetail, vPos.xz / 2.0 + 0.37).b;
-  float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.25, spray * (0.1 + 1.1 * n1 * n1 + 0.5 * n2));
-  vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
-  col = mix(col, foamColor, foam);
+  // Derivatives are taken here, in uniform control flow; inside the branch the taps use them.
+  vec2 dpx = dFdx(vPos.xz);
+  vec2 dpy = dFdy(vPos.xz);
+  // The noise can at most scale spray by 1.7: below threshold / 1.7 there is no foam, and the
+  // two taps are skipped (nearly all of the open sea).
+  if (spray * 1.7 > uFoamThreshold) {
+    // Periods of 8 m and 2 m divide the render origin's spacing, so the pattern never jumps.
+    float n1 = textureGrad(uDetail, vPos.xz / 8.0, dpx / 8.0, dpy / 8.0).b;
+    float n2 = textureGrad(uDetail, vPos.xz / 2.0 + 0.37, dpx / 2.0, dpy / 2.0).b;
+    float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.25, spray * (0.1 + 1.1 * n1 * n1 + 0.5 * n2));
+    vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
+    col = mix(col, foamColor, foam);
+  }
 
   // Haze toward the horizon: the colour of the sky just above the horizon in this direction,
   // so sea and sky meet without a line.

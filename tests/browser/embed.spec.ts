@@ -181,22 +181,20 @@ test.describe('embedding', () => {
       const pausedFlag = wf.paused;
       await wait(1000);
       const b = wf.stats.simSteps;
-      window.scrollTo(0, 0);
-      for (let i = 0; i < 50 && wf.paused; i++) await new Promise((res) => requestAnimationFrame(res));
       const t0 = performance.now();
-      const s0 = wf.stats.simSteps;
-      await wait(500);
-      const steps = wf.stats.simSteps - s0;
+      window.scrollTo(0, 0);
+      // Until the loop is back and has run a few steps (a busy machine draws slowly).
+      for (let i = 0; i < 100 && (wf.paused || wf.stats.simSteps - b < 3); i++) await wait(50);
+      const steps = wf.stats.simSteps - b;
       const realSteps = (performance.now() - t0) / (1000 / 60);
-      return { pausedFlag, whilePaused: b - a, resumedAt: s0 - b, steps, realSteps };
+      return { pausedFlag, whilePaused: b - a, steps, realSteps };
     });
     expect(r.pausedFlag).toBe(true);
     expect(r.whilePaused).toBe(0);
-    // No jump: resuming ran nothing for the time it was paused, and after it the steps follow
-    // the real time elapsed since (within a frame or two).
-    expect(r.resumedAt).toBe(0);
+    // No jump: since scrolling back, the steps follow the real time elapsed (a catch-up for
+    // the second it was paused would add up to 15 steps at once).
     expect(r.steps).toBeGreaterThan(0);
-    expect(r.steps).toBeLessThanOrEqual(Math.ceil(r.realSteps) + 2);
+    expect(r.steps).toBeLessThanOrEqual(Math.ceil(r.realSteps) + 1);
   });
 
   test('the loop pauses while the page is hidden', async ({ page }) => {
