@@ -2,6 +2,11 @@
 // One fixed step of the water (one pass, ping-pong): scroll with the boat, wave operator,
 // damping and absorbing border, the hull's displacement, spray.
 //
+// The pass is two draws into the same target (src/sim/water-sim.ts): the whole domain built with
+// FORCING 0, then the square around the hull's two poses with FORCING 1, which writes the same
+// result plus the displacement. Software rendering runs both sides of a branch, so a branch on
+// the distance would still pay the 27 hull evaluations in every cell; the scissor does not.
+//
 // State texture (src/sim/water-sim.ts documents the same):
 //   R  height of the surface above still water (m)
 //   G  vertical velocity of the surface (m/s)
@@ -23,7 +28,6 @@ uniform vec4 uSpray;        // threshold (m/s), growth (1/s per m/s), decay (1/s
 // Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
 uniform vec4 uPoseNow;
 uniform vec4 uPosePrev;
-uniform float uForceRadius; // beyond this distance (m) from both poses a cell has no forcing
 uniform float uKernel[25];  // volume exchange weights, 5×5, summing to 1
 
 vec4 fetchState(ivec2 p) {
@@ -39,7 +43,6 @@ vec4 fetchState(ivec2 p) {
 // and the same volume is given to the cells around it through the kernel (so the bow heaps water
 // up at its sides); where it came up, the reverse. The total is zero: volume is conserved.
 float displacement(vec2 p) {
-  if (min(distance(p, uPoseNow.xy), distance(p, uPosePrev.xy)) > uForceRadius) return 0.0;
   float dc = hullDepthAt(uPoseNow, p) - hullDepthAt(uPosePrev, p);
   float spread = 0.0;
   for (int k = 0; k < 25; k++) {
@@ -72,7 +75,9 @@ void main() {
   float h = c.r + uDt * v;
   h *= 1.0 - sponge * uDt;
 
+#if FORCING
   h += displacement(vec2(ij) * uCellSize);
+#endif
 
   float sprayMean = 0.25 * (xp.b + xn.b + zp.b + zn.b);
   float s = c.b + uSpray.w * (sprayMean - c.b);

@@ -54,7 +54,8 @@ class StateTarget {
  * The water on the GPU. State texture, one RGBA float texel per column:
  *   R height above still water (m) · G vertical velocity (m/s) · B spray (0..1) · A unused.
  * One pass per fixed step (shaders/sim-step.frag) does scrolling, the wave operator, damping,
- * the absorbing border, the hull's forcing and spray. Once per frame, `updateSurface()` writes
+ * the absorbing border, the hull's forcing and spray, in two draws: the whole domain without the
+ * forcing, then a scissored square around the hull with it. Once per frame, `updateSurface()` writes
  * the half-float surface texture the sea renderer samples:
  *   R height (m) · G ∂h/∂x · B ∂h/∂z · A spray.
  */
@@ -67,7 +68,9 @@ export class WaterSim {
   private readonly ctx: GLContext;
   private readonly state: PingPong<StateTarget>;
   private readonly surfaceFb: Framebuffer;
+  /** The step without the hull's forcing (the whole domain), and with it (a square around it). */
   private readonly stepProgram: Program;
+  private readonly forcingProgram: Program;
   private readonly surfaceProgram: Program;
   private readonly tri: FullscreenTriangle;
   private readonly kernel: Float32Array;
@@ -100,7 +103,8 @@ export class WaterSim {
     });
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
     const chunks = { ...CHUNKS, 'wave-op.glsl': operator.chunk };
-    this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks });
+    this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 0 } });
+    this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1 } });
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
     this.setConstantUniforms();
     this.clear();
@@ -108,16 +112,18 @@ export class WaterSim {
 
   private setConstantUniforms(): void {
     const p = this.params;
-    const prog = this.stepProgram.use();
-    prog
-      .float('uDt', p.dtS)
-      .float('uCellSize', p.cellSizeM)
-      .float('uDamping', p.dampingPerS)
-      .float('uSpongeCells', p.spongeCells)
-      .float('uSpongeRate', p.spongeRatePerS)
-      .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
-      .floatv('uKernel', this.kernel);
-    this.operator.setUniforms(prog, p);
+    for (const program of [this.stepProgram, this.forcingProgram]) {
+      const prog = program.use();
+      prog
+        .float('uDt', p.dtS)
+        .float('uCellSize', p.cellSizeM)
+        .float('uDamping', p.dampingPerS)
+        .float('uSpongeCells', p.spongeCells)
+        .float('uSpongeRate', p.spongeRatePerS)
+        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
+        .floatv('uKernel', this.kernel);
+      this.operator.setUniforms(prog, p);
+    }
     this.surfaceProgram.use().float('uCellSize', p.cellSizeM);
   }
 
@@ -149,18 +155,33 @@ export class WaterSim {
     d.update(x, z);
     d.toLocal(this.now, x, z, headingRad);
     d.toLocal(this.prev, prevX, prevZ, prevHeadingRad);
-    const prog = this.stepProgram.use();
-    prog
-      .ivec2('uShift', d.shiftX, d.shiftZ)
-      .vec4('uPoseNow', this.now.x, this.now.z, Math.cos(headingRad), Math.sin(headingRad))
-      .vec4('uPosePrev', this.prev.x, this.prev.z, Math.cos(prevHeadingRad), Math.sin(prevHeadingRad))
-      .vec3('uHull', this.hull.halfLengthM, this.hull.halfBeamM, this.hull.draftM)
-      .float('uForceRadius', this.hull.halfLengthM + 3 * this.params.cellSizeM)
-      .texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
     gl.disable(gl.DEPTH_TEST);
     gl.disable(gl.BLEND);
     this.state.write.fb.bind();
+    const read = this.state.read.texture.handle;
+    this.stepProgram.use().ivec2('uShift', d.shiftX, d.shiftZ).texture('uState', gl.TEXTURE_2D, read);
     this.tri.draw();
+    // The hull reaches its half length from either pose, and the kernel two cells beyond.
+    const n = this.params.size;
+    const cell = this.params.cellSizeM;
+    const reach = Math.ceil(this.hull.halfLengthM / cell) + 3;
+    const x0 = Math.max(0, Math.floor(Math.min(this.now.x, this.prev.x) / cell) - reach);
+    const z0 = Math.max(0, Math.floor(Math.min(this.now.z, this.prev.z) / cell) - reach);
+    const x1 = Math.min(n, Math.ceil(Math.max(this.now.x, this.prev.x) / cell) + reach + 1);
+    const z1 = Math.min(n, Math.ceil(Math.max(this.now.z, this.prev.z) / cell) + reach + 1);
+    if (x1 > x0 && z1 > z0) {
+      this.forcingProgram
+        .use()
+        .ivec2('uShift', d.shiftX, d.shiftZ)
+        .vec4('uPoseNow', this.now.x, this.now.z, Math.cos(headingRad), Math.sin(headingRad))
+        .vec4('uPosePrev', this.prev.x, this.prev.z, Math.cos(prevHeadingRad), Math.sin(prevHeadingRad))
+        .vec3('uHull', this.hull.halfLengthM, this.hull.halfBeamM, this.hull.draftM)
+        .texture('uState', gl.TEXTURE_2D, read);
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(x0, z0, x1 - x0, z1 - z0);
+      this.tri.draw();
+      gl.disable(gl.SCISSOR_TEST);
+    }
     this.state.swap();
     this.surfaceDirty = true;
   }
@@ -237,6 +258,7 @@ export class WaterSim {
     this.surfaceFb.dispose();
     this.surface.dispose();
     this.stepProgram.dispose();
+    this.forcingProgram.dispose();
     this.surfaceProgram.dispose();
   }
 }
