@@ -6,6 +6,8 @@
 precision highp float;
 precision highp int;
 
+#include "sky-dome.glsl"
+
 layout(location = 0) in vec3 aGrid;  // lattice i, j (0..P) and slot (eye-plane nodes)
 layout(location = 1) in vec4 aNode;  // x, z relative to the origin (m), size (m), level
 
@@ -23,9 +25,13 @@ uniform vec2 uSimOffset;     // texel (0,0)'s centre relative to the origin (m)
 uniform float uSimCell;      // m
 uniform float uSimSize;      // cells
 
+uniform sampler2D uSkyDome;  // the sky's upper hemisphere (sky-dome.glsl)
+uniform float uHazeM;        // distance over which haze reaches 1 − 1/e
+
 out vec3 vPos;               // relative to the origin
 out vec2 vSimUv;
 out float vSimFade;
+out vec4 vHaze;              // rgb: the sky's colour just above the horizon this way; a: amount
 
 // 1 inside the simulated square, fading to 0 over its absorbing band's width at the border,
 // where the sponge has already calmed the water: no seam where the domain ends.
@@ -59,5 +65,12 @@ void main() {
   vPos = vec3(pos.x, h, pos.y);
   vSimUv = uv;
   vSimFade = fade;
+  // Haze toward the horizon takes the colour of the sky just above it in this direction, so sea
+  // and sky meet without a line. The sky varies slowly along the horizon and the amount slowly
+  // with distance: per vertex is enough (one cube tap fewer per fragment).
+  vec3 toEye = uEyeRel - vPos;
+  float dist = length(toEye);
+  vec3 horizonDir = normalize(vec3(-toEye.x, 0.002 * dist, -toEye.z));
+  vHaze = vec4(textureLod(uSkyDome, domeUv(horizonDir), 0.0).rgb, 1.0 - exp(-dist / uHazeM));
   gl_Position = uViewProjRel * vec4(vPos, 1.0);
 }

@@ -1,8 +1,14 @@
 #version 300 es
-// Bakes one face of the sky cube map. Runs once at start-up (six passes), never per frame.
+// Bakes the sky: one face of a cube map per pass, or the dome. Runs at start-up, never per frame.
+// DOME 1: the upper hemisphere, linear radiance, for the sea's reflections (sky-dome.glsl).
+// DOME 0, DISPLAY 0: a cube face of linear radiance, for the boat's sky light.
+// DOME 0, DISPLAY 1: a cube face tone-mapped and encoded for the canvas, which the sky pass
+// shows with one tap and no arithmetic.
 precision highp float;
 
 #include "noise.glsl"
+#include "tonemap.glsl"
+#include "sky-dome.glsl"
 #include "sky-color.glsl"
 
 uniform int uFace; // 0..5 = +X, -X, +Y, -Y, +Z, -Z (GL cube-map face order)
@@ -24,6 +30,14 @@ vec3 faceDirection(int face, vec2 uv) {
 }
 
 void main() {
+#if DOME
+  vec3 d = domeDirection(vUv);
+#else
   vec3 d = normalize(faceDirection(uFace, vUv));
+#endif
+#if DISPLAY
+  fragColor = vec4(tonemap(skyColor(d)), 1.0);
+#else
   fragColor = vec4(skyColor(d), 1.0);
+#endif
 }

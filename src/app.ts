@@ -6,7 +6,7 @@ import { defaultSimParams } from './sim/params.ts';
 import { WaterSim, type WaterSnapshot } from './sim/water-sim.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { Loop, STEP_SECONDS } from './loop.ts';
-import { MAX_PIXEL_RATIO, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
+import { MAX_PIXEL_RATIO, QUALITY_ANTIALIAS, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
 import { loadObj } from './model/load.ts';
 import type { ObjMesh } from './model/obj.ts';
 import type { BoatPose } from './render/boat.ts';
@@ -97,7 +97,8 @@ export class Wakefield {
     this.canvas = canvas;
     this.options = resolveOptions(options);
     this.cameraState.mode = this.options.camera;
-    this.ctx = createContext(canvas);
+    // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
+    this.ctx = createContext(canvas, { antialias: QUALITY_ANTIALIAS[this.options.quality] });
     this.scene = createScene(this.options.seed);
     this.buildGpu();
     this.sim.reset(this.boatState.x, this.boatState.z);

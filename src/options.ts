@@ -41,6 +41,11 @@ export interface ResolvedOptions {
 export const QUALITY_SIM_SIZE = { low: 256, medium: 512, high: 1024 } as const;
 /** Internal render resolution relative to the canvas's CSS pixels × devicePixelRatio. */
 export const QUALITY_RENDER_SCALE = { low: 0.5, medium: 0.75, high: 1 } as const;
+/**
+ * Multisampling. Off at 'low': in software rendering 4× MSAA nearly doubles the frame (BENCHMARKS.md),
+ * and 'low' is the setting for machines that cannot afford it.
+ */
+export const QUALITY_ANTIALIAS = { low: false, medium: true, high: true } as const;
 /** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
 export const MAX_PIXEL_RATIO = 2;
 export const SIM_SIZE_MIN = 32;

@@ -11,7 +11,12 @@ export interface Texture2DDescriptor {
   readonly filter?: number;
   /** gl.CLAMP_TO_EDGE unless given. */
   readonly wrap?: number;
-  readonly mipmaps?: boolean;
+  /**
+   * true: trilinear (LINEAR_MIPMAP_LINEAR). 'nearest-level': bilinear in the nearest level
+   * (LINEAR_MIPMAP_NEAREST), one level's taps instead of two, for noise where a change of
+   * level does not show.
+   */
+  readonly mipmaps?: boolean | 'nearest-level';
   readonly data?: ArrayBufferView | null;
 }
 
@@ -48,7 +53,8 @@ export class Texture2D {
     gl.bindTexture(gl.TEXTURE_2D, this.handle);
     const filter = desc.filter ?? gl.LINEAR;
     const wrap = desc.wrap ?? gl.CLAMP_TO_EDGE;
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, desc.mipmaps ? gl.LINEAR_MIPMAP_LINEAR : filter);
+    const minFilter = desc.mipmaps === 'nearest-level' ? gl.LINEAR_MIPMAP_NEAREST : desc.mipmaps ? gl.LINEAR_MIPMAP_LINEAR : filter;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, minFilter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrap);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap);

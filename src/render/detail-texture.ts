@@ -4,7 +4,9 @@ import { mulberry32 } from '../math/scalar.ts';
  * The sea's detail texture, generated once at start-up from the seed (so screenshots are
  * stable): a tileable fractal height field of small ripples and an independent foam noise.
  *   R, G  slope ∂h/∂x, ∂h/∂z of the ripple field, 0.5 = flat (scaled to ±1 over 0..1)
- *   B     foam noise 0..1
+ *   B     foam noise ÷ 2: f = 0.1 + 1.1·n₁² + 0.5·n₂, where n₂ is the same fBm at four times the
+ *         frequency (offset 0.37): two scales of break-up, read by the same tap as the finer,
+ *         still ripple layer (sea.frag), so foam costs no tap of its own
  *   A     ripple height 0..1
  * Everything is periodic over the texture, so it tiles without seams.
  */
@@ -29,10 +31,20 @@ export function makeDetailTexels(size: number, seed: number): Uint8Array {
   for (let k = 0; k < size * size; k++) {
     out[k * 4] = Math.round(127.5 + 127.5 * (sx[k] / maxSlope));
     out[k * 4 + 1] = Math.round(127.5 + 127.5 * (sz[k] / maxSlope));
-    out[k * 4 + 2] = Math.round(255 * foam[k]);
+    out[k * 4 + 2] = Math.round(255 * 0.5 * foamNoise(foam, size, k));
     out[k * 4 + 3] = Math.round(255 * ripple[k]);
   }
   return out;
+}
+
+/** The foam's two scales at texel k: n₁ there, n₂ at four times the frequency, offset 0.37. */
+function foamNoise(foam: Float32Array, size: number, k: number): number {
+  const i = k % size;
+  const j = (k - i) / size;
+  const off = Math.round(0.37 * size);
+  const n1 = foam[k];
+  const n2 = foam[((4 * j + off) % size) * size + ((4 * i + off) % size)];
+  return 0.1 + 1.1 * n1 * n1 + 0.5 * n2;
 }
 
 /** Periodic value-noise fBm: `cells` lattice cells across the texture per octave. */

@@ -95,7 +95,7 @@ export class Renderer {
     }
 
     this.timer.begin('sea');
-    this.sea.draw(this.view, this.sim, this.sky.cube.handle, timeS);
+    this.sea.draw(this.view, this.sim, this.sky.dome.handle, timeS);
     this.timer.end();
 
     this.timer.begin('sky');

@@ -28,7 +28,9 @@ export interface SeaGridConfig {
 
 export function seaGridConfig(quality: 'low' | 'medium' | 'high'): SeaGridConfig {
   return {
-    patch: quality === 'low' ? 8 : 16,
+    // 'low': 2 m between vertices at the finest level; the normals still come per fragment from
+    // the 0.5 m sim, and in software rendering the triangles themselves are what costs.
+    patch: quality === 'low' ? 4 : 16,
     leafSizeM: 8,
     levels: 12,
     // Above 2√2: then a node's neighbours are never more than one level coarser.

@@ -80,7 +80,9 @@ export class SeaRenderer {
       format: gl.RGBA,
       type: gl.UNSIGNED_BYTE,
       wrap: gl.REPEAT,
-      mipmaps: true,
+      // The ripples and foam are noise: bilinear in one level is as good as trilinear, at half
+      // the taps (software rendering pays per tap).
+      mipmaps: 'nearest-level',
       data: makeDetailTexels(DETAIL_SIZE, seed),
     });
     this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS });
@@ -102,7 +104,7 @@ export class SeaRenderer {
     selectSea(this.cfg, { eye: view.eye, dir: view.dir, planes: this.planes }, this.selection);
   }
 
-  draw(view: View, sim: WaterSim, sky: WebGLTexture | null, timeS: number): void {
+  draw(view: View, sim: WaterSim, skyDome: WebGLTexture | null, timeS: number): void {
     const { gl } = this.ctx;
     const sel = this.selection;
     this.select(view);
@@ -128,7 +130,7 @@ export class SeaRenderer {
       .float('uTime', timeS)
       .texture('uSurface', gl.TEXTURE_2D, sim.surface.handle)
       .texture('uDetail', gl.TEXTURE_2D, this.detail.handle)
-      .texture('uSky', gl.TEXTURE_CUBE_MAP, sky);
+      .texture('uSkyDome', gl.TEXTURE_2D, skyDome);
 
     if (sel.nodeCount > 0) {
       this.instanceBuffer.write(sel.nodes, 0, 0, sel.nodeCount * 4);

@@ -14,6 +14,7 @@ import boatFrag from '../../shaders/boat.frag?raw';
 import hullGlsl from '../../shaders/hull.glsl?raw';
 import noiseGlsl from '../../shaders/noise.glsl?raw';
 import skyColorGlsl from '../../shaders/sky-color.glsl?raw';
+import skyDomeGlsl from '../../shaders/sky-dome.glsl?raw';
 import tonemapGlsl from '../../shaders/tonemap.glsl?raw';
 import type { ShaderFile } from '../gl/shader-source.ts';
 
@@ -36,6 +37,7 @@ export const SHADERS = {
 export const CHUNKS: Readonly<Record<string, string>> = {
   'noise.glsl': noiseGlsl,
   'sky-color.glsl': skyColorGlsl,
+  'sky-dome.glsl': skyDomeGlsl,
   'tonemap.glsl': tonemapGlsl,
   'hull.glsl': hullGlsl,
 };

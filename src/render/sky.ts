@@ -3,17 +3,24 @@ import { GLBuffer } from '../gl/buffer.ts';
 import { Framebuffer } from '../gl/framebuffer.ts';
 import { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
+import { Texture2D } from '../gl/texture.ts';
 import { TextureCube } from '../gl/texture-cube.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import type { Scene } from '../world/scene.ts';
 import { CHUNKS, SHADERS } from './shaders.ts';
 
 /**
- * The sky: baked once at start-up into a cube map (six full-screen passes of sky-color.glsl),
- * then drawn each frame as a cube around the camera and kept for the sea's reflections.
+ * The sky: baked once at start-up from sky-color.glsl into three textures, so that per frame
+ * each use costs one cheap tap:
+ * - `cube`: linear radiance, a cube map, for the boat's sky light (it faces every way);
+ * - `dome`: linear radiance of the upper hemisphere in one 2-D texture (sky-dome.glsl), for the
+ *   sea's reflections and haze, which only ever look up;
+ * - `display`: the sky tone-mapped to RGBA8, a cube map, drawn each frame around the camera.
  */
 export class SkyRenderer {
   readonly cube: TextureCube;
+  readonly dome: Texture2D;
+  private readonly display: TextureCube;
   private readonly ctx: GLContext;
   private readonly program: Program;
   private readonly vbo: GLBuffer;
@@ -31,16 +38,27 @@ export class SkyRenderer {
       format: gl.RGBA,
       type: half ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
     });
-    this.bake(scene);
+    this.display = new TextureCube(ctx, { size: faceSize, internalFormat: gl.RGBA8, format: gl.RGBA, type: gl.UNSIGNED_BYTE });
+    // Twice the face size across: about 0.2° a texel at the horizon at 'low'.
+    this.dome = new Texture2D(ctx, {
+      width: 2 * faceSize,
+      height: 2 * faceSize,
+      internalFormat: half ? gl.RGBA16F : gl.RGBA8,
+      format: gl.RGBA,
+      type: half ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
+    });
+    this.bake(scene, this.cube, { DOME: 0, DISPLAY: 0 });
+    this.bake(scene, this.display, { DOME: 0, DISPLAY: 1 });
+    this.bake(scene, this.dome, { DOME: 1, DISPLAY: 0 });
 
     this.program = new Program(ctx, { vert: SHADERS.skyVert, frag: SHADERS.skyFrag, chunks: CHUNKS });
     this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: cubeTriangles() });
     this.vao = new VertexArray(ctx, [{ location: 0, buffer: this.vbo, size: 3 }]);
   }
 
-  private bake(scene: Scene): void {
+  private bake(scene: Scene, target: TextureCube | Texture2D, defines: { DOME: 0 | 1; DISPLAY: 0 | 1 }): void {
     const { gl } = this.ctx;
-    const program = new Program(this.ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.skyBakeFrag, chunks: CHUNKS });
+    const program = new Program(this.ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.skyBakeFrag, chunks: CHUNKS, defines });
     const fb = new Framebuffer(this.ctx, 'sky cube map');
     const tri = new FullscreenTriangle(this.ctx);
     try {
@@ -54,11 +72,17 @@ export class SkyRenderer {
         .vec2('uSeedOffset', scene.seedOffset[0], scene.seedOffset[1]);
       gl.disable(gl.DEPTH_TEST);
       gl.disable(gl.BLEND);
-      for (let face = 0; face < 6; face++) {
-        fb.attachCubeFace(this.cube, face);
+      if (target instanceof Texture2D) {
+        fb.attach([target]);
         fb.bind();
-        program.int('uFace', face);
         tri.draw();
+      } else {
+        for (let face = 0; face < 6; face++) {
+          fb.attachCubeFace(target, face);
+          fb.bind();
+          program.int('uFace', face);
+          tri.draw();
+        }
       }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     } finally {
@@ -73,7 +97,7 @@ export class SkyRenderer {
     const { gl } = this.ctx;
     this.program.use();
     this.program.mat4('uViewRotProj', viewRotProj);
-    this.program.texture('uSky', gl.TEXTURE_CUBE_MAP, this.cube.handle);
+    this.program.texture('uSkyDisplay', gl.TEXTURE_CUBE_MAP, this.display.handle);
     gl.depthFunc(gl.LEQUAL);
     gl.depthMask(false);
     this.vao.bind();
@@ -87,6 +111,8 @@ export class SkyRenderer {
     this.vao.dispose();
     this.vbo.dispose();
     this.cube.dispose();
+    this.display.dispose();
+    this.dome.dispose();
   }
 }
 

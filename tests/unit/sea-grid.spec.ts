@@ -5,7 +5,7 @@ import * as mat4 from '../../src/math/mat4.ts';
 import { mulberry32 } from '../../src/math/scalar.ts';
 
 // Budgets (triangles per frame) for the sea grid: stated here and in docs/architecture.md.
-const BUDGET = { low: 24_000, medium: 80_000, high: 80_000 } as const;
+const BUDGET = { low: 6_000, medium: 80_000, high: 80_000 } as const;
 
 function select(cfg: SeaGridConfig, cam: CameraState, x: number, z: number, h: number): { sel: SeaSelection; view: ReturnType<typeof createView> } {
   const view = createView();
