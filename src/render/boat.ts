@@ -4,6 +4,7 @@ import { Program } from '../gl/program.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import * as mat4 from '../math/mat4.ts';
+import { indexVertices } from '../model/index-mesh.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeMetalTexels, makeWoodTexels } from './boat-textures.ts';
@@ -47,8 +48,8 @@ export interface BoatPose {
 }
 
 /**
- * The boat: every group of the OBJ in one vertex buffer and one vertex array, drawn group by
- * group. The motor and tiller turn about the motor's mount on the transom; the propeller spins
+ * The boat: every group of the OBJ in one vertex buffer and one vertex array, indexed so that
+ * shared vertices are shaded once (model/index-mesh.ts), drawn group by group. The motor and tiller turn about the motor's mount on the transom; the propeller spins
  * about its shaft behind them; the clip plane is drawn last writing depth only, so the sea is
  * never drawn inside the hull.
  */
@@ -57,6 +58,9 @@ export class BoatRenderer {
   private readonly ctx: GLContext;
   private readonly program: Program;
   private readonly vbo: GLBuffer;
+  private readonly ibo: GLBuffer;
+  private readonly indexType: number;
+  private readonly indexBytes: number;
   private readonly vao: VertexArray;
   private readonly wood: Texture2D;
   private readonly metal: Texture2D;
@@ -75,13 +79,22 @@ export class BoatRenderer {
     this.ctx = ctx;
     this.mesh = mesh;
     const { gl } = ctx;
-    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: mesh.vertices });
+    // Index k stands for the mesh's vertex k, so each group's [first, first + count) holds.
+    const indexed = indexVertices(mesh.vertices);
+    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: indexed.vertices });
+    this.ibo = new GLBuffer(ctx, { target: gl.ELEMENT_ARRAY_BUFFER, data: indexed.indices });
+    this.indexType = indexed.indices instanceof Uint16Array ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
+    this.indexBytes = indexed.indices.BYTES_PER_ELEMENT;
     const stride = 32;
-    this.vao = new VertexArray(ctx, [
-      { location: 0, buffer: this.vbo, size: 3, strideBytes: stride, offsetBytes: 0 },
-      { location: 1, buffer: this.vbo, size: 3, strideBytes: stride, offsetBytes: 12 },
-      { location: 2, buffer: this.vbo, size: 2, strideBytes: stride, offsetBytes: 24 },
-    ]);
+    this.vao = new VertexArray(
+      ctx,
+      [
+        { location: 0, buffer: this.vbo, size: 3, strideBytes: stride, offsetBytes: 0 },
+        { location: 1, buffer: this.vbo, size: 3, strideBytes: stride, offsetBytes: 12 },
+        { location: 2, buffer: this.vbo, size: 2, strideBytes: stride, offsetBytes: 24 },
+      ],
+      this.ibo,
+    );
     const tex = (data: Uint8Array) =>
       new Texture2D(ctx, { width: 256, height: 256, internalFormat: gl.RGBA8, format: gl.RGBA, type: gl.UNSIGNED_BYTE, wrap: gl.REPEAT, mipmaps: true, data });
     this.wood = tex(makeWoodTexels(256, seed));
@@ -145,7 +158,7 @@ export class BoatRenderer {
         .texture('uTex', gl.TEXTURE_2D, style.texture === 'wood' ? this.wood.handle : this.metal.handle);
       if (style.twoSided) gl.disable(gl.CULL_FACE);
       else gl.enable(gl.CULL_FACE);
-      gl.drawArrays(gl.TRIANGLES, g.first, g.count);
+      gl.drawElements(gl.TRIANGLES, g.count, this.indexType, g.first * this.indexBytes);
     }
     gl.disable(gl.CULL_FACE);
     if (clip) {
@@ -153,7 +166,7 @@ export class BoatRenderer {
       // inside the hull — and shows nothing itself.
       this.setModel(M);
       gl.colorMask(false, false, false, false);
-      gl.drawArrays(gl.TRIANGLES, clip.first, clip.count);
+      gl.drawElements(gl.TRIANGLES, clip.count, this.indexType, clip.first * this.indexBytes);
       gl.colorMask(true, true, true, true);
     }
     gl.bindVertexArray(null);
@@ -176,6 +189,7 @@ export class BoatRenderer {
     this.program.dispose();
     this.vao.dispose();
     this.vbo.dispose();
+    this.ibo.dispose();
     this.wood.dispose();
     this.metal.dispose();
   }
