@@ -16,10 +16,25 @@ const args = gpu
 args.push('--js-flags=--expose-gc');
 // WAKEFIELD_BENCH_ONLY=frame,sim,heap,size runs only those parts.
 const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,sim,heap,size').split(','));
+// WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
+const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || 'low,medium,high').split(',');
 const port = 4179;
 // vite's own entry, run by this node: killing it then really stops the server (npx would
 // leave its child running, and Vite refuses a second preview server for the same project).
-const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: 'ignore' });
+const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: ['ignore', 'ignore', 'pipe'] });
+let serverErr = '';
+server.stderr.on('data', (d) => (serverErr += d));
+// Up when it answers; Vite refuses a second preview server for the same project, so say so.
+async function waitForServer() {
+  for (let i = 0; i < 100; i++) {
+    if (server.exitCode !== null) throw new Error(`vite preview exited (${server.exitCode}); is another preview server (npm test?) running?\n${serverErr}`);
+    try {
+      if ((await fetch(`http://127.0.0.1:${port}/index.html`)).ok) return;
+    } catch {}
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  throw new Error(`vite preview did not answer on port ${port} within 20 s\n${serverErr}`);
+}
 const rows = [];
 const emit = (r) => {
   rows.push(r);
@@ -28,24 +43,48 @@ const emit = (r) => {
 const pct = (a, p) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(a.length * p))];
 
 try {
-  await new Promise((r) => setTimeout(r, 2500));
+  await waitForServer();
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args });
-  // Counts per frame by wrapping the context's methods before the page runs.
+  // Counts per frame by wrapping the context's methods before the page runs. The same wrapping
+  // can leave one pass's draws out (window.__skipPass = 'sea' | 'sky' | 'boat' | 'sim' |
+  // 'surface'): programs are told apart by a uniform only that pass's program has, so the page
+  // needs no hook. The frame's time without a pass, against the whole frame, is what the pass
+  // costs; it works where GPU timer queries do not (SwiftShader's figures are not usable).
   const counting = () => {
     const c = { draws: 0, triangles: 0, uploads: 0, uploadBytes: 0 };
     window.__glCounts = c;
+    window.__skipPass = '';
     const P = WebGL2RenderingContext.prototype;
+    const kinds = new Map();
+    let current = null;
+    const passOf = (gl, prog) => {
+      if (!prog) return '';
+      let k = kinds.get(prog);
+      if (k === undefined) {
+        const has = (u) => gl.getUniformLocation(prog, u) !== null;
+        k = has('uSpongeCells') ? 'sim' : has('uSkyDome') ? 'sea' : has('uSkyDisplay') ? 'sky' : has('uMaterial') ? 'boat' : has('uState') ? 'surface' : 'other';
+        kinds.set(prog, k);
+      }
+      return k;
+    };
     const wrap = (name, f) => {
       const orig = P[name];
       P[name] = function (...a) {
-        f(a);
+        if (f.call(this, a) === false) return undefined;
         return orig.apply(this, a);
       };
     };
-    wrap('drawArrays', (a) => { c.draws++; c.triangles += a[0] === 4 ? a[2] / 3 : 0; });
-    wrap('drawElements', (a) => { c.draws++; c.triangles += a[0] === 4 ? a[1] / 3 : 0; });
-    wrap('drawArraysInstanced', (a) => { c.draws++; c.triangles += a[0] === 4 ? (a[2] / 3) * a[3] : 0; });
-    wrap('drawElementsInstanced', (a) => { c.draws++; c.triangles += a[0] === 4 ? (a[1] / 3) * a[4] : 0; });
+    wrap('useProgram', (a) => { current = a[0]; });
+    const draw = (gl, tris) => {
+      if (window.__skipPass && passOf(gl, current) === window.__skipPass) return false;
+      c.draws++;
+      c.triangles += tris;
+      return true;
+    };
+    wrap('drawArrays', function (a) { return draw(this, a[0] === 4 ? a[2] / 3 : 0); });
+    wrap('drawElements', function (a) { return draw(this, a[0] === 4 ? a[1] / 3 : 0); });
+    wrap('drawArraysInstanced', function (a) { return draw(this, a[0] === 4 ? (a[2] / 3) * a[3] : 0); });
+    wrap('drawElementsInstanced', function (a) { return draw(this, a[0] === 4 ? (a[1] / 3) * a[4] : 0); });
     for (const n of ['bufferData', 'bufferSubData', 'texImage2D', 'texSubImage2D', 'texStorage2D']) {
       wrap(n, (a) => {
         c.uploads++;
@@ -54,7 +93,7 @@ try {
       });
     }
   };
-  for (const quality of only.has('frame') ? ['low', 'medium', 'high'] : []) {
+  for (const quality of only.has('frame') ? qualities : []) {
     for (const [w, h] of [[1280, 720], [640, 360]]) {
       const page = await browser.newPage({ viewport: { width: w, height: h } });
       await page.addInitScript(counting);
@@ -62,7 +101,8 @@ try {
       await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=${quality}`);
       await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
       const startupMs = Date.now() - t0;
-      const r = await page.evaluate(() => {
+      const breakdown = quality === 'low';
+      const r = await page.evaluate((breakdown) => {
         const wf = window.wakefield;
         const gl = wf.canvas.getContext('webgl2');
         const px = new Uint8Array(4);
@@ -80,14 +120,31 @@ try {
         const n = 25;
         for (let i = 0; i < n; i++) ms.push(frame());
         const per = (k) => (c[k] - c0[k]) / n;
-        return {
-          ms, sea: wf.stats.seaTriangles, width: wf.stats.width, height: wf.stats.height,
-          draws: per('draws'), triangles: Math.round(per('triangles')), uploads: per('uploads'), uploadKB: +(per('uploadBytes') / 1024).toFixed(1),
-          gpu: wf.stats.gpuPassMs,
-        };
-      });
+        const counts = { draws: per('draws'), triangles: Math.round(per('triangles')), uploads: per('uploads'), uploadKB: +(per('uploadBytes') / 1024).toFixed(1) };
+        // Where the time goes: rounds of frames with each pass left out in turn, interleaved so
+        // that the machine's drift falls on all of them alike. The fifth percentile of each:
+        // work that only computes is slowed, never sped up, by what else the machine runs.
+        const passMs = {};
+        if (breakdown) {
+          const passes = ['', 'sim', 'surface', 'boat', 'sea', 'sky'];
+          const runs = Object.fromEntries(passes.map((k) => [k, []]));
+          for (let round = 0; round < 12; round++) {
+            for (const k of passes) {
+              window.__skipPass = k;
+              frame();
+              for (let i = 0; i < 3; i++) runs[k].push(frame());
+            }
+          }
+          window.__skipPass = '';
+          const low = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length * 0.05)];
+          const all = low(runs['']);
+          for (const k of passes.slice(1)) passMs[k] = +(all - low(runs[k])).toFixed(1);
+          passMs.frame = +all.toFixed(1);
+        }
+        return { ms, width: wf.stats.width, height: wf.stats.height, counts, passMs, gpu: wf.stats.gpuPassMs };
+      }, breakdown);
       const gpuPassMs = Object.fromEntries(Object.entries(r.gpu).map(([k, v]) => [k, +v.toFixed(2)]));
-      emit({ kind: 'frame', quality, viewport: `${w}x${h}`, buffer: `${r.width}x${r.height}`, medianMs: +pct(r.ms, 0.5).toFixed(1), p95Ms: +pct(r.ms, 0.95).toFixed(1), drawCalls: r.draws, triangles: r.triangles, uploads: r.uploads, uploadKB: r.uploadKB, gpuPassMs, startupMs });
+      emit({ kind: 'frame', quality, viewport: `${w}x${h}`, buffer: `${r.width}x${r.height}`, medianMs: +pct(r.ms, 0.5).toFixed(1), p95Ms: +pct(r.ms, 0.95).toFixed(1), drawCalls: r.counts.draws, triangles: r.counts.triangles, uploads: r.counts.uploads, uploadKB: r.counts.uploadKB, passMs: r.passMs, gpuPassMs, startupMs });
       await page.close();
     }
   }
@@ -147,7 +204,12 @@ try {
   }
   console.log('\n| what | figure |\n|---|---|');
   for (const r of rows) {
-    if (r.kind === 'frame') console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, ${r.uploads} uploads (${r.uploadKB} KB); GPU ${Object.entries(r.gpuPassMs).map(([k, v]) => `${k} ${v}`).join(', ')} ms; start-up ${r.startupMs} ms |`);
+    if (r.kind === 'frame') {
+      const list = (o) => Object.entries(o).map(([k, v]) => `${k} ${v}`).join(', ');
+      const passes = Object.keys(r.passMs).length ? `; passes (left out, ms) ${list(r.passMs)}` : '';
+      const timers = Object.keys(r.gpuPassMs).length ? `; GPU timers (ms) ${list(r.gpuPassMs)}` : '';
+      console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, ${r.uploads} uploads (${r.uploadKB} KB)${passes}${timers}; start-up ${r.startupMs} ms |`);
+    }
     if (r.kind === 'sim') console.log(`| sim step ${r.size}² | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
     if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
     if (r.kind === 'size') console.log(`| JS | page ${r.jsKB} KB raw, ${r.jsGzipKB} KB gzipped; library ${r.libKB} KB, ${r.libGzipKB} KB gzipped |`);
