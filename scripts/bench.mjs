@@ -101,7 +101,7 @@ try {
       await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=${quality}`);
       await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
       const startupMs = Date.now() - t0;
-      const breakdown = quality === 'low';
+      const breakdown = quality === 'low' || process.env.WAKEFIELD_BENCH_BREAKDOWN === 'all';
       const r = await page.evaluate((breakdown) => {
         const wf = window.wakefield;
         const gl = wf.canvas.getContext('webgl2');
