@@ -51,7 +51,7 @@ try {
   // needs no hook. The frame's time without a pass, against the whole frame, is what the pass
   // costs; it works where GPU timer queries do not (SwiftShader's figures are not usable).
   const counting = () => {
-    const c = { draws: 0, triangles: 0, uploads: 0, uploadBytes: 0 };
+    const c = { draws: 0, triangles: 0, bufferUploads: 0, bufferBytes: 0, textureUploads: 0, textureBytes: 0 };
     window.__glCounts = c;
     window.__skipPass = '';
     const P = WebGL2RenderingContext.prototype;
@@ -85,11 +85,12 @@ try {
     wrap('drawElements', function (a) { return draw(this, a[0] === 4 ? a[1] / 3 : 0); });
     wrap('drawArraysInstanced', function (a) { return draw(this, a[0] === 4 ? (a[2] / 3) * a[3] : 0); });
     wrap('drawElementsInstanced', function (a) { return draw(this, a[0] === 4 ? (a[1] / 3) * a[4] : 0); });
-    for (const n of ['bufferData', 'bufferSubData', 'texImage2D', 'texSubImage2D', 'texStorage2D']) {
+    for (const n of ['bufferData', 'bufferSubData', 'texImage2D', 'texSubImage2D', 'texImage3D', 'texSubImage3D']) {
+      const kind = n.startsWith('buffer') ? 'buffer' : 'texture';
       wrap(n, (a) => {
-        c.uploads++;
+        c[`${kind}Uploads`]++;
         const data = a.find((x) => ArrayBuffer.isView(x));
-        if (data) c.uploadBytes += data.byteLength;
+        if (data) c[`${kind}Bytes`] += data.byteLength;
       });
     }
   };
@@ -120,7 +121,7 @@ try {
         const n = 25;
         for (let i = 0; i < n; i++) ms.push(frame());
         const per = (k) => (c[k] - c0[k]) / n;
-        const counts = { draws: per('draws'), triangles: Math.round(per('triangles')), uploads: per('uploads'), uploadKB: +(per('uploadBytes') / 1024).toFixed(1) };
+        const counts = { draws: per('draws'), triangles: Math.round(per('triangles')), bufferUploads: per('bufferUploads'), bufferKB: +(per('bufferBytes') / 1024).toFixed(1), textureUploads: per('textureUploads'), textureKB: +(per('textureBytes') / 1024).toFixed(1) };
         // Where the time goes: rounds of frames with each pass left out in turn, interleaved so
         // that the machine's drift falls on all of them alike. The fifth percentile of each:
         // work that only computes is slowed, never sped up, by what else the machine runs.
@@ -144,7 +145,7 @@ try {
         return { ms, width: wf.stats.width, height: wf.stats.height, counts, passMs, gpu: wf.stats.gpuPassMs };
       }, breakdown);
       const gpuPassMs = Object.fromEntries(Object.entries(r.gpu).map(([k, v]) => [k, +v.toFixed(2)]));
-      emit({ kind: 'frame', quality, viewport: `${w}x${h}`, buffer: `${r.width}x${r.height}`, medianMs: +pct(r.ms, 0.5).toFixed(1), p95Ms: +pct(r.ms, 0.95).toFixed(1), drawCalls: r.counts.draws, triangles: r.counts.triangles, uploads: r.counts.uploads, uploadKB: r.counts.uploadKB, passMs: r.passMs, gpuPassMs, startupMs });
+      emit({ kind: 'frame', quality, viewport: `${w}x${h}`, buffer: `${r.width}x${r.height}`, medianMs: +pct(r.ms, 0.5).toFixed(1), p95Ms: +pct(r.ms, 0.95).toFixed(1), drawCalls: r.counts.draws, triangles: r.counts.triangles, bufferUploads: r.counts.bufferUploads, bufferKB: r.counts.bufferKB, textureUploads: r.counts.textureUploads, textureKB: r.counts.textureKB, passMs: r.passMs, gpuPassMs, startupMs });
       await page.close();
     }
   }
@@ -208,7 +209,7 @@ try {
       const list = (o) => Object.entries(o).map(([k, v]) => `${k} ${v}`).join(', ');
       const passes = Object.keys(r.passMs).length ? `; passes (left out, ms) ${list(r.passMs)}` : '';
       const timers = Object.keys(r.gpuPassMs).length ? `; GPU timers (ms) ${list(r.gpuPassMs)}` : '';
-      console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, ${r.uploads} uploads (${r.uploadKB} KB)${passes}${timers}; start-up ${r.startupMs} ms |`);
+      console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, buffer uploads ${r.bufferUploads} (${r.bufferKB} KB), texture uploads ${r.textureUploads} (${r.textureKB} KB)${passes}${timers}; start-up ${r.startupMs} ms |`);
     }
     if (r.kind === 'sim') console.log(`| sim step ${r.size}² | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
     if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
