@@ -23,6 +23,8 @@ import { createScene, type Scene } from './world/scene.ts';
 
 /** Steps between CPU copies of the water (5 s): a 256² read-back costs about a frame here. */
 const SNAPSHOT_STEPS = 300;
+/** How long a notice about something past (the wake was reset) stays up. */
+const NOTICE_FADE_MS = 6000;
 
 export interface Stats {
   /** Frames rendered. */
@@ -71,6 +73,8 @@ export class Wakefield {
   private readonly intersection: IntersectionObserver | null;
   private readonly off: (() => void)[] = [];
   private readonly noticeListeners = new Set<(message: string | null) => void>();
+  /** Clears a notice that only reports something past (the wake was reset). */
+  private noticeTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly boatState = new Boat();
   private readonly prevBoat = { x: 0, z: 0, headingRad: 0 };
   private readonly pose: BoatPose = { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, rudder: 0, propellerRad: 0 };
@@ -192,6 +196,10 @@ export class Wakefield {
     // does nothing), and make everything again from descriptors on restore.
     this.disposeGpu();
     this.updateRunning();
+    // A lost canvas shows the browser's broken-image mark on white: show the host's own
+    // background behind the notice instead (opacity, not visibility: the canvas keeps its
+    // layout and its focus, so the keys still reach it after the restore).
+    this.canvas.style.opacity = '0';
     this.notice('The graphics context was lost (the GPU was reset or is busy). Waiting for the browser to restore it…');
   }
 
@@ -203,13 +211,14 @@ export class Wakefield {
       this.buildGpu();
       if (this.mesh) this.useMesh(this.mesh);
       this.lost = false;
+      this.canvas.style.opacity = '';
       const snap = this.snapshot;
       if (snap && snap.size === this.sim.params.size) {
         this.sim.restore(snap);
         this.notice(null);
       } else {
         this.sim.reset(this.boatState.x, this.boatState.z);
-        this.notice('The graphics context was restored; the wake was reset.');
+        this.notice('The graphics context was restored; the wake was reset.', NOTICE_FADE_MS);
       }
       this.renderFrame(1, 0);
       this.updateRunning();
@@ -248,8 +257,12 @@ export class Wakefield {
     return () => this.noticeListeners.delete(listener);
   }
 
-  private notice(message: string | null): void {
+  /** Tells the listeners; with `clearAfterMs`, clears the notice again after that long. */
+  private notice(message: string | null, clearAfterMs?: number): void {
+    clearTimeout(this.noticeTimer);
+    this.noticeTimer = undefined;
     for (const l of this.noticeListeners) l(message);
+    if (message && clearAfterMs !== undefined) this.noticeTimer = setTimeout(() => this.notice(null), clearAfterMs);
   }
 
   get running(): boolean {
@@ -331,6 +344,8 @@ export class Wakefield {
     this.intersection?.disconnect();
     for (const f of this.off) f();
     this.off.length = 0;
+    clearTimeout(this.noticeTimer);
+    if (this.lost) this.canvas.style.opacity = '';
     this.noticeListeners.clear();
     this.controls?.dispose();
     this.touch?.dispose();

@@ -1,6 +1,7 @@
 import { createWakefield, type Wakefield } from './app.ts';
 import { OPTION_NAMES, parseTextOptions, type WakefieldOptions } from './options.ts';
 import { showError } from './ui/error-panel.ts';
+import { showNotice } from './ui/notice.ts';
 
 /**
  * `<wake-field>`: Wakefield as an element, in the habits of `<model-viewer>`. Attributes are the
@@ -20,7 +21,6 @@ export class WakeFieldElement extends HTMLElement {
   private readonly root: ShadowRoot;
   private readonly frame: HTMLDivElement;
   private canvas: HTMLCanvasElement | null = null;
-  private noticeEl: HTMLDivElement | null = null;
   private rebuildQueued = false;
 
   constructor() {
@@ -97,7 +97,7 @@ export class WakeFieldElement extends HTMLElement {
     if (boat) wf.setBoat(boat);
     if (camera) wf.setCamera(camera);
     wf.onError((e) => this.report(e, true));
-    wf.onNotice((m) => this.showNotice(m));
+    wf.onNotice((m) => showNotice(this.frame, m));
     wf.ready.then(
       () => {
         if (this.wakefield === wf) this.dispatchEvent(new Event('load'));
@@ -112,27 +112,10 @@ export class WakeFieldElement extends HTMLElement {
     this.dispatchEvent(new CustomEvent('error', { detail: e }));
   }
 
-  private showNotice(message: string | null): void {
-    if (!message) {
-      this.noticeEl?.remove();
-      this.noticeEl = null;
-      return;
-    }
-    if (!this.noticeEl) {
-      this.noticeEl = this.ownerDocument.createElement('div');
-      this.noticeEl.className = 'wf-notice';
-      this.noticeEl.setAttribute('role', 'status');
-      Object.assign(this.noticeEl.style, { position: 'absolute', left: '50%', bottom: '12px', transform: 'translateX(-50%)', padding: '6px 12px', borderRadius: '6px', background: 'rgba(10, 20, 35, 0.85)', maxWidth: '90%' });
-      this.frame.append(this.noticeEl);
-    }
-    this.noticeEl.textContent = message;
-  }
-
   private teardown(keepCanvas = false): void {
     this.wakefield?.destroy();
     this.wakefield = null;
-    this.noticeEl?.remove();
-    this.noticeEl = null;
+    showNotice(this.frame, null);
     if (!keepCanvas) {
       this.canvas?.remove();
       this.canvas = null;

@@ -1,8 +1,10 @@
 // The page entry: options from the URL, one Wakefield on the page's canvas, window.wakefield
-// for tests and the console. Every failure ends in the error panel, in words.
+// for tests and the console. Every failure ends in the error panel, in words; passing trouble
+// (a lost graphics context) in a notice.
 import { createWakefield, type Wakefield } from './app.ts';
 import { parseTextOptions } from './options.ts';
 import { showError } from './ui/error-panel.ts';
+import { showNotice } from './ui/notice.ts';
 
 declare global {
   interface Window {
@@ -28,6 +30,7 @@ try {
   // The page is the app: its canvas takes the keys from the start.
   canvas.focus({ preventScroll: true });
   wf.onError(report);
+  wf.onNotice((m) => showNotice(root, m));
   wf.ready.then(
     () => (document.documentElement.dataset.state = 'ready'),
     (e) => report(e),

@@ -265,6 +265,48 @@ test.describe('context loss', () => {
     expect(r.live).toBeGreaterThan(10);
     expect(r.glError).toBe(0);
   });
+
+  test('the page says so too; lost before its first copy, the wake restarts calm and the notice says why', async ({ page, open }, testInfo) => {
+    await page.setViewportSize({ width: 480, height: 270 });
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    const lostText = await page.evaluate(async () => {
+      const wf = window.wakefield!;
+      wf.setBoat({ throttle: 1 });
+      wf.step(120); // under the 300 steps of the first CPU copy
+      const canvas = document.querySelector('canvas')!;
+      const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
+      // A lost context hands out no extensions: keep this one for the restore.
+      const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt = ext;
+      ext.loseContext();
+      await lost;
+      return { notice: document.querySelector('#app .wf-notice')?.textContent ?? '', focused: document.activeElement === canvas };
+    });
+    expect(lostText.notice).toContain('graphics context was lost');
+    expect(lostText.focused, 'the canvas keeps the keys while its context is lost').toBe(true);
+    await expect(page.locator('#app .wf-notice')).toBeVisible();
+    await page.screenshot({ path: testInfo.outputPath('page-context-lost.png') });
+    const r = await page.evaluate(async () => {
+      const wf = window.wakefield!;
+      const canvas = document.querySelector('canvas')!;
+      const gl = canvas.getContext('webgl2')!;
+      const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
+      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt.restoreContext();
+      await restored;
+      await new Promise((res) => setTimeout(res, 50));
+      const water = wf.readWater();
+      let maxH = 0;
+      for (let k = 0; k < water.height.length; k++) maxH = Math.max(maxH, Math.abs(water.height[k]));
+      return { notice: document.querySelector('#app .wf-notice')?.textContent ?? null, maxH, glError: gl.getError(), focused: document.activeElement === canvas };
+    });
+    expect(r.notice).toContain('the wake was reset');
+    expect(r.maxH).toBe(0);
+    expect(r.glError).toBe(0);
+    expect(r.focused).toBe(true);
+    await page.screenshot({ path: testInfo.outputPath('page-context-restored.png') });
+    // The reset notice reports something past: it goes by itself (after 6 s).
+    await expect(page.locator('#app .wf-notice')).toHaveCount(0, { timeout: 15_000 });
+  });
 });
 
 test.describe('capability fallbacks', () => {
