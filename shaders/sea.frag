@@ -69,7 +69,10 @@ void main() {
 
   // Foam and spray: white where the spray passes the threshold, broken up by the noise.
   float spray = surf.a * vSimFade;
-  float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.25, spray * 2.0 * fine.b);
+  float f = 2.0 * fine.b;
+  float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.3, spray * f);
+  // Even dense foam is mottled, water showing through where the noise is low.
+  foam *= 0.5 + 0.5 * smoothstep(0.25, 1.1, f);
   vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
   col = mix(col, foamColor, foam);
 

@@ -95,7 +95,7 @@ export class SeaRenderer {
       .vec3('uWaterColor', 0.006, 0.028, 0.05)
       .float('uDetailTileM', DETAIL_TILE_M)
       .float('uHazeM', 3500)
-      .float('uFoamThreshold', 0.4);
+      .float('uFoamThreshold', 0.12);
   }
 
   /** Chooses the grid's nodes for this view (CPU; no GL). */
