@@ -319,6 +319,36 @@ export class Wakefield {
     return this.sim.read();
   }
 
+  /**
+   * Puts the water back from a `readWater()` copy of the same size and cell size (from this
+   * instance or another one): the domain goes where the copy was, so set the boat back too.
+   * It is how `<wake-field>` keeps its wake across a rebuild. A copy that does not fit, or holds
+   * a value that is not finite, is refused with a TypeError and the water stays as it was.
+   */
+  writeWater(water: WaterSnapshot): void {
+    if (this.destroyed) throw new Error('writeWater(): this Wakefield was destroyed.');
+    const { size, cellSizeM } = this.sim.params;
+    if (!water || typeof water !== 'object') throw new TypeError('writeWater: expected a copy from readWater().');
+    if (water.size !== size || water.cellSizeM !== cellSizeM) {
+      throw new TypeError(`writeWater: the copy is ${String(water.size)}² cells of ${String(water.cellSizeM)} m; this water is ${size}² cells of ${cellSizeM} m.`);
+    }
+    if (!Number.isFinite(water.originX) || !Number.isFinite(water.originZ)) throw new TypeError('writeWater: originX and originZ must be finite numbers.');
+    for (const name of ['height', 'velocity', 'spray'] as const) {
+      const a = water[name];
+      if (!(a instanceof Float32Array) || a.length !== size * size) throw new TypeError(`writeWater: ${name} must be a Float32Array of ${size * size} values.`);
+      for (let k = 0; k < a.length; k++) {
+        if (!Number.isFinite(a[k])) throw new TypeError(`writeWater: ${name}[${k}] is ${a[k]}, not a finite number.`);
+      }
+    }
+    const copy: WaterSnapshot = { ...water, height: water.height.slice(), velocity: water.velocity.slice(), spray: water.spray.slice() };
+    // Kept as the CPU copy too, so a context loss right after puts this water back.
+    this.snapshot = copy;
+    if (this.lost) return;
+    this.sim.restore(copy);
+    // Before `ready` the first frame is still to come; after it, show the water now.
+    if (this.mesh) this.renderFrame(1, 0);
+  }
+
   get stats(): Stats {
     const s = this.statsState;
     s.liveObjects = this.ctx.resources.live();

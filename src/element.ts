@@ -1,4 +1,5 @@
 import { createWakefield, type Wakefield } from './app.ts';
+import type { WaterSnapshot } from './sim/water-sim.ts';
 import { OPTION_NAMES, parseTextOptions, type WakefieldOptions } from './options.ts';
 import { showError } from './ui/error-panel.ts';
 import { showNotice } from './ui/notice.ts';
@@ -78,6 +79,14 @@ export class WakeFieldElement extends HTMLElement {
     const before = this.wakefield;
     const boat = before?.boat;
     const camera = before?.camera;
+    // The wake carries over too, where the new water has the same cells (not across a
+    // quality or simSize change). A lost context gives its last copy; with none yet, calm water.
+    let water: WaterSnapshot | null = null;
+    try {
+      water = before ? before.readWater() : null;
+    } catch {
+      water = null;
+    }
     this.teardown();
     this.frame.querySelector('.wf-error')?.remove();
     const doc = this.ownerDocument;
@@ -96,6 +105,7 @@ export class WakeFieldElement extends HTMLElement {
     this.wakefield = wf;
     if (boat) wf.setBoat(boat);
     if (camera) wf.setCamera(camera);
+    if (water && water.size === wf.options.simSize) wf.writeWater(water);
     wf.onError((e) => this.report(e, true));
     wf.onNotice((m) => showNotice(this.frame, m));
     wf.ready.then(

@@ -95,6 +95,89 @@ test.describe('embedding', () => {
     expect(r.panel).toContain('must be one of');
   });
 
+  test('a rebuild keeps the wake where the cells match, and starts calm where they do not', async ({ page }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('csp') as El;
+      const first = el.wakefield!;
+      first.setBoat({ throttle: 1 });
+      first.step(120);
+      const before = first.readWater();
+      const boat = first.boat;
+      el.setAttribute('seed', '7');
+      await new Promise((res) => el.addEventListener('load', res, { once: true }));
+      const second = el.wakefield!;
+      const kept = second.readWater();
+      let maxDiff = 0, maxH = 0;
+      for (let k = 0; k < before.height.length; k++) {
+        maxDiff = Math.max(maxDiff, Math.abs(kept.height[k] - before.height[k]), Math.abs(kept.velocity[k] - before.velocity[k]), Math.abs(kept.spray[k] - before.spray[k]));
+        maxH = Math.max(maxH, Math.abs(before.height[k]));
+      }
+      const boatAfter = second.boat;
+      // The sim goes on from the kept water.
+      second.step(30);
+      const onward = second.readWater();
+      el.setAttribute('simsize', '128');
+      await new Promise((res) => el.addEventListener('load', res, { once: true }));
+      const third = el.wakefield!;
+      const calm = third.readWater();
+      return {
+        rebuilt: first !== second && second !== third,
+        maxH, maxDiff,
+        sameOrigin: kept.originX === before.originX && kept.originZ === before.originZ,
+        boatSame: JSON.stringify(boatAfter) === JSON.stringify(boat),
+        onwardFinite: onward.height.every(Number.isFinite),
+        calmSize: calm.size,
+        calmMax: calm.height.reduce((m, h) => Math.max(m, Math.abs(h)), 0),
+      };
+    });
+    expect(r.rebuilt).toBe(true);
+    expect(r.maxH).toBeGreaterThan(0.02);
+    expect(r.maxDiff).toBeLessThan(1e-6);
+    expect(r.sameOrigin).toBe(true);
+    expect(r.boatSame).toBe(true);
+    expect(r.onwardFinite).toBe(true);
+    expect(r.calmSize).toBe(128);
+    expect(r.calmMax).toBe(0);
+  });
+
+  test('writeWater refuses a copy that does not fit, naming what is wrong, and keeps the water', async ({ page }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    const r = await page.evaluate(() => {
+      const wf = (document.getElementById('csp') as El).wakefield!;
+      wf.setBoat({ throttle: 1 });
+      wf.step(60);
+      const good = wf.readWater();
+      const tryWrite = (w: unknown): string => {
+        try {
+          wf.writeWater(w as typeof good);
+          return 'accepted';
+        } catch (e) {
+          return `${(e as Error).name}: ${(e as Error).message}`;
+        }
+      };
+      const bad = good.height.slice();
+      bad[1234] = NaN;
+      const out = {
+        small: tryWrite({ ...good, size: 128, height: new Float32Array(128 * 128), velocity: new Float32Array(128 * 128), spray: new Float32Array(128 * 128) }),
+        nan: tryWrite({ ...good, height: bad }),
+        short: tryWrite({ ...good, spray: new Float32Array(10) }),
+        none: tryWrite(null),
+        unchanged: false,
+      };
+      const now = wf.readWater();
+      out.unchanged = now.height.every((h, k) => h === good.height[k]);
+      return out;
+    });
+    expect(r.small).toBe('TypeError: writeWater: the copy is 128² cells of 0.5 m; this water is 256² cells of 0.5 m.');
+    expect(r.nan).toBe('TypeError: writeWater: height[1234] is NaN, not a finite number.');
+    expect(r.short).toBe('TypeError: writeWater: spray must be a Float32Array of 65536 values.');
+    expect(r.none).toBe('TypeError: writeWater: expected a copy from readWater().');
+    expect(r.unchanged).toBe(true);
+  });
+
   test('under a strict Content Security Policy it runs with no violation', async ({ page }) => {
     const violations: string[] = [];
     await page.exposeFunction('reportViolation', (v: string) => violations.push(v));
