@@ -1,10 +1,12 @@
 import { defineConfig } from 'vite';
 import { resolve } from 'node:path';
+import { glslStrip } from './scripts/glsl-strip.ts';
 
 // The page is built as a static site with relative asset URLs (base './'), so dist/ works from
 // any static host and from a sub-path.
 export default defineConfig({
   base: './',
+  plugins: [glslStrip()],
   // A missing file is a 404, not index.html: the page and the examples are separate pages.
   appType: 'mpa',
   build: {
