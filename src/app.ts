@@ -1,4 +1,4 @@
-import { createContext, probeCapabilities, type GLContext } from './gl/context.ts';
+import { createContext, isSoftwareRenderer, probeCapabilities, type GLContext } from './gl/context.ts';
 import { WakefieldError } from './errors.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { hullFromBounds } from './sim/hull.ts';
@@ -99,7 +99,7 @@ export class Wakefield {
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
     this.canvas = canvas;
-    this.options = resolveOptions(options);
+    this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.cameraState.mode = this.options.camera;
     // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
     this.ctx = createContext(canvas, { antialias: QUALITY_ANTIALIAS[this.options.quality] });

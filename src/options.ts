@@ -12,8 +12,11 @@ export interface WakefieldOptions {
   seed?: number;
   /** Starting camera. */
   camera?: 'first' | 'chase';
-  /** Render resolution scale and default simulation size. */
-  quality?: 'low' | 'medium' | 'high';
+  /**
+   * Render resolution scale and default simulation size. 'auto' (the default) is 'medium',
+   * or 'low' where the browser draws WebGL in software (SwiftShader, llvmpipe…).
+   */
+  quality?: 'auto' | 'low' | 'medium' | 'high';
   /** Simulation cells per side (overrides the quality's default). */
   simSize?: number;
   /** URL of the boat's OBJ model. */
@@ -26,6 +29,7 @@ export interface WakefieldOptions {
   debug?: 'none' | 'sim';
 }
 
+/** What createWakefield runs with: every option set, 'auto' quality already chosen. */
 export interface ResolvedOptions {
   clock: 'realtime' | 'manual';
   seed: number;
@@ -62,7 +66,7 @@ const SCHEMA: Record<keyof ResolvedOptions, Kind> = {
   clock: { type: 'enum', values: ['realtime', 'manual'] },
   seed: { type: 'int', min: 0, max: 0xffffffff },
   camera: { type: 'enum', values: ['first', 'chase'] },
-  quality: { type: 'enum', values: ['low', 'medium', 'high'] },
+  quality: { type: 'enum', values: ['auto', 'low', 'medium', 'high'] },
   simSize: { type: 'int', min: SIM_SIZE_MIN, max: SIM_SIZE_MAX, multipleOf: 16 },
   model: { type: 'url' },
   controls: { type: 'bool' },
@@ -118,12 +122,15 @@ function coerce(name: keyof ResolvedOptions, value: unknown, fromText: boolean):
   }
 }
 
-function defaults(): ResolvedOptions {
+/** Options while being resolved: quality may still be 'auto'. */
+type Draft = Omit<ResolvedOptions, 'quality'> & { quality: ResolvedOptions['quality'] | 'auto' };
+
+function defaults(): Draft {
   return {
     clock: 'realtime',
     seed: 1,
     camera: 'chase',
-    quality: 'medium',
+    quality: 'auto',
     simSize: 0,
     model: DEFAULT_MODEL,
     controls: true,
@@ -132,15 +139,22 @@ function defaults(): ResolvedOptions {
   };
 }
 
-function finish(out: ResolvedOptions, simSizeGiven: boolean): ResolvedOptions {
-  if (!simSizeGiven) out.simSize = QUALITY_SIM_SIZE[out.quality];
+function finish(draft: Draft, simSizeGiven: boolean, softwareRenderer: () => boolean): ResolvedOptions {
+  // A software renderer takes 5–7 times as long for a 'medium' frame as for a 'low' one
+  // (BENCHMARKS.md): 'auto' picks what the machine can draw at a usable rate.
+  const quality = draft.quality === 'auto' ? (softwareRenderer() ? 'low' : 'medium') : draft.quality;
+  const out: ResolvedOptions = { ...draft, quality };
+  if (!simSizeGiven) out.simSize = QUALITY_SIM_SIZE[quality];
   return out;
 }
 
-/** Validates options given in JavaScript; `undefined` values mean "the default". */
-export function resolveOptions(options: WakefieldOptions | undefined): ResolvedOptions {
+/**
+ * Validates options given in JavaScript; `undefined` values mean "the default".
+ * `softwareRenderer` is asked only when quality is 'auto' (the app passes a probe of the GPU).
+ */
+export function resolveOptions(options: WakefieldOptions | undefined, softwareRenderer: () => boolean = () => false): ResolvedOptions {
   const out = defaults();
-  if (options === undefined || options === null) return finish(out, false);
+  if (options === undefined || options === null) return finish(out, false, softwareRenderer);
   if (typeof options !== 'object') {
     throw new OptionError('options', `Options must be an object (got ${typeof options}).`);
   }
@@ -151,7 +165,7 @@ export function resolveOptions(options: WakefieldOptions | undefined): ResolvedO
     (out as unknown as Record<string, unknown>)[name] = coerce(name as keyof ResolvedOptions, value, false);
     if (name === 'simSize') simSizeGiven = true;
   }
-  return finish(out, simSizeGiven);
+  return finish(out, simSizeGiven, softwareRenderer);
 }
 
 /** Turns text options (URL parameters, element attributes) into WakefieldOptions, validating each. */

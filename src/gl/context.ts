@@ -76,6 +76,26 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
   return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter() };
 }
 
+/** Renderers that draw WebGL on the CPU, by the names browsers report for them. */
+const SOFTWARE_RENDERER = /SwiftShader|llvmpipe|softpipe|lavapipe|Software Rasterizer|Microsoft Basic Render/i;
+let softwareRenderer: boolean | undefined;
+
+/**
+ * Whether this browser draws WebGL in software, asked once per page on a throwaway context (the
+ * real one cannot be made before its antialias attribute is known, which depends on the answer).
+ * False where there is no WebGL2 at all: createContext then says what is missing.
+ */
+export function isSoftwareRenderer(doc: Document): boolean {
+  if (softwareRenderer !== undefined) return softwareRenderer;
+  const gl = doc.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  softwareRenderer = SOFTWARE_RENDERER.test(name);
+  return softwareRenderer;
+}
+
 /** Probes the context once; exported so a context made elsewhere can be described the same way. */
 export function probeCapabilities(gl: WebGL2RenderingContext): Capabilities {
   const colorFloat = gl.getExtension('EXT_color_buffer_float') !== null;

@@ -90,7 +90,7 @@ test.describe('embedding', () => {
     expect(r.rebuilt).toBe(true);
     expect(r.quality).toBe('medium');
     expect(r.boatKept).toBe(12);
-    expect(r.errors).toEqual([`Option "quality" must be one of 'low', 'medium', 'high' (got "ultra").`]);
+    expect(r.errors).toEqual([`Option "quality" must be one of 'auto', 'low', 'medium', 'high' (got "ultra").`]);
     expect(r.stillSame).toBe(true);
     expect(r.panel).toContain('must be one of');
   });

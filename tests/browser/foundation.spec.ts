@@ -62,12 +62,34 @@ test.describe('foundation', () => {
   test('an invalid option shows the error panel, in words', async ({ page, open }) => {
     await open({ quality: 'ultra' });
     await expect(page.locator('.wf-error')).toBeVisible();
-    await expect(page.locator('.wf-error')).toContainText(`Option "quality" must be one of 'low', 'medium', 'high' (got "ultra").`);
+    await expect(page.locator('.wf-error')).toContainText(`Option "quality" must be one of 'auto', 'low', 'medium', 'high' (got "ultra").`);
     await expect(page.locator('.wf-error')).toHaveScreenshot('error-panel.png', { maxDiffPixelRatio: 0.02 });
     const unknown = await page.evaluate(() => (window.wakefieldError as Error).message);
     expect(unknown).toContain('quality');
     await open({ simSzie: 'big' });
     await expect(page.locator('.wf-error')).toContainText('Unknown option "simSzie"');
+  });
+
+  test("quality 'auto' picks 'low' on this software renderer and 'medium' on a GPU", async ({ page, open }) => {
+    await page.setViewportSize({ width: 320, height: 180 });
+    await open({ clock: 'manual', hud: false });
+    const sw = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      const gl = wf.canvas.getContext('webgl2')!;
+      return { quality: wf.options.quality, simSize: wf.options.simSize, antialias: gl.getContextAttributes()!.antialias, buffer: wf.canvas.width };
+    });
+    // SwiftShader here: half the pixels and no MSAA, the 256² sim.
+    expect(sw).toEqual({ quality: 'low', simSize: 256, antialias: false, buffer: 160 });
+    // The same page where the renderer's name is a real GPU's.
+    await page.addInitScript(() => {
+      const get = WebGL2RenderingContext.prototype.getParameter;
+      WebGL2RenderingContext.prototype.getParameter = function (p: number) {
+        return p === 0x9246 ? 'ANGLE (NVIDIA, NVIDIA H100 Direct3D11 vs_5_0 ps_5_0)' : get.call(this, p); // UNMASKED_RENDERER_WEBGL
+      };
+    });
+    await open({ clock: 'manual', hud: false, quality: 'auto' });
+    const hw = await page.evaluate(() => ({ quality: window.wakefield!.options.quality, simSize: window.wakefield!.options.simSize }));
+    expect(hw).toEqual({ quality: 'medium', simSize: 512 });
   });
 
   test('the real-time loop runs fixed steps and step(n) runs exactly n', async ({ page, open }) => {

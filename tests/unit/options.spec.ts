@@ -10,6 +10,22 @@ test('defaults: realtime, chase, medium, sim size from quality', () => {
   expect(resolveOptions({ quality: 'low', simSize: 128 }).simSize).toBe(128);
 });
 
+test("quality 'auto' (the default) is 'medium', or 'low' on a software renderer, asked only when needed", () => {
+  let asked = 0;
+  const software = () => (asked++, true);
+  expect(resolveOptions(undefined, software)).toMatchObject({ quality: 'low', simSize: 256 });
+  expect(resolveOptions({ quality: 'auto', simSize: 128 }, software)).toMatchObject({ quality: 'low', simSize: 128 });
+  expect(resolveOptions({ quality: 'auto' }, () => false)).toMatchObject({ quality: 'medium', simSize: 512 });
+  expect(asked).toBe(2);
+  // A quality given outright is kept, and the renderer is not probed.
+  expect(resolveOptions({ quality: 'high' }, software).quality).toBe('high');
+  expect(parseTextOptions([['quality', 'auto']])).toEqual({ quality: 'auto' });
+  expect(asked).toBe(2);
+  // A bad option is refused before anything is probed.
+  expect(() => resolveOptions({ seed: -1 }, software)).toThrow(OptionError);
+  expect(asked).toBe(2);
+});
+
 test('text options are typed: integers, booleans, enums', () => {
   const o = parseTextOptions(new URLSearchParams('clock=manual&seed=42&hud=false&controls&simSize=64&camera=first').entries());
   expect(o).toEqual({ clock: 'manual', seed: 42, hud: false, controls: true, simSize: 64, camera: 'first' });
@@ -37,7 +53,7 @@ test('an unknown option is named, with the known ones listed', () => {
 
 test('a malformed value names the option and the allowed values', () => {
   const q = optionError(() => resolveOptions({ quality: 'ultra' as never }));
-  expect(q.message).toBe(`Option "quality" must be one of 'low', 'medium', 'high' (got "ultra").`);
+  expect(q.message).toBe(`Option "quality" must be one of 'auto', 'low', 'medium', 'high' (got "ultra").`);
   const c = optionError(() => parseTextOptions([['clock', 'fast']]));
   expect(c.message).toContain(`'realtime', 'manual'`);
   for (const bad of ['abc', '-1', '1.5', '4294967296', '']) {
