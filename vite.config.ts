@@ -7,6 +7,7 @@ import { glslStrip } from './scripts/glsl-strip.ts';
 export default defineConfig({
   base: './',
   plugins: [glslStrip()],
+  define: { __WAKEFIELD_LIBRARY__: 'false' },
   // A missing file is a 404, not index.html: the page and the examples are separate pages.
   appType: 'mpa',
   build: {

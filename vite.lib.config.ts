@@ -8,6 +8,7 @@ import { glslStrip } from './scripts/glsl-strip.ts';
 export default defineConfig({
   publicDir: false,
   plugins: [glslStrip()],
+  define: { __WAKEFIELD_LIBRARY__: 'true' },
   build: {
     outDir: 'dist',
     emptyOutDir: false,

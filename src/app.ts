@@ -54,6 +54,8 @@ export class Wakefield {
   readonly ready: Promise<void>;
   readonly options: Readonly<ResolvedOptions>;
   readonly canvas: HTMLCanvasElement;
+  /** Whether the model URL came from the options (else the default, found beside the code). */
+  private readonly modelGiven: boolean;
   // The GL side, rebuilt from descriptors (options, scene, mesh) when a lost context returns.
   private ctx: GLContext;
   private readonly scene: Scene;
@@ -100,6 +102,7 @@ export class Wakefield {
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
     this.canvas = canvas;
     this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
+    this.modelGiven = typeof options?.model === 'string';
     this.cameraState.mode = this.options.camera;
     // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
     this.ctx = createContext(canvas, { antialias: QUALITY_ANTIALIAS[this.options.quality] });
@@ -152,7 +155,11 @@ export class Wakefield {
   }
 
   private async init(): Promise<void> {
-    const url = new URL(this.options.model, this.canvas.ownerDocument.baseURI).href;
+    // A model given is relative to the page, as any URL on it is. The default one ships beside
+    // the library (dist/models/ next to dist/wakefield.js), so there it is found relative to
+    // the library's own file wherever a site serves it; the page keeps it beside index.html.
+    const base = __WAKEFIELD_LIBRARY__ && !this.modelGiven ? import.meta.url : this.canvas.ownerDocument.baseURI;
+    const url = new URL(this.options.model, base).href;
     let mesh: ObjMesh;
     try {
       mesh = await loadObj(url);

@@ -178,6 +178,34 @@ test.describe('embedding', () => {
     expect(r.unchanged).toBe(true);
   });
 
+  test('the library finds its default model beside its own file, not beside the page', async ({ page }) => {
+    const models: string[] = [];
+    page.on('request', (r) => {
+      if (r.url().endsWith('.obj')) models.push(new URL(r.url()).pathname);
+    });
+    await page.goto('examples/embed.html'); // a page one folder down from dist/wakefield.js
+    await loaded(page, '#left');
+    models.length = 0;
+    const r = await page.evaluate(async () => {
+      const lib = (await import(new URL('../wakefield.js', location.href).href)) as typeof import('../../src/index.ts');
+      const canvas = document.createElement('canvas');
+      Object.assign(canvas.style, { width: '160px', height: '90px' });
+      document.body.append(canvas);
+      const wf = lib.createWakefield(canvas, { clock: 'manual', quality: 'low', hud: false, controls: false });
+      await wf.ready;
+      const frames = wf.stats.frames;
+      wf.destroy();
+      // A model given is still relative to the page.
+      const given = lib.createWakefield(canvas, { clock: 'manual', quality: 'low', hud: false, controls: false, model: 'no-such-boat.obj' });
+      const error = await given.ready.then(() => '', (e: Error) => e.message);
+      given.destroy();
+      return { frames, error };
+    });
+    expect(r.frames).toBeGreaterThan(0);
+    expect(models).toEqual(['/models/boat.obj', '/examples/no-such-boat.obj']);
+    expect(r.error).toContain('no-such-boat.obj');
+  });
+
   test('under a strict Content Security Policy it runs with no violation', async ({ page }) => {
     const violations: string[] = [];
     await page.exposeFunction('reportViolation', (v: string) => violations.push(v));
