@@ -3,8 +3,8 @@ import { resolve } from 'node:path';
 import { glslStrip } from './scripts/glsl-strip.ts';
 
 // The library: dist/wakefield.js, one ES module (shaders inlined as text), next to the page's
-// files so its default model (models/boat.obj, relative to the embedding document) can be
-// served from the same place. Types come from tsc (tsconfig.lib.json).
+// files: its default model, models/boat.obj, is found relative to the library's own file
+// (import.meta.url), so dist/models/ must travel with it. Types come from tsc (tsconfig.lib.json).
 export default defineConfig({
   publicDir: false,
   plugins: [glslStrip()],

@@ -77,6 +77,9 @@ export class Wakefield {
   private readonly noticeListeners = new Set<(message: string | null) => void>();
   /** Clears a notice that only reports something past (the wake was reset). */
   private noticeTimer: ReturnType<typeof setTimeout> | undefined;
+  private noticeShown = false;
+  /** The canvas's own inline opacity, put back when a lost context returns. */
+  private opacityBeforeLoss = '';
   private readonly boatState = new Boat();
   private readonly prevBoat = { x: 0, z: 0, headingRad: 0 };
   private readonly pose: BoatPose = { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, rudder: 0, propellerRad: 0 };
@@ -169,8 +172,11 @@ export class Wakefield {
     }
     if (this.destroyed) return;
     this.mesh = mesh;
-    this.useMesh(mesh);
-    this.renderFrame(1, 0);
+    // Lost while the model loaded: the restore makes its GPU side and draws the first frame.
+    if (!this.lost) {
+      this.useMesh(mesh);
+      this.renderFrame(1, 0);
+    }
     if (this.options.clock === 'realtime') this.start();
   }
 
@@ -206,6 +212,7 @@ export class Wakefield {
     // A lost canvas shows the browser's broken-image mark on white: show the host's own
     // background behind the notice instead (opacity, not visibility: the canvas keeps its
     // layout and its focus, so the keys still reach it after the restore).
+    this.opacityBeforeLoss = this.canvas.style.opacity;
     this.canvas.style.opacity = '0';
     this.notice('The graphics context was lost (the GPU was reset or is busy). Waiting for the browser to restore it…');
   }
@@ -218,7 +225,7 @@ export class Wakefield {
       this.buildGpu();
       if (this.mesh) this.useMesh(this.mesh);
       this.lost = false;
-      this.canvas.style.opacity = '';
+      this.canvas.style.opacity = this.opacityBeforeLoss;
       const snap = this.snapshot;
       if (snap && snap.size === this.sim.params.size) {
         this.sim.restore(snap);
@@ -230,6 +237,8 @@ export class Wakefield {
       this.renderFrame(1, 0);
       this.updateRunning();
     } catch (err) {
+      this.canvas.style.opacity = this.opacityBeforeLoss;
+      this.notice(null);
       this.fail(err);
     }
   }
@@ -268,6 +277,7 @@ export class Wakefield {
   private notice(message: string | null, clearAfterMs?: number): void {
     clearTimeout(this.noticeTimer);
     this.noticeTimer = undefined;
+    this.noticeShown = message !== null;
     for (const l of this.noticeListeners) l(message);
     if (message && clearAfterMs !== undefined) this.noticeTimer = setTimeout(() => this.notice(null), clearAfterMs);
   }
@@ -381,8 +391,10 @@ export class Wakefield {
     this.intersection?.disconnect();
     for (const f of this.off) f();
     this.off.length = 0;
+    // A notice still showing goes with the instance (listeners may own the element showing it).
+    if (this.noticeShown) this.notice(null);
     clearTimeout(this.noticeTimer);
-    if (this.lost) this.canvas.style.opacity = '';
+    if (this.lost) this.canvas.style.opacity = this.opacityBeforeLoss;
     this.noticeListeners.clear();
     this.controls?.dispose();
     this.touch?.dispose();

@@ -9,8 +9,9 @@ import { showNotice } from './ui/notice.ts';
  * options; it fills its box; its canvas lives in an open shadow root (host CSS neither leaks in
  * nor out); `element.wakefield` is its instance once connected; it fires `load` when ready and
  * `error` (a CustomEvent whose detail is the error) when something fails. Changing an attribute
- * rebuilds the instance with the new options (the boat's and camera's state carry over), or, if
- * the value is invalid, is refused with an error while the running instance stays.
+ * rebuilds the instance with the new options (the boat's, the camera's and, at the same sim
+ * size, the water's state carry over), or, if the value is invalid, is refused with an error
+ * while the running instance stays. After a failure, fixing an attribute builds it again.
  */
 export class WakeFieldElement extends HTMLElement {
   static get observedAttributes(): string[] {
@@ -48,7 +49,8 @@ export class WakeFieldElement extends HTMLElement {
   }
 
   attributeChangedCallback(_name: string, oldValue: string | null, newValue: string | null): void {
-    if (oldValue === newValue || !this.isConnected || !this.wakefield) return;
+    // Also after a failure (no instance): fixing the attribute that failed builds it again.
+    if (oldValue === newValue || !this.isConnected) return;
     // Several attributes set in one task rebuild once.
     if (this.rebuildQueued) return;
     this.rebuildQueued = true;
@@ -105,7 +107,13 @@ export class WakeFieldElement extends HTMLElement {
     this.wakefield = wf;
     if (boat) wf.setBoat(boat);
     if (camera) wf.setCamera(camera);
-    if (water && water.size === wf.options.simSize) wf.writeWater(water);
+    if (water && water.size === wf.options.simSize) {
+      try {
+        wf.writeWater(water);
+      } catch {
+        // Water that cannot be put back (it diverged to a non-finite value) stays calm.
+      }
+    }
     wf.onError((e) => this.report(e, true));
     wf.onNotice((m) => showNotice(this.frame, m));
     wf.ready.then(

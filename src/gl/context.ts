@@ -88,9 +88,15 @@ let softwareRenderer: boolean | undefined;
 export function isSoftwareRenderer(doc: Document): boolean {
   if (softwareRenderer !== undefined) return softwareRenderer;
   const gl = doc.createElement('canvas').getContext('webgl2');
-  if (!gl) return false;
-  const info = gl.getExtension('WEBGL_debug_renderer_info');
-  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+  // No answer to keep from a context born lost (the GPU is resetting): ask again next time.
+  if (!gl || gl.isContextLost()) return false;
+  let name = String(gl.getParameter(gl.RENDERER) ?? '');
+  // Chromium and Safari mask RENDERER as 'WebKit WebGL' and tell the real name through the
+  // extension; Firefox tells it here and warns that the extension is deprecated.
+  if (/^WebKit WebGL$/i.test(name)) {
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    if (info) name = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? '');
+  }
   gl.getExtension('WEBGL_lose_context')?.loseContext();
   softwareRenderer = SOFTWARE_RENDERER.test(name);
   return softwareRenderer;

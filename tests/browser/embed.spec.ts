@@ -420,6 +420,86 @@ test.describe('context loss', () => {
   });
 });
 
+test.describe('context loss, the edges', () => {
+  test('lost while the model loads: ready still resolves, and the restore draws the boat', async ({ page }) => {
+    let release!: () => void;
+    const held = new Promise<void>((res) => (release = res));
+    await page.route('**/held/boat.obj', async (route) => {
+      await held;
+      await route.fulfill({ response: await route.fetch({ url: new URL('/models/boat.obj', route.request().url()).href }) });
+    });
+    await page.goto('examples/embed.html');
+    await loaded(page, '#left');
+    await page.evaluate(() => {
+      const canvas = document.createElement('canvas');
+      canvas.id = 'held';
+      Object.assign(canvas.style, { width: '160px', height: '90px', opacity: '0.9' });
+      document.body.append(canvas);
+      const w = window as unknown as { held: unknown; heldNotices: (string | null)[]; heldExt: WEBGL_lose_context; heldReady: Promise<string> };
+      w.heldNotices = [];
+      return import(new URL('../wakefield.js', location.href).href).then((lib: typeof import('../../src/index.ts')) => {
+        const wf = lib.createWakefield(canvas, { clock: 'manual', quality: 'low', hud: false, controls: false, model: '/held/boat.obj' });
+        wf.onNotice((m) => w.heldNotices.push(m));
+        w.held = wf;
+        w.heldReady = wf.ready.then(() => 'ready', (e: Error) => `rejected: ${e.message}`);
+        w.heldExt = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+        const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
+        w.heldExt.loseContext();
+        return lost;
+      });
+    });
+    release();
+    const r = await page.evaluate(async () => {
+      const w = window as unknown as { held: import('../../src/index.ts').Wakefield; heldNotices: (string | null)[]; heldExt: WEBGL_lose_context; heldReady: Promise<string> };
+      const canvas = document.getElementById('held') as HTMLCanvasElement;
+      const outcome = await w.heldReady;
+      const opacityLost = canvas.style.opacity;
+      const framesLost = w.held.stats.frames;
+      const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
+      w.heldExt.restoreContext();
+      await restored;
+      w.held.setBoat({ throttle: 1 });
+      w.held.step(30);
+      const gl = canvas.getContext('webgl2')!;
+      const out = { outcome, opacityLost, opacityBack: canvas.style.opacity, framesLost, frames: w.held.stats.frames, glError: gl.getError(), notices: [...w.heldNotices] };
+      w.held.destroy();
+      return { ...out, afterDestroy: w.heldNotices.slice(out.notices.length), live: w.held.stats.liveObjects };
+    });
+    expect(r.outcome).toBe('ready');
+    expect(r.opacityLost).toBe('0');
+    expect(r.framesLost).toBe(0);
+    expect(r.frames).toBeGreaterThan(0);
+    expect(r.glError).toBe(0);
+    // The canvas's own inline opacity comes back, not a blank one.
+    expect(r.opacityBack).toBe('0.9');
+    expect(r.notices[0]).toContain('graphics context was lost');
+    expect(r.live).toBe(0);
+    // Destroyed with the reset notice still up: listeners are told to clear it.
+    expect(r.notices.at(-1)).toContain('the wake was reset');
+    expect(r.afterDestroy).toEqual([null]);
+  });
+
+  test('after a failure, fixing the attribute builds the element again', async ({ page }) => {
+    await page.goto('examples/csp.html');
+    await loaded(page, '#csp');
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('csp') as El;
+      const failed = new Promise<string>((res) => el.addEventListener('error', (e) => res(((e as unknown as CustomEvent).detail as Error).message), { once: true }));
+      el.setAttribute('model', '../models/no-such-boat.obj');
+      const message = await failed;
+      const instanceAfterFailure = el.wakefield;
+      const loadedAgain = new Promise((res) => el.addEventListener('load', res, { once: true }));
+      el.setAttribute('model', '../models/boat.obj');
+      await loadedAgain;
+      return { message, instanceAfterFailure, running: !!el.wakefield && el.wakefield.stats.frames > 0, panel: el.shadowRoot!.querySelector('.wf-error') === null };
+    });
+    expect(r.message).toContain('no-such-boat.obj');
+    expect(r.instanceAfterFailure).toBeNull();
+    expect(r.running).toBe(true);
+    expect(r.panel).toBe(true);
+  });
+});
+
 test.describe('capability fallbacks', () => {
   test('without 32-bit float render targets the sim runs in half float', async ({ page, open }) => {
     await page.addInitScript(() => {
