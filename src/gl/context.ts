@@ -1,4 +1,4 @@
-import { UnsupportedError } from '../errors.ts';
+import { UnsupportedError, WakefieldError } from '../errors.ts';
 
 /**
  * One WebGL2 context and what it can do, probed once at start-up (STYLE.md 7). Everything in
@@ -71,6 +71,14 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
     throw new UnsupportedError(
       'This browser cannot run Wakefield: it has no WebGL2 (or WebGL2 is turned off). ' +
         'Try a current Chrome, Edge, Firefox or Safari with hardware acceleration on.',
+    );
+  }
+  // Born lost (the GPU is resetting, or the page has too many contexts): every probe below
+  // would fail and blame a missing capability, so say what happened instead.
+  if (gl.isContextLost()) {
+    throw new WakefieldError(
+      'contextlost',
+      'The graphics context was lost as soon as it was made (the GPU is resetting, or the page has too many WebGL canvases). Reload the page to try again.',
     );
   }
   return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter() };

@@ -536,6 +536,21 @@ test.describe('capability fallbacks', () => {
     await expect(page.locator('.wf-error')).toContainText('cannot render to floating-point textures');
   });
 
+  test('a context lost as soon as it is made is said so, not blamed on a missing capability', async ({ page, open }) => {
+    await page.addInitScript(() => {
+      const get = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        const ctx = (get as (...a: unknown[]) => unknown).call(this, type, ...rest) as WebGL2RenderingContext | null;
+        if (type === 'webgl2' && ctx && !ctx.isContextLost()) ctx.getExtension('WEBGL_lose_context')?.loseContext();
+        return ctx;
+      } as typeof HTMLCanvasElement.prototype.getContext;
+    });
+    await open({ clock: 'manual' });
+    const panel = page.locator('.wf-error');
+    await expect(panel).toContainText('lost as soon as it was made');
+    await expect(panel).not.toContainText('floating-point');
+  });
+
   test('without WebGL2, the element shows a clear message and fires error', async ({ page }) => {
     await page.addInitScript(() => {
       const get = HTMLCanvasElement.prototype.getContext;

@@ -35,7 +35,8 @@ test.afterEach(async ({ page, problems }) => {
     .evaluate(() => {
       const c = document.querySelector('canvas');
       const gl = c?.getContext('webgl2');
-      return gl ? gl.getError() : 0;
+      // A context the test left lost on purpose reports CONTEXT_LOST_WEBGL, which is no fault.
+      return gl && !gl.isContextLost() ? gl.getError() : 0;
     })
     .catch(() => 0);
   expect(problems, 'console or page errors').toEqual([]);
