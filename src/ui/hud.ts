@@ -51,21 +51,23 @@ export class Hud {
     hint.textContent = 'H: help';
     this.root.append(this.lines, hint);
     this.help = style(doc.createElement('div'), {
-      position: 'absolute', right: '10px', top: '10px', maxWidth: 'min(26rem, 80%)', padding: '10px 14px', borderRadius: '8px',
-      background: 'rgba(10, 20, 35, 0.8)', color: '#f3f6fa', font: '13px/1.5 system-ui, sans-serif', pointerEvents: 'none',
+      position: 'absolute', right: '10px', top: '10px', maxWidth: 'min(26rem, calc(100% - 20px))', boxSizing: 'border-box',
+      padding: '10px 14px', borderRadius: '8px', background: 'rgba(10, 20, 35, 0.85)', color: '#f3f6fa', font: '13px/1.5 system-ui, sans-serif', pointerEvents: 'none',
     });
     this.help.className = 'wf-help';
     this.help.hidden = true;
     const title = style(doc.createElement('strong'), { display: 'block', marginBottom: '4px' });
     title.textContent = 'Controls';
-    this.help.append(title);
+    // Two columns, so a description that wraps stays in its own column.
+    const table = style(doc.createElement('div'), { display: 'grid', gridTemplateColumns: 'auto 1fr', columnGap: '12px' });
     for (const [k, what] of CONTROLS_HELP) {
-      const row = doc.createElement('div');
-      const key = style(doc.createElement('span'), { display: 'inline-block', minWidth: '5.5em', fontWeight: '600' });
+      const key = style(doc.createElement('span'), { fontWeight: '600', whiteSpace: 'nowrap' });
       key.textContent = k;
-      row.append(key, doc.createTextNode(what));
-      this.help.append(row);
+      const text = doc.createElement('span');
+      text.textContent = what;
+      table.append(key, text);
     }
+    this.help.append(title, table);
     host.append(this.root, this.help);
   }
 
@@ -85,6 +87,14 @@ export class Hud {
 
   toggleHelp(): void {
     this.help.hidden = !this.help.hidden;
+    if (this.help.hidden) return;
+    // Beside the read-out where there is room, else under it (a phone held upright): one
+    // layout read when the help opens, none per frame.
+    this.help.style.top = '10px';
+    const readout = this.root.getBoundingClientRect();
+    if (this.help.getBoundingClientRect().left < readout.right + 8) {
+      this.help.style.top = `${this.root.offsetTop + this.root.offsetHeight + 8}px`;
+    }
   }
 
   dispose(): void {

@@ -110,6 +110,24 @@ test.describe('driving', () => {
     for (const k of ['W / ↑', 'A / ←', 'Space', 'C', 'Wheel', 'Touch']) await expect(page.locator('.wf-help')).toContainText(k);
   });
 
+  test('the help sits beside the read-out where there is room, under it on a narrow screen', async ({ page }, testInfo) => {
+    const boxes = async () => ({ hud: (await page.locator('.wf-hud').boundingBox())!, help: (await page.locator('.wf-help').boundingBox())! });
+    await page.setViewportSize({ width: 1000, height: 560 });
+    await page.keyboard.press('KeyH');
+    await step(page, 1);
+    const wide = await boxes();
+    expect(wide.help.y).toBe(wide.hud.y);
+    expect(wide.help.x).toBeGreaterThan(wide.hud.x + wide.hud.width);
+    await page.keyboard.press('KeyH');
+    await page.setViewportSize({ width: 390, height: 740 });
+    await page.keyboard.press('KeyH');
+    await step(page, 1);
+    const narrow = await boxes();
+    expect(narrow.help.y).toBeGreaterThanOrEqual(narrow.hud.y + narrow.hud.height);
+    expect(narrow.help.x + narrow.help.width).toBeLessThanOrEqual(390);
+    await page.screenshot({ path: testInfo.outputPath('help-narrow.png') });
+  });
+
   test('keys typed into a text field of the page do not move the boat', async ({ page }) => {
     await page.evaluate(() => {
       const input = document.createElement('input');
