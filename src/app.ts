@@ -470,6 +470,7 @@ export class Wakefield {
         this.hud.update({ speedMps: b.speedMps, throttle: b.throttle, headingRad: b.headingRad, camera: this.cameraState.mode, fps: s0.fps });
       }
     }
+    this.touch?.showThrottle(b.throttle);
     const s = this.statsState;
     s.frames++;
     if (this.options.clock === 'realtime') {

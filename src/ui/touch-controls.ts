@@ -3,11 +3,15 @@ import type { InputState } from '../input/input-state.ts';
 /**
  * On-screen controls for phones and tablets: a throttle lever on the left (it stays where it
  * is left) and a rudder pad on the right (it centres when released). Made on the first touch,
- * so none of it shows with a mouse. They write only into the InputState.
+ * so none of it shows with a mouse. They write only into the InputState; the lever shows the
+ * boat's throttle however it was set (keys, setBoat) while no finger holds it.
  */
 export class TouchControls {
   readonly root: HTMLElement;
   private readonly off: (() => void)[] = [];
+  private readonly leverKnob: HTMLElement;
+  private leverHeld = false;
+  private shownThrottle = Number.NaN;
 
   constructor(host: HTMLElement, input: InputState) {
     const doc = host.ownerDocument;
@@ -37,11 +41,7 @@ export class TouchControls {
       const f = vertical ? 1 - (e.clientY - r.top) / r.height : (e.clientX - r.left) / r.width;
       return Math.max(-1, Math.min(1, f * 2 - 1));
     };
-    const place = (knob: HTMLElement, v: number, vertical: boolean) => {
-      const px = `${Math.round(((vertical ? -v : v) + 1) * 0.5 * 132 - 0)}px`;
-      if (vertical) knob.style.top = px;
-      else knob.style.left = px;
-    };
+    const place = TouchControls.place;
     const bind = (el: HTMLElement, knob: HTMLElement, vertical: boolean, set: (v: number | null) => void, centre: boolean) => {
       const move = (e: PointerEvent) => {
         if (!el.hasPointerCapture(e.pointerId)) return;
@@ -52,10 +52,12 @@ export class TouchControls {
       const down = (e: PointerEvent) => {
         e.stopPropagation();
         el.setPointerCapture(e.pointerId);
+        if (vertical) this.leverHeld = true;
         move(e);
       };
       const up = (e: PointerEvent) => {
         if (el.hasPointerCapture(e.pointerId)) el.releasePointerCapture(e.pointerId);
+        if (vertical) this.leverHeld = false;
         // The lever stays where it was left (its value stands); the pad centres.
         if (centre) {
           set(null);
@@ -75,7 +77,22 @@ export class TouchControls {
     };
     bind(lever.t, lever.knob, true, (v) => (input.touchThrottle = v), false);
     bind(pad.t, pad.knob, false, (v) => (input.touchRudder = v), true);
+    this.leverKnob = lever.knob;
     host.append(this.root);
+  }
+
+  /** Knob position for a value −1 … 1 along a 180 px track (48 px knob, 2 px inset). */
+  private static place(knob: HTMLElement, v: number, vertical: boolean): void {
+    const px = `${Math.round(((vertical ? -v : v) + 1) * 0.5 * 132)}px`;
+    if (vertical) knob.style.top = px;
+    else knob.style.left = px;
+  }
+
+  /** Called each frame: the lever follows the throttle unless a finger is on it. */
+  showThrottle(throttle: number): void {
+    if (this.leverHeld || throttle === this.shownThrottle) return;
+    this.shownThrottle = throttle;
+    TouchControls.place(this.leverKnob, throttle, true);
   }
 
   dispose(): void {

@@ -189,4 +189,22 @@ test.describe('touch', () => {
     expect((await page.evaluate(() => window.wakefield!.camera)).yawRad).toBeGreaterThan(0.2);
     await touch('touchEnd', []);
   });
+
+  test('the lever shows the throttle set some other way (the keys, setBoat)', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await expectReady(page);
+    const knobTop = () => page.locator('.wf-touch > div').nth(0).locator('div').evaluate((k) => (k as HTMLElement).offsetTop);
+    await step(page, 1);
+    const neutral = await knobTop();
+    await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1 }));
+    await step(page, 1);
+    const full = await knobTop();
+    await page.evaluate(() => window.wakefield!.setBoat({ throttle: -1 }));
+    await step(page, 1);
+    const astern = await knobTop();
+    // Top of the track is full ahead, the bottom full astern, the middle neutral.
+    expect(full).toBe(0);
+    expect(neutral).toBe(66);
+    expect(astern).toBe(132);
+  });
 });
