@@ -127,7 +127,7 @@ export class Wakefield {
       if (globalThis.matchMedia?.('(pointer: coarse)').matches) showTouch();
     }
     this.hud = this.options.hud && host ? new Hud(host) : null;
-    this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => (this.sizeDirty = true)) : null;
+    this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.handleResize()) : null;
     this.resizeObserver?.observe(canvas);
     const listen = (t: EventTarget, type: string, fn: (e: Event) => void) => {
       t.addEventListener(type, fn);
@@ -422,6 +422,18 @@ export class Wakefield {
       // Cheap insurance against context loss: a CPU copy every few seconds of sim time.
       // The arrays are reused, so the loop allocates nothing for it.
       if (this.statsState.simSteps % SNAPSHOT_STEPS === 0) this.snapshot = this.sim.read(this.snapshot ?? undefined);
+    }
+  }
+
+  private handleResize(): void {
+    this.sizeDirty = true;
+    // A stopped instance (manual clock, or stop()) draws the new size at once, so a screenshot
+    // taken after a resize shows the scene, not its last frame stretched. No step is run.
+    if (this.wantRunning || !this.mesh || this.failure || this.destroyed || this.lost) return;
+    try {
+      this.renderFrame(1, 0);
+    } catch (e) {
+      this.fail(e);
     }
   }
 

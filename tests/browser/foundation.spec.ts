@@ -122,4 +122,20 @@ test.describe('foundation', () => {
       )
       .toEqual([150, 100]);
   });
+
+  test('a stopped instance draws a resize at once, without a step', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    await page.evaluate(() => {
+      window.wakefield!.setBoat({ throttle: 1 });
+      window.wakefield!.step(60);
+    });
+    await page.setViewportSize({ width: 300, height: 200 });
+    await expect.poll(() => page.evaluate(() => [window.wakefield!.stats.width, window.wakefield!.stats.height])).toEqual([150, 100]);
+    expect(await page.evaluate(() => window.wakefield!.stats.simSteps)).toBe(60);
+    const drawnOnResize = await page.locator('canvas').screenshot();
+    // The same state drawn by a render of its own (step(0) runs no step): the same pixels.
+    await page.evaluate(() => window.wakefield!.step(0));
+    expect((await page.locator('canvas').screenshot()).equals(drawnOnResize)).toBe(true);
+    expect(await page.evaluate(() => window.wakefield!.stats.simSteps)).toBe(60);
+  });
 });
