@@ -81,13 +81,12 @@ export class WakeFieldElement extends HTMLElement {
     const before = this.wakefield;
     const boat = before?.boat;
     const camera = before?.camera;
-    // The wake carries over too, where the new water has the same cells (not across a
-    // quality or simSize change). A lost context gives its last copy; with none yet, calm water.
+    // The wake carries over too. A lost context gives its last copy; with none yet, calm water.
     let water: WaterSnapshot | null = null;
     try {
-      water = before ? before.readWater() : null;
+      if (before) water = before.readWater();
     } catch {
-      water = null;
+      // No copy to carry.
     }
     this.teardown();
     this.frame.querySelector('.wf-error')?.remove();
@@ -107,12 +106,11 @@ export class WakeFieldElement extends HTMLElement {
     this.wakefield = wf;
     if (boat) wf.setBoat(boat);
     if (camera) wf.setCamera(camera);
-    if (water && water.size === wf.options.simSize) {
-      try {
-        wf.writeWater(water);
-      } catch {
-        // Water that cannot be put back (it diverged to a non-finite value) stays calm.
-      }
+    try {
+      if (water) wf.writeWater(water);
+    } catch {
+      // writeWater refuses water of another size (quality or simSize changed) or water that
+      // diverged to a non-finite value: the new water starts calm.
     }
     wf.onError((e) => this.report(e, true));
     wf.onNotice((m) => showNotice(this.frame, m));
@@ -131,9 +129,9 @@ export class WakeFieldElement extends HTMLElement {
   }
 
   private teardown(keepCanvas = false): void {
+    // destroy() tells the notice listener to clear a notice still showing.
     this.wakefield?.destroy();
     this.wakefield = null;
-    showNotice(this.frame, null);
     if (!keepCanvas) {
       this.canvas?.remove();
       this.canvas = null;

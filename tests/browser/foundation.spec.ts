@@ -96,7 +96,12 @@ test.describe('foundation', () => {
     await open({ quality: 'low', hud: false });
     const r = await page.evaluate(async () => {
       const wf = window.wakefield!;
-      await new Promise((res) => setTimeout(res, 1200));
+      // Real time, on a machine that may be busy: wait for the loop to have run a while (at
+      // least 1.2 s, up to 10 s while it has run fewer than 11 steps), not for a fixed time.
+      const t0 = performance.now();
+      while (performance.now() - t0 < 1200 || (wf.stats.simSteps <= 10 && performance.now() - t0 < 10_000)) {
+        await new Promise((res) => setTimeout(res, 100));
+      }
       const running = wf.stats;
       wf.stop();
       const a = wf.stats.simSteps;
