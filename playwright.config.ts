@@ -13,6 +13,10 @@ const chromiumArgs = [
   '--no-first-run',
 ];
 
+// WAKEFIELD_TEST_PORT lets several checkouts (git worktrees) test side by side, each against its
+// own build: reuseExistingServer would otherwise hand one checkout's tests another's server.
+const port = Number(process.env.WAKEFIELD_TEST_PORT || 4173);
+
 export default defineConfig({
   testDir: 'tests',
   timeout: 120_000,
@@ -28,8 +32,8 @@ export default defineConfig({
   retries: 0,
   reporter: [['list'], ['./tests/summary-reporter.ts']],
   webServer: {
-    command: 'npx vite preview --host 127.0.0.1 --port 4173 --strictPort',
-    url: 'http://127.0.0.1:4173/index.html',
+    command: `npx vite preview --host 127.0.0.1 --port ${port} --strictPort`,
+    url: `http://127.0.0.1:${port}/index.html`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,
   },
@@ -39,7 +43,7 @@ export default defineConfig({
       name: 'browser',
       testDir: 'tests/browser',
       use: {
-        baseURL: 'http://127.0.0.1:4173/',
+        baseURL: `http://127.0.0.1:${port}/`,
         browserName: 'chromium',
         viewport: { width: 320, height: 240 },
         deviceScaleFactor: 1,
