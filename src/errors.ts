@@ -9,12 +9,15 @@ export class WakefieldError extends Error {
   constructor(kind: string, message: string) {
     super(message);
     this.kind = kind;
-    this.name = new.target.name;
   }
+  // Every class names itself with a string literal, not `new.target.name`: a minifier renames
+  // classes, so a derived name would read 'A' in the built library, its logs and error events.
+  override name = 'WakefieldError';
 }
 
 /** The browser lacks something Wakefield needs (WebGL2, a float render target, …). */
 export class UnsupportedError extends WakefieldError {
+  override name = 'UnsupportedError';
   constructor(message: string) {
     super('unsupported', message);
   }
@@ -22,6 +25,7 @@ export class UnsupportedError extends WakefieldError {
 
 /** A shader failed to compile or a program failed to link; the message names file and line. */
 export class ShaderError extends WakefieldError {
+  override name = 'ShaderError';
   readonly file: string;
   readonly line: number | null;
   constructor(message: string, file: string, line: number | null) {
@@ -33,6 +37,7 @@ export class ShaderError extends WakefieldError {
 
 /** A framebuffer is incomplete; the message names its attachments' formats. */
 export class FramebufferError extends WakefieldError {
+  override name = 'FramebufferError';
   constructor(message: string) {
     super('framebuffer', message);
   }
@@ -40,6 +45,7 @@ export class FramebufferError extends WakefieldError {
 
 /** An option (URL parameter, element attribute or createWakefield option) is unknown or malformed. */
 export class OptionError extends WakefieldError {
+  override name = 'OptionError';
   readonly option: string;
   constructor(option: string, message: string) {
     super('option', message);
@@ -49,6 +55,7 @@ export class OptionError extends WakefieldError {
 
 /** A simulation parameter set is outside what the numerical scheme can integrate stably. */
 export class SimulationError extends WakefieldError {
+  override name = 'SimulationError';
   constructor(message: string) {
     super('simulation', message);
   }
@@ -56,6 +63,7 @@ export class SimulationError extends WakefieldError {
 
 /** An asset could not be fetched (HTTP status, network failure, wrong content). */
 export class LoadError extends WakefieldError {
+  override name = 'LoadError';
   readonly url: string;
   constructor(url: string, message: string) {
     super('load', message);
