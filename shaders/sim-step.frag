@@ -28,7 +28,9 @@ uniform vec4 uSpray;        // threshold (m/s), growth (1/s per m/s), decay (1/s
 // Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
 uniform vec4 uPoseNow;
 uniform vec4 uPosePrev;
-uniform float uKernel[25];  // volume exchange weights, 5×5, summing to 1
+uniform float uKernel[25];
+const float MAX_HEIGHT_M = 20.0;
+const float MAX_SPEED_MPS = 100.0;  // volume exchange weights, 5×5, summing to 1
 
 vec4 fetchState(ivec2 p) {
   ivec2 n = textureSize(uState, 0);
@@ -69,7 +71,7 @@ void main() {
   // The band's damping ramps up quadratically toward the edge, so waves fade out instead of
   // reflecting off the domain's border.
   float edge = float(min(min(ij.x, ij.y), min(n.x - 1 - ij.x, n.y - 1 - ij.y)));
-  float band = clamp(1.0 - edge / uSpongeCells, 0.0, 1.0);
+  float band = clamp(1.0 - edge / max(uSpongeCells, 1.0), 0.0, 1.0);
   float sponge = uSpongeRate * band * band;
   v *= 1.0 - (uDamping + sponge) * uDt;
   float h = c.r + uDt * v;
@@ -83,5 +85,11 @@ void main() {
   float s = c.b + uSpray.w * (sprayMean - c.b);
   s += uDt * uSpray.y * max(abs(v) - uSpray.x, 0.0);
   s *= 1.0 - uSpray.z * uDt;
-  outState = vec4(h, v, clamp(s, 0.0, 1.0), 0.0);
+  // No state ever leaves a step non-finite: whatever got in, a NaN or an overflow stays in its
+  // cell as calm water instead of spreading to its neighbours every step. The bounds are far
+  // beyond any wake (src/sim/snapshot.ts has the same ones for writeWater).
+  h = isnan(h) || isinf(h) ? 0.0 : clamp(h, -MAX_HEIGHT_M, MAX_HEIGHT_M);
+  v = isnan(v) || isinf(v) ? 0.0 : clamp(v, -MAX_SPEED_MPS, MAX_SPEED_MPS);
+  s = isnan(s) ? 0.0 : clamp(s, 0.0, 1.0);
+  outState = vec4(h, v, s, 0.0);
 }

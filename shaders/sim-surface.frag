@@ -21,7 +21,7 @@ void main() {
   ivec2 ij = ivec2(gl_FragCoord.xy);
   ivec2 n = textureSize(uState, 0);
   vec4 c = texelFetch(uState, ij, 0);
-  float dx = (heightAt(ij + ivec2(1, 0), n) - heightAt(ij - ivec2(1, 0), n)) / (2.0 * uCellSize);
-  float dz = (heightAt(ij + ivec2(0, 1), n) - heightAt(ij - ivec2(0, 1), n)) / (2.0 * uCellSize);
+  float dx = (heightAt(ij + ivec2(1, 0), n) - heightAt(ij - ivec2(1, 0), n)) / (2.0 * max(uCellSize, 1e-3));
+  float dz = (heightAt(ij + ivec2(0, 1), n) - heightAt(ij - ivec2(0, 1), n)) / (2.0 * max(uCellSize, 1e-3));
   outSurface = vec4(c.r, dx, dz, c.b);
 }

@@ -1,9 +1,11 @@
-import { createContext, isSoftwareRenderer, probeCapabilities, type GLContext } from './gl/context.ts';
-import { WakefieldError } from './errors.ts';
+import { createContext, isSoftwareRenderer, probeCapabilities, releaseContext, type GLContext } from './gl/context.ts';
+import { LoadError, WakefieldError } from './errors.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
-import { hullFromBounds } from './sim/hull.ts';
+import { hullFromBounds, type HullShape } from './sim/hull.ts';
 import { defaultSimParams } from './sim/params.ts';
-import { WaterSim, type WaterSnapshot } from './sim/water-sim.ts';
+import { WaterSim } from './sim/water-sim.ts';
+import { checkSnapshot, cloneSnapshot, type WaterSnapshot } from './sim/snapshot.ts';
+import { describeValue } from './validate.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { Loop, STEP_SECONDS } from './loop.ts';
 import { MAX_PIXEL_RATIO, QUALITY_ANTIALIAS, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
@@ -21,8 +23,23 @@ import { applyInput, createDriveState } from './world/drive.ts';
 import { Camera, type CameraState } from './world/camera.ts';
 import { createScene, type Scene } from './world/scene.ts';
 
-/** Steps between CPU copies of the water (5 s): a 256² read-back costs about a frame here. */
-const SNAPSHOT_STEPS = 300;
+/**
+ * Steps between CPU copies of the water (0.5 s), so a context-loss restore rolls the wake back
+ * by at most about that plus the copy's trip. Each copy is asynchronous (a pixel-pack buffer and
+ * a fence), so no frame waits for it. It is started after the last step of a batch (a frame's
+ * steps, or one step(n) call), so it holds the water the page has when it returns to the event
+ * loop, and no new one starts while one is in flight (overwriting the buffer before it is read
+ * makes the browser read it back synchronously).
+ */
+const COPY_STEPS = 30;
+/** How often a copy in flight is looked for between frames (ms): the manual clock has none. */
+const COPY_POLL_MS = 10;
+/**
+ * The most steps one step(n) call runs (one minute of simulated time). A call runs to the end
+ * before the page can do anything else, so a bound keeps a slip of the finger (step(100000))
+ * from freezing the page for minutes; loop over calls for longer runs.
+ */
+export const MAX_STEPS_PER_CALL = 3600;
 /** How long a notice about something past (the wake was reset) stays up. */
 const NOTICE_FADE_MS = 6000;
 
@@ -65,8 +82,13 @@ export class Wakefield {
   private timer!: GpuTimer;
   private mesh: ObjMesh | null = null;
   private readonly loop: Loop;
-  /** The last CPU copy of the water, taken every SNAPSHOT_STEPS, for context-loss restore. */
+  /** The last CPU copy of the water, taken every COPY_STEPS, for context-loss restore. */
   private snapshot: WaterSnapshot | null = null;
+  /** The step count when the last copy was started, and the timer that collects it. */
+  private copyStep = 0;
+  private copyTimer: ReturnType<typeof setTimeout> | undefined;
+  /** The hull's footprint on the water, from the model (checked when it loads). */
+  private hull: HullShape | null = null;
   private lost = false;
   /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
   private wantRunning = false;
@@ -103,6 +125,9 @@ export class Wakefield {
   private readonly errorListeners = new Set<(e: unknown) => void>();
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
+    if (!canvas || typeof (canvas as Partial<HTMLCanvasElement>).getContext !== 'function' || !(canvas as Partial<HTMLCanvasElement>).ownerDocument) {
+      throw new TypeError(`createWakefield(canvas): canvas must be an HTMLCanvasElement on a page (got ${describeValue(canvas)}).`);
+    }
     this.canvas = canvas;
     this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.modelGiven = typeof options?.model === 'string';
@@ -166,6 +191,7 @@ export class Wakefield {
     let mesh: ObjMesh;
     try {
       mesh = await loadObj(url);
+      this.hull = hullFor(mesh, url);
     } catch (e) {
       this.fail(e);
       throw e;
@@ -189,6 +215,8 @@ export class Wakefield {
   }
 
   private disposeGpu(): void {
+    clearTimeout(this.copyTimer);
+    this.copyTimer = undefined;
     this.timer.dispose();
     this.renderer.dispose();
     this.sim.dispose();
@@ -198,7 +226,7 @@ export class Wakefield {
   /** The boat's mesh: its GPU side, and the hull footprint the water feels. */
   private useMesh(mesh: ObjMesh): void {
     this.renderer.setBoatMesh(mesh);
-    this.sim.hull = hullFromBounds(mesh.groupBounds('outer_hull') ?? mesh.bounds);
+    if (this.hull) this.sim.hull = this.hull;
   }
 
   private handleContextLost(e: Event): void {
@@ -289,8 +317,11 @@ export class Wakefield {
   /** Runs exactly `frames` fixed 1/60 s steps, then renders once. Works while stopped. */
   step(frames = 1): void {
     if (this.destroyed) throw new Error('step(): this Wakefield was destroyed.');
-    if (!Number.isInteger(frames) || frames < 0 || frames > 100000) {
-      throw new RangeError(`step(frames): frames must be an integer from 0 to 100000 (got ${String(frames)}).`);
+    if (typeof frames !== 'number' || !Number.isInteger(frames)) {
+      throw new TypeError(`step(frames): frames must be a whole number from 0 to ${MAX_STEPS_PER_CALL} (got ${describeValue(frames)}).`);
+    }
+    if (frames < 0 || frames > MAX_STEPS_PER_CALL) {
+      throw new RangeError(`step(frames): frames must be from 0 to ${MAX_STEPS_PER_CALL} (one minute) per call (got ${frames}); call it again for longer runs.`);
     }
     this.runSteps(frames);
     this.renderFrame(1, frames * STEP_SECONDS);
@@ -305,6 +336,7 @@ export class Wakefield {
     return this.boatState.public();
   }
 
+  /** Sets any of the boat's fields, all or none (RangeError/TypeError naming the field). */
   setBoat(state: Partial<BoatState>): void {
     this.boatState.set(state);
     if (state.rudder !== undefined) this.drive.rudderHeld = false;
@@ -319,6 +351,7 @@ export class Wakefield {
     return this.cameraState.public();
   }
 
+  /** Sets any of the camera's fields, all or none (RangeError/TypeError naming the field). */
   setCamera(state: Partial<CameraState>): void {
     this.cameraState.set(state);
     // A camera placed by code stays where it was put: no easing back, no lag to catch up.
@@ -330,7 +363,7 @@ export class Wakefield {
   readWater(): WaterSnapshot {
     if (this.destroyed) throw new Error('readWater(): this Wakefield was destroyed.');
     if (this.lost) {
-      if (this.snapshot) return { ...this.snapshot, height: this.snapshot.height.slice(), velocity: this.snapshot.velocity.slice(), spray: this.snapshot.spray.slice() };
+      if (this.snapshot) return cloneSnapshot(this.snapshot);
       throw new WakefieldError('contextlost', 'readWater(): the graphics context is lost and no copy of the water was taken yet.');
     }
     return this.sim.read();
@@ -339,25 +372,15 @@ export class Wakefield {
   /**
    * Puts the water back from a `readWater()` copy of the same size and cell size (from this
    * instance or another one): the domain goes where the copy was, so set the boat back too.
-   * It is how `<wake-field>` keeps its wake across a rebuild. A copy that does not fit, or holds
-   * a value that is not finite, is refused with a TypeError and the water stays as it was.
+   * It is how `<wake-field>` keeps its wake across a rebuild. A copy that does not fit or holds
+   * a value that is not finite is refused with a TypeError, one outside SNAPSHOT_RANGES with a
+   * RangeError, and the water stays as it was.
    */
   writeWater(water: WaterSnapshot): void {
     if (this.destroyed) throw new Error('writeWater(): this Wakefield was destroyed.');
     const { size, cellSizeM } = this.sim.params;
-    if (!water || typeof water !== 'object') throw new TypeError('writeWater: expected a copy from readWater().');
-    if (water.size !== size || water.cellSizeM !== cellSizeM) {
-      throw new TypeError(`writeWater: the copy is ${String(water.size)}² cells of ${String(water.cellSizeM)} m; this water is ${size}² cells of ${cellSizeM} m.`);
-    }
-    if (!Number.isFinite(water.originX) || !Number.isFinite(water.originZ)) throw new TypeError('writeWater: originX and originZ must be finite numbers.');
-    for (const name of ['height', 'velocity', 'spray'] as const) {
-      const a = water[name];
-      if (!(a instanceof Float32Array) || a.length !== size * size) throw new TypeError(`writeWater: ${name} must be a Float32Array of ${size * size} values.`);
-      for (let k = 0; k < a.length; k++) {
-        if (!Number.isFinite(a[k])) throw new TypeError(`writeWater: ${name}[${k}] is ${a[k]}, not a finite number.`);
-      }
-    }
-    const copy: WaterSnapshot = { ...water, height: water.height.slice(), velocity: water.velocity.slice(), spray: water.spray.slice() };
+    checkSnapshot('writeWater', water, size, cellSizeM);
+    const copy = cloneSnapshot(water);
     // Kept as the CPU copy too, so a context loss right after puts this water back.
     this.snapshot = copy;
     if (this.lost) return;
@@ -400,6 +423,8 @@ export class Wakefield {
     this.touch?.dispose();
     this.hud?.dispose();
     this.disposeGpu();
+    // The context itself goes back now, not at garbage collection (see releaseContext).
+    releaseContext(this.ctx);
     this.errorListeners.clear();
   }
 
@@ -419,11 +444,28 @@ export class Wakefield {
       this.timer.begin('sim');
       this.sim.step(boat.x, boat.z, boat.headingRad, this.prevBoat.x, this.prevBoat.z, this.prevBoat.headingRad);
       this.timer.end();
-      // Cheap insurance against context loss: a CPU copy every few seconds of sim time.
-      // The arrays are reused, so the loop allocates nothing for it.
-      if (this.statsState.simSteps % SNAPSHOT_STEPS === 0) this.snapshot = this.sim.read(this.snapshot ?? undefined);
     }
+    if (n > 0 && !this.lost && this.statsState.simSteps - this.copyStep >= COPY_STEPS) this.startCopy();
   }
+
+  /**
+   * Insurance against context loss: starts an asynchronous copy of the water and collects it
+   * once the GPU has made it, from a timer, since with the manual clock no frame may come.
+   */
+  private startCopy(): void {
+    if (!this.sim.startCopy()) return;
+    this.copyStep = this.statsState.simSteps;
+    if (this.copyTimer === undefined) this.copyTimer = setTimeout(this.collectCopy, 0);
+  }
+
+  private readonly collectCopy = (): void => {
+    this.copyTimer = undefined;
+    if (this.destroyed || this.lost) return;
+    // The arrays are reused, so taking a copy allocates nothing after the first.
+    const copy = this.sim.takeCopy(this.snapshot);
+    if (copy) this.snapshot = copy;
+    else if (this.sim.copyPending) this.copyTimer = setTimeout(this.collectCopy, COPY_POLL_MS);
+  };
 
   private handleResize(): void {
     this.sizeDirty = true;
@@ -506,4 +548,20 @@ export class Wakefield {
 /** Creates a Wakefield on a canvas. Throws OptionError/UnsupportedError at once; `ready` rejects for later failures. */
 export function createWakefield(canvas: HTMLCanvasElement, options?: WakefieldOptions): Wakefield {
   return new Wakefield(canvas, options);
+}
+
+/**
+ * The footprint the water feels, from the model's outer hull (the whole model without one).
+ * @throws {LoadError} naming the URL, what is wrong and what a model should look like.
+ */
+function hullFor(mesh: ObjMesh, url: string): HullShape {
+  try {
+    return hullFromBounds(mesh.groupBounds('outer_hull') ?? mesh.bounds);
+  } catch (e) {
+    throw new LoadError(
+      url,
+      `The model at ${url} cannot float: ${(e as Error).message}. A boat model has its bow toward −z, ` +
+        'its waterline at y = 0 and is 1–30 m long, with its keel at most a fifth of its length below the waterline.',
+    );
+  }
 }

@@ -68,9 +68,22 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
     powerPreference: 'high-performance',
   });
   if (!gl) {
+    const other = otherContextOf(canvas);
+    if (other) {
+      throw new WakefieldError(
+        'canvas',
+        `This canvas already has a ${other} context, and a canvas holds one kind of context for good: give Wakefield a canvas of its own.`,
+      );
+    }
     throw new UnsupportedError(
       'This browser cannot run Wakefield: it has no WebGL2 (or WebGL2 is turned off). ' +
         'Try a current Chrome, Edge, Firefox or Safari with hardware acceleration on.',
+    );
+  }
+  if (released.has(gl)) {
+    throw new WakefieldError(
+      'canvas',
+      "This canvas's WebGL context was released by an earlier Wakefield's destroy(): give the new one a canvas of its own.",
     );
   }
   // Born lost (the GPU is resetting, or the page has too many contexts): every probe below
@@ -82,6 +95,35 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
     );
   }
   return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter() };
+}
+
+/** Contexts that releaseContext() gave back: the canvas keeps the lost context for good. */
+const released = new WeakSet<WebGL2RenderingContext>();
+
+/**
+ * Gives the context back to the browser now rather than at garbage collection: browsers cap the
+ * live contexts of a page (about 16 in Chromium) and evict the oldest, which can be a mounted
+ * Wakefield's. After this the canvas cannot be drawn with WebGL again.
+ */
+export function releaseContext(ctx: GLContext): void {
+  released.add(ctx.gl);
+  if (!ctx.gl.isContextLost()) ctx.gl.getExtension('WEBGL_lose_context')?.loseContext();
+}
+
+/**
+ * Which other kind of context a canvas holds, when getContext('webgl2') gave none though this
+ * browser has WebGL2 (a fresh canvas gets one); null when the browser itself lacks WebGL2.
+ * Asking a canvas that already holds a context for another kind returns null and creates
+ * nothing, so the questions below have no side effect on such a canvas.
+ */
+function otherContextOf(canvas: HTMLCanvasElement): string | null {
+  const probe = canvas.ownerDocument?.createElement('canvas').getContext('webgl2');
+  if (!probe) return null;
+  probe.getExtension('WEBGL_lose_context')?.loseContext();
+  if (canvas.getContext('2d')) return '2-D';
+  if (canvas.getContext('webgl')) return 'WebGL 1';
+  if (canvas.getContext('bitmaprenderer')) return 'bitmap renderer';
+  return 'non-WebGL2';
 }
 
 /** Renderers that draw WebGL on the CPU, by the names browsers report for them. */

@@ -16,14 +16,15 @@ export const DEFAULT_HULL: HullShape = { halfLengthM: 2.2, halfBeamM: 0.85, draf
 
 /** Depth below the waterline at (forward, starboard) metres from the hull's centre; 0 outside. */
 export function hullDepth(hull: HullShape, forwardM: number, starboardM: number): number {
-  const s = forwardM / hull.halfLengthM;
+  // Guarded as in shaders/hull.glsl; HULL_LIMITS keeps real footprints far from the guards.
+  const s = forwardM / Math.max(hull.halfLengthM, 1e-3);
   if (s <= -1 || s >= 1) return 0;
   const s2 = s * s;
   // Toward the bow the waterplane narrows to a point; toward the stern it stays full to the transom.
   const fa = s > 0 ? 1 - s2 : 1 - s2 * s2 * s2;
   const w = hull.halfBeamM * Math.sqrt(fa);
   if (w < 1e-4) return 0;
-  const q = starboardM / w;
+  const q = starboardM / Math.max(w, 1e-4);
   const across = 1 - q * q;
   if (across <= 0) return 0;
   // The forefoot rises toward the stem.
@@ -50,11 +51,51 @@ export function hullDepthAt(hull: HullShape, pose: HullPose, x: number, z: numbe
   return hullDepth(hull, fwd, stb);
 }
 
-/** The waterline footprint of a hull with these bounds (the OBJ's outer hull): a little inside its extremes (the bow rakes, the sheer flares), as deep as the keel reaches below y = 0. */
-export function hullFromBounds(b: { min: ArrayLike<number>; max: ArrayLike<number> }): HullShape {
+/**
+ * What a model's hull may be for the water to carry it: its waterline length (along z), beam
+ * (along x) and draft (how far the keel reaches below y = 0). A flat model gave a zero length
+ * and 0/0 in the sim; a model reaching 70 m down was taken as a 70 m-deep hull and made 63 m
+ * waves. Boats from a dinghy to a large yacht fit; the draft of a displacement hull is well
+ * under a fifth of its length.
+ */
+export const HULL_LIMITS = {
+  lengthM: { min: 1, max: 30 },
+  /** Beam relative to length: a hull is longer than it is wide. */
+  beamPerLength: { min: 0.05, max: 1 },
+  /** Draft relative to length. */
+  draftPerLength: { max: 0.2 },
+} as const;
+
+/** The model's axis-aligned box, as ObjMesh gives it. */
+export interface HullBounds {
+  min: ArrayLike<number>;
+  max: ArrayLike<number>;
+}
+
+/**
+ * The waterline footprint of a hull with these bounds (the OBJ's outer hull): a little inside
+ * its extremes (the bow rakes, the sheer flares), as deep as the keel reaches below y = 0.
+ * @throws {RangeError} saying what is wrong when the box is not a hull within HULL_LIMITS.
+ */
+export function hullFromBounds(b: HullBounds): HullShape {
+  const length = b.max[2] - b.min[2];
+  const beam = b.max[0] - b.min[0];
+  const depth = -b.min[1];
+  const L = HULL_LIMITS;
+  const m = (v: number) => `${Number.isFinite(v) ? +v.toPrecision(3) : v} m`;
+  if (![length, beam, depth].every(Number.isFinite)) throw new RangeError('its bounding box is not finite');
+  if (length < L.lengthM.min || length > L.lengthM.max) {
+    throw new RangeError(`its hull is ${m(length)} long (along z); it must be ${L.lengthM.min}–${L.lengthM.max} m`);
+  }
+  if (beam < L.beamPerLength.min * length || beam > L.beamPerLength.max * length) {
+    throw new RangeError(`its hull is ${m(beam)} wide (along x) for ${m(length)} of length; the beam must be ${L.beamPerLength.min * 100}–${L.beamPerLength.max * 100} % of the length`);
+  }
+  if (depth > L.draftPerLength.max * length) {
+    throw new RangeError(`its hull reaches ${m(depth)} below the waterline (y = 0) for ${m(length)} of length; the draft can be at most a fifth of the length`);
+  }
   return {
-    halfLengthM: ((b.max[2] - b.min[2]) / 2) * 0.95,
-    halfBeamM: ((b.max[0] - b.min[0]) / 2) * 0.92,
-    draftM: Math.max(0.05, -b.min[1]),
+    halfLengthM: (length / 2) * 0.95,
+    halfBeamM: (beam / 2) * 0.92,
+    draftM: Math.max(0.05, depth),
   };
 }

@@ -1,3 +1,4 @@
+import { SNAPSHOT_RANGES } from './snapshot.ts';
 import { displacementKernel } from './domain.ts';
 import { hullDepthAt, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
@@ -60,9 +61,10 @@ export class ReferenceSim {
         s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
         s *= 1 - this.p.sprayDecayPerS * dt;
         const k = j * n + i;
-        this.nh[k] = h;
-        this.nv[k] = v;
-        this.ns[k] = Math.min(Math.max(s, 0), 1);
+        // The GPU step's guard: nothing non-finite, nothing beyond the snapshot ranges.
+        this.nh[k] = Number.isFinite(h) ? Math.min(Math.max(h, -SNAPSHOT_RANGES.height.max), SNAPSHOT_RANGES.height.max) : 0;
+        this.nv[k] = Number.isFinite(v) ? Math.min(Math.max(v, -SNAPSHOT_RANGES.velocity.max), SNAPSHOT_RANGES.velocity.max) : 0;
+        this.ns[k] = Number.isNaN(s) ? 0 : Math.min(Math.max(s, 0), 1);
       }
     }
     [this.height, this.nh] = [this.nh, this.height];

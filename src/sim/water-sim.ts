@@ -9,23 +9,10 @@ import { Domain, displacementKernel } from './domain.ts';
 import { DEFAULT_HULL, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
+import type { WaterSnapshot } from './snapshot.ts';
+import { AsyncReadback } from '../gl/readback.ts';
 
-/**
- * A CPU copy of the simulation (DESIGN.md): row-major N×N arrays, i along +x, j along +z;
- * (originX, originZ) is the world position of texel (0,0)'s centre.
- */
-export interface WaterSnapshot {
-  size: number;
-  cellSizeM: number;
-  originX: number;
-  originZ: number;
-  /** Surface height above still water (m). */
-  height: Float32Array;
-  /** Vertical velocity of the surface (m/s). */
-  velocity: Float32Array;
-  /** Spray concentration (0..1). */
-  spray: Float32Array;
-}
+export type { WaterSnapshot } from './snapshot.ts';
 
 /** A state target: the texture and the framebuffer that writes it. */
 class StateTarget {
@@ -78,6 +65,10 @@ export class WaterSim {
   private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
   private surfaceDirty = true;
   private readback: Float32Array | null = null;
+  /** The copy in flight (context-loss insurance) and where the domain was when it was taken. */
+  private readonly copy: AsyncReadback;
+  private copyOriginX = 0;
+  private copyOriginZ = 0;
 
   constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(params);
@@ -106,8 +97,10 @@ export class WaterSim {
     this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 0 } });
     this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1 } });
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
+    this.copy = new AsyncReadback(ctx, params.size, params.size);
     this.setConstantUniforms();
     this.clear();
+    this.copy.warmUp(this.state.read.fb);
   }
 
   private setConstantUniforms(): void {
@@ -137,6 +130,7 @@ export class WaterSim {
     }
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     this.surfaceDirty = true;
+    this.copy.cancel();
   }
 
   /** Centres the domain on (x, z) and calms the water (start-up and teleports). */
@@ -199,32 +193,62 @@ export class WaterSim {
   }
 
   /**
-   * Reads the state back (a GPU→CPU copy: for tests and context-loss snapshots, not per frame).
-   * With `into` (a snapshot of the same size) its arrays are reused instead of allocated.
+   * Reads the state back (a GPU→CPU copy that waits for the GPU: for tests and tools, not per
+   * frame; `startCopy()` is the one that never stalls). With `into` (a snapshot of the same
+   * size) its arrays are reused instead of allocated.
    */
   read(into?: WaterSnapshot): WaterSnapshot {
     const { gl } = this.ctx;
     const n = this.params.size;
-    this.readback ??= new Float32Array(n * n * 4);
+    const r = (this.readback ??= new Float32Array(n * n * 4));
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.state.read.fb.handle);
-    gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, this.readback);
+    gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, r);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return this.unpack(r, this.domain.originX, this.domain.originZ, into);
+  }
+
+  /**
+   * Starts an asynchronous copy of the current state (a pixel-pack buffer and a fence);
+   * `takeCopy()` collects it a frame or more later. False while one is still in flight.
+   */
+  startCopy(): boolean {
+    if (!this.copy.start(this.state.read.fb)) return false;
+    this.copyOriginX = this.domain.originX;
+    this.copyOriginZ = this.domain.originZ;
+    return true;
+  }
+
+  /** Whether a copy started by `startCopy()` is still to be taken. */
+  get copyPending(): boolean {
+    return this.copy.pending;
+  }
+
+  /** The copy `startCopy()` began, once the GPU has made it; null while it is not ready. */
+  takeCopy(into?: WaterSnapshot | null): WaterSnapshot | null {
+    const n = this.params.size;
+    const r = (this.readback ??= new Float32Array(n * n * 4));
+    if (!this.copy.poll(r)) return null;
+    return this.unpack(r, this.copyOriginX, this.copyOriginZ, into ?? undefined);
+  }
+
+  /** RGBA texels into a snapshot's three arrays. */
+  private unpack(r: Float32Array, originX: number, originZ: number, into?: WaterSnapshot): WaterSnapshot {
+    const n = this.params.size;
     const reuse = into !== undefined && into.size === n;
     const height = reuse ? into.height : new Float32Array(n * n);
     const velocity = reuse ? into.velocity : new Float32Array(n * n);
     const spray = reuse ? into.spray : new Float32Array(n * n);
-    const r = this.readback;
     for (let k = 0; k < n * n; k++) {
       height[k] = r[k * 4];
       velocity[k] = r[k * 4 + 1];
       spray[k] = r[k * 4 + 2];
     }
     if (reuse) {
-      into.originX = this.domain.originX;
-      into.originZ = this.domain.originZ;
+      into.originX = originX;
+      into.originZ = originZ;
       return into;
     }
-    return { size: n, cellSizeM: this.params.cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
+    return { size: n, cellSizeM: this.params.cellSizeM, originX, originZ, height, velocity, spray };
   }
 
   /** Puts back a snapshot (after a context loss): the domain's place and the water in it. */
@@ -251,9 +275,12 @@ export class WaterSim {
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, n, gl.RGBA, gl.FLOAT, data);
     gl.bindTexture(gl.TEXTURE_2D, null);
     this.surfaceDirty = true;
+    // A copy in flight holds the water this replaced.
+    this.copy.cancel();
   }
 
   dispose(): void {
+    this.copy.dispose();
     this.state.dispose();
     this.surfaceFb.dispose();
     this.surface.dispose();

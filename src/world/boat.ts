@@ -1,4 +1,5 @@
 import { clamp, wrapAngle } from '../math/scalar.ts';
+import { numberIn, objectArg, type Range } from '../validate.ts';
 
 /**
  * The boat's public state (DESIGN.md). Units: metres, m/s, radians. Heading 0 points along -z;
@@ -15,6 +16,22 @@ export interface BoatState {
   /** -1 full left .. +1 full right (the way the bow swings). */
   rudder: number;
 }
+
+export const BOAT_FIELDS = ['x', 'z', 'headingRad', 'speedMps', 'throttle', 'rudder'] as const;
+
+/**
+ * What setBoat accepts. Positions: a 2 000 km square, where float32 render origins still keep
+ * millimetres. Speed: up to twice the boat's top speed (12.3 m/s) ahead and 10 m/s astern; the
+ * hull then moves under one 0.5 m sim cell per 1/60 s step, as the forcing assumes.
+ */
+export const BOAT_RANGES: Record<(typeof BOAT_FIELDS)[number], Range> = {
+  x: { min: -1e6, max: 1e6, unit: 'm' },
+  z: { min: -1e6, max: 1e6, unit: 'm' },
+  headingRad: { min: -1e4, max: 1e4, unit: 'rad' },
+  speedMps: { min: -10, max: 25, unit: 'm/s' },
+  throttle: { min: -1, max: 1 },
+  rudder: { min: -1, max: 1 },
+};
 
 /** Tuning of the dynamics; the defaults give a ~4.6 m outboard skiff. */
 export const BOAT_TUNING = {
@@ -53,17 +70,25 @@ export class Boat implements BoatState {
   /** Yaw rate of the last step (rad/s). */
   yawRate = 0;
 
-  set(s: Partial<BoatState>): void {
-    const num = (v: unknown, name: string): number => {
-      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`setBoat: ${name} must be a finite number (got ${String(v)}).`);
-      return v;
-    };
-    if (s.x !== undefined) this.x = num(s.x, 'x');
-    if (s.z !== undefined) this.z = num(s.z, 'z');
-    if (s.headingRad !== undefined) this.headingRad = wrapAngle(num(s.headingRad, 'headingRad'));
-    if (s.speedMps !== undefined) this.speedMps = num(s.speedMps, 'speedMps');
-    if (s.throttle !== undefined) this.throttle = clamp(num(s.throttle, 'throttle'), -1, 1);
-    if (s.rudder !== undefined) this.rudder = clamp(num(s.rudder, 'rudder'), -1, 1);
+  /**
+   * Sets any of the public fields, all or none: every value is checked against BOAT_RANGES
+   * before any is applied.
+   * @throws {TypeError} for a non-object, an unknown field or a non-number; {RangeError} for a
+   *   value outside its range.
+   */
+  set(state: unknown): void {
+    const s = objectArg<BoatState>('setBoat', 'state', state, BOAT_FIELDS);
+    const next: BoatState = this.public();
+    for (const field of BOAT_FIELDS) {
+      const v = s[field];
+      if (v !== undefined) next[field] = numberIn('setBoat', field, v, BOAT_RANGES[field]);
+    }
+    this.x = next.x;
+    this.z = next.z;
+    this.headingRad = wrapAngle(next.headingRad);
+    this.speedMps = next.speedMps;
+    this.throttle = next.throttle;
+    this.rudder = next.rudder;
   }
 
   /** One fixed step of the dynamics. */

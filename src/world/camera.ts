@@ -1,5 +1,6 @@
 import * as mat4 from '../math/mat4.ts';
-import { clamp, wrapAngle } from '../math/scalar.ts';
+import { wrapAngle } from '../math/scalar.ts';
+import { describeValue, numberIn, objectArg } from '../validate.ts';
 
 /**
  * The camera's public state (DESIGN.md). yawRad/pitchRad are the look direction relative to
@@ -18,6 +19,13 @@ export const PITCH_LIMIT_RAD = 1.45;
 export const CHASE_DISTANCE_M = { min: 5, max: 40, initial: 11 } as const;
 /** The helm seat in the boat's frame (m): aft thwart, starboard of the tiller, eye height. */
 export const SEAT_EYE = [0.35, 1.05, 1.45] as const;
+export const CAMERA_FIELDS = ['mode', 'yawRad', 'pitchRad', 'distanceM'] as const;
+/** What setCamera accepts; pitch and distance are the limits the controls keep to. */
+export const CAMERA_RANGES = {
+  yawRad: { min: -1e4, max: 1e4, unit: 'rad' },
+  pitchRad: { min: -PITCH_LIMIT_RAD, max: PITCH_LIMIT_RAD, unit: 'rad' },
+  distanceM: { min: CHASE_DISTANCE_M.min, max: CHASE_DISTANCE_M.max, unit: 'm' },
+} as const;
 export const FOV_Y_RAD = (55 * Math.PI) / 180;
 
 /** The pose the renderer needs; written into, never reallocated. */
@@ -56,18 +64,23 @@ export class Camera implements CameraState {
   pitchRad = -0.22;
   distanceM: number = CHASE_DISTANCE_M.initial;
 
-  set(s: Partial<CameraState>): void {
-    const num = (v: unknown, name: string): number => {
-      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`setCamera: ${name} must be a finite number (got ${String(v)}).`);
-      return v;
-    };
-    if (s.mode !== undefined) {
-      if (s.mode !== 'first' && s.mode !== 'chase') throw new TypeError(`setCamera: mode must be 'first' or 'chase' (got ${String(s.mode)}).`);
-      this.mode = s.mode;
+  /**
+   * Sets any of the public fields, all or none: every value is checked before any is applied.
+   * @throws {TypeError} for a non-object, an unknown field, a non-number or an unknown mode;
+   *   {RangeError} for a number outside its range.
+   */
+  set(state: unknown): void {
+    const s = objectArg<CameraState>('setCamera', 'state', state, CAMERA_FIELDS);
+    if (s.mode !== undefined && s.mode !== 'first' && s.mode !== 'chase') {
+      throw new TypeError(`setCamera: mode must be 'first' or 'chase' (got ${describeValue(s.mode)}).`);
     }
-    if (s.yawRad !== undefined) this.yawRad = wrapAngle(num(s.yawRad, 'yawRad'));
-    if (s.pitchRad !== undefined) this.pitchRad = clamp(num(s.pitchRad, 'pitchRad'), -PITCH_LIMIT_RAD, PITCH_LIMIT_RAD);
-    if (s.distanceM !== undefined) this.distanceM = clamp(num(s.distanceM, 'distanceM'), CHASE_DISTANCE_M.min, CHASE_DISTANCE_M.max);
+    const yaw = s.yawRad === undefined ? this.yawRad : numberIn('setCamera', 'yawRad', s.yawRad, CAMERA_RANGES.yawRad);
+    const pitch = s.pitchRad === undefined ? this.pitchRad : numberIn('setCamera', 'pitchRad', s.pitchRad, CAMERA_RANGES.pitchRad);
+    const dist = s.distanceM === undefined ? this.distanceM : numberIn('setCamera', 'distanceM', s.distanceM, CAMERA_RANGES.distanceM);
+    if (s.mode !== undefined) this.mode = s.mode;
+    this.yawRad = wrapAngle(yaw);
+    this.pitchRad = pitch;
+    this.distanceM = dist;
   }
 
   public(): CameraState {

@@ -338,7 +338,8 @@ test.describe('context loss', () => {
       const el = document.getElementById('csp') as El;
       const wf = el.wakefield!;
       wf.setBoat({ throttle: 1 });
-      wf.step(300); // a copy is taken every 300 steps
+      wf.step(300); // a copy is started every 30 steps, and collected once the GPU has made it
+      await new Promise((res) => setTimeout(res, 50));
       const before = wf.readWater();
       const gl = el.shadowRoot!.querySelector('canvas')!.getContext('webgl2')!;
       const ext = gl.getExtension('WEBGL_lose_context')!;
@@ -383,7 +384,7 @@ test.describe('context loss', () => {
     const lostText = await page.evaluate(async () => {
       const wf = window.wakefield!;
       wf.setBoat({ throttle: 1 });
-      wf.step(120); // under the 300 steps of the first CPU copy
+      wf.step(20); // under the 30 steps of the first CPU copy
       const canvas = document.querySelector('canvas')!;
       const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
       // A lost context hands out no extensions: keep this one for the restore.

@@ -1,0 +1,102 @@
+import type { GLContext } from './context.ts';
+import type { Framebuffer } from './framebuffer.ts';
+
+/**
+ * A GPU→CPU copy of a float framebuffer that never stalls a frame: `start()` has the GPU copy
+ * the pixels into a pixel-pack buffer and puts a fence after it; `poll()` takes them into CPU
+ * memory only once the fence has passed, so the CPU never waits for the GPU to finish the
+ * frames in flight (a plain readPixels waits for all of them). One copy in flight at a time.
+ */
+export class AsyncReadback {
+  private readonly ctx: GLContext;
+  private buffer: WebGLBuffer | null;
+  private fence: WebGLSync | null = null;
+  private readonly byteLength: number;
+  readonly width: number;
+  readonly height: number;
+
+  /** For `width`×`height` RGBA float pixels. */
+  constructor(ctx: GLContext, width: number, height: number) {
+    this.ctx = ctx;
+    this.width = width;
+    this.height = height;
+    this.byteLength = width * height * 16;
+    const { gl } = ctx;
+    this.buffer = gl.createBuffer();
+    ctx.resources.add('buffer');
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
+    gl.bufferData(gl.PIXEL_PACK_BUFFER, this.byteLength, gl.STREAM_READ);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+  }
+
+  /**
+   * Reads one pixel of `fb` into the buffer, with no fence. The first float read-back of a
+   * context costs SwiftShader about 0.7 s (it builds its conversion routine); paid here, at
+   * start-up while the model loads, it is not a hitch half a second into the drive.
+   */
+  warmUp(fb: Framebuffer): void {
+    const { gl } = this.ctx;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, 0);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+  }
+
+  /** Whether a copy is on its way (started, not yet taken). */
+  get pending(): boolean {
+    return this.fence !== null;
+  }
+
+  /** Starts copying `fb`'s first colour attachment; false when a copy is already in flight. */
+  start(fb: Framebuffer): boolean {
+    if (this.fence || !this.buffer) return false;
+    const { gl } = this.ctx;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
+    gl.readPixels(0, 0, this.width, this.height, gl.RGBA, gl.FLOAT, 0);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (this.fence) this.ctx.resources.add('sync');
+    // Without the flush the fence may sit in the command queue and never be seen to pass.
+    gl.flush();
+    return this.fence !== null;
+  }
+
+  /**
+   * Takes the copy into `into` (width×height×4 floats) if the GPU has finished it.
+   * @returns whether `into` now holds a finished copy.
+   */
+  poll(into: Float32Array): boolean {
+    if (!this.fence || !this.buffer) return false;
+    const { gl } = this.ctx;
+    const status = gl.getSyncParameter(this.fence, gl.SYNC_STATUS);
+    if (status !== gl.SIGNALED) return false;
+    this.deleteFence();
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
+    gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, into, 0, this.width * this.height * 4);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    return true;
+  }
+
+  /** Forgets a copy in flight (the state it was copying was replaced). */
+  cancel(): void {
+    this.deleteFence();
+  }
+
+  private deleteFence(): void {
+    if (!this.fence) return;
+    this.ctx.gl.deleteSync(this.fence);
+    this.fence = null;
+    this.ctx.resources.remove('sync');
+  }
+
+  dispose(): void {
+    this.deleteFence();
+    if (!this.buffer) return;
+    this.ctx.gl.deleteBuffer(this.buffer);
+    this.buffer = null;
+    this.ctx.resources.remove('buffer');
+  }
+}
