@@ -1,7 +1,13 @@
+import { TOUCH_BUTTONS_CLASS } from './touch-controls.ts';
+
 /**
  * The HUD (speed in knots and m/s, throttle, heading, camera, fps) and the help overlay that
  * lists every control. DOM only; styled through the CSSOM (element.style), so it works under a
  * strict Content Security Policy without inline styles.
+ *
+ * Its hint names the input in use: "H: help" with keys and mouse, "tap ? for help" once touch
+ * is (the ? button of the touch controls). It learns which from the events on its host (a
+ * listener that only records, read at the next update), so whoever makes it passes nothing more.
  */
 export interface HudData {
   speedMps: number;
@@ -21,11 +27,14 @@ export const CONTROLS_HELP: [string, string][] = [
   ['Drag', 'look around (chase: orbit; eases back behind the boat)'],
   ['Click', 'first person: lock the pointer (Esc releases it)'],
   ['Wheel', 'chase distance'],
-  ['Touch', 'lever on the left: throttle; pad on the right: rudder; drag: look'],
+  ['Touch', 'lever on the left: throttle; pad on the right: rudder; drag: look; cam and ? (top right): camera and help'],
   ['H', 'show or hide this help'],
 ];
 
 const MPS_TO_KNOTS = 1.943844;
+
+export const HINT_KEYS = 'H: help';
+export const HINT_TOUCH = 'tap ? for help';
 
 function style(el: HTMLElement, s: Partial<CSSStyleDeclaration>): HTMLElement {
   Object.assign(el.style, s);
@@ -36,10 +45,19 @@ export class Hud {
   readonly root: HTMLElement;
   readonly help: HTMLElement;
   private readonly lines: HTMLElement;
+  private readonly hint: HTMLElement;
+  private readonly host: HTMLElement;
+  private readonly off: (() => void)[] = [];
   private lastText = '';
+  /** The input last used: touch, or keys and mouse. A coarse main pointer starts as touch. */
+  private touchInUse: boolean;
+  /** The input changed (or the touch controls may have appeared): hint and help to look at. */
+  private inputDirty = true;
 
   constructor(host: HTMLElement) {
     const doc = host.ownerDocument;
+    this.host = host;
+    this.touchInUse = globalThis.matchMedia?.('(pointer: coarse)').matches ?? false;
     this.root = style(doc.createElement('div'), {
       position: 'absolute', left: '10px', top: '10px', padding: '6px 10px', borderRadius: '6px',
       background: 'rgba(10, 20, 35, 0.55)', color: '#f3f6fa', font: '12px/1.45 ui-monospace, Menlo, Consolas, monospace',
@@ -47,9 +65,28 @@ export class Hud {
     });
     this.root.className = 'wf-hud';
     this.lines = doc.createElement('div');
-    const hint = style(doc.createElement('div'), { opacity: '0.75' });
-    hint.textContent = 'H: help';
-    this.root.append(this.lines, hint);
+    this.hint = style(doc.createElement('div'), { opacity: '0.75' });
+    this.hint.className = 'wf-hint';
+    this.hint.textContent = HINT_KEYS;
+    this.root.append(this.lines, this.hint);
+    // Capture: the touch controls stop their events from bubbling. A pen leaves it as it was.
+    const seen = (touch: boolean) => {
+      this.touchInUse = touch;
+      this.inputDirty = true;
+    };
+    const pointer = (e: PointerEvent) => {
+      if (e.pointerType === 'touch') seen(true);
+      else if (e.pointerType === 'mouse') seen(false);
+    };
+    const key = () => {
+      if (this.touchInUse) seen(false);
+    };
+    host.addEventListener('pointerdown', pointer, true);
+    host.addEventListener('keydown', key, true);
+    this.off.push(() => {
+      host.removeEventListener('pointerdown', pointer, true);
+      host.removeEventListener('keydown', key, true);
+    });
     this.help = style(doc.createElement('div'), {
       position: 'absolute', right: '10px', top: '10px', maxWidth: 'min(26rem, calc(100% - 20px))', boxSizing: 'border-box',
       padding: '10px 14px', borderRadius: '8px', background: 'rgba(10, 20, 35, 0.85)', color: '#f3f6fa', font: '13px/1.5 system-ui, sans-serif', pointerEvents: 'none',
@@ -83,22 +120,54 @@ export class Hud {
       this.lines.textContent = text;
       this.lastText = text;
     }
+    if (this.inputDirty) {
+      this.inputDirty = false;
+      // "tap ?" only where there is a ? to tap (the touch controls, made on the first touch).
+      const hint = this.touchInUse && this.touchButtons() ? HINT_TOUCH : HINT_KEYS;
+      if (this.hint.textContent !== hint) this.hint.textContent = hint;
+      // The touch buttons may have just appeared where the open help is.
+      if (!this.help.hidden) this.placeHelp();
+    }
+  }
+
+  private touchButtons(): HTMLElement | null {
+    return this.host.querySelector<HTMLElement>(`.${TOUCH_BUTTONS_CLASS}`);
   }
 
   toggleHelp(): void {
     this.help.hidden = !this.help.hidden;
-    if (this.help.hidden) return;
-    // Beside the read-out where there is room, else under it (a phone held upright): one
-    // layout read when the help opens, none per frame.
+    if (!this.help.hidden) this.placeHelp();
+  }
+
+  /**
+   * Beside the read-out where there is room, else under it (a phone held upright), and under
+   * the touch buttons where it would cover them: one layout read when the help opens (or the
+   * touch controls appear), none per frame.
+   */
+  private placeHelp(): void {
     this.help.style.top = '10px';
     const readout = this.root.getBoundingClientRect();
+    let top = 10;
     if (this.help.getBoundingClientRect().left < readout.right + 8) {
-      this.help.style.top = `${this.root.offsetTop + this.root.offsetHeight + 8}px`;
+      top = this.root.offsetTop + this.root.offsetHeight + 8;
+      this.help.style.top = `${top}px`;
+    }
+    const buttons = this.touchButtons()?.getBoundingClientRect();
+    const help = this.help.getBoundingClientRect();
+    if (buttons && buttons.width > 0 && overlaps(help, buttons)) {
+      // Move it down by as much as it reaches into them, plus a gap.
+      this.help.style.top = `${top + buttons.bottom + 8 - help.top}px`;
     }
   }
 
   dispose(): void {
+    for (const f of this.off) f();
+    this.off.length = 0;
     this.root.remove();
     this.help.remove();
   }
+}
+
+function overlaps(a: DOMRect, b: DOMRect): boolean {
+  return a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
 }

@@ -2,14 +2,23 @@ import type { InputState } from '../input/input-state.ts';
 
 /**
  * On-screen controls for phones and tablets: a throttle lever on the left (it stays where it
- * is left) and a rudder pad on the right (it centres when released). Made on the first touch,
- * so none of it shows with a mouse. They write only into the InputState; the lever shows the
- * boat's throttle however it was set (keys, setBoat) while no finger holds it.
+ * is left), a rudder pad on the right (it centres when released), and two buttons in the top
+ * right corner for what the keys C and H do (camera, help). Made on the first touch, or at once
+ * where the main pointer is coarse, so none of it shows with a mouse. They write only into the
+ * InputState (the buttons count presses, as the keys do); the lever shows the boat's throttle
+ * however it was set (keys, setBoat) while no finger holds it.
  */
+/** The class of the camera and help buttons' box; the HUD keeps the help overlay clear of it. */
+export const TOUCH_BUTTONS_CLASS = 'wf-touch-buttons';
+/** The buttons' size in CSS pixels (a touch target of at least 44 × 44). */
+export const TOUCH_BUTTON_PX = 48;
+
 export class TouchControls {
   readonly root: HTMLElement;
   private readonly off: (() => void)[] = [];
   private readonly leverKnob: HTMLElement;
+  /** The camera and help buttons (top right). */
+  readonly buttons: HTMLElement;
   private leverHeld = false;
   private shownThrottle = Number.NaN;
 
@@ -78,6 +87,54 @@ export class TouchControls {
     bind(lever.t, lever.knob, true, (v) => (input.touchThrottle = v), false);
     bind(pad.t, pad.knob, false, (v) => (input.touchRudder = v), true);
     this.leverKnob = lever.knob;
+
+    // Top right: clear of the lever and the pad (bottom corners) and of the read-out (top
+    // left); the help overlay moves down out of their way (Hud.toggleHelp).
+    this.buttons = doc.createElement('div');
+    this.buttons.className = TOUCH_BUTTONS_CLASS;
+    Object.assign(this.buttons.style, { position: 'absolute', top: '10px', right: '10px', display: 'flex', gap: '8px', pointerEvents: 'none' });
+    const button = (cls: string, label: string, name: string, press: () => void) => {
+      const b = doc.createElement('button');
+      b.type = 'button';
+      b.className = cls;
+      b.textContent = label;
+      b.setAttribute('aria-label', name);
+      b.title = name;
+      // Not in the tab order, and a tap does not take the focus: the canvas keeps it, so the
+      // keys (a tablet's keyboard) keep working and nothing held is released by a blur.
+      b.tabIndex = -1;
+      Object.assign(b.style, {
+        width: `${TOUCH_BUTTON_PX}px`, height: `${TOUCH_BUTTON_PX}px`, margin: '0', padding: '0', borderRadius: '24px',
+        background: 'rgba(10, 20, 35, 0.35)', border: '2px solid rgba(255, 255, 255, 0.5)', color: '#f3f6fa',
+        font: '600 15px/1 system-ui, sans-serif', pointerEvents: 'auto', touchAction: 'manipulation', userSelect: 'none', cursor: 'pointer',
+      });
+      // The browser's own tap highlight is a square around a round button: show a press instead.
+      b.style.setProperty('-webkit-tap-highlight-color', 'transparent');
+      const lit = (on: boolean) => (b.style.background = on ? 'rgba(255, 255, 255, 0.45)' : 'rgba(10, 20, 35, 0.35)');
+      const down = (e: PointerEvent) => {
+        e.stopPropagation();
+        e.preventDefault();
+        lit(true);
+      };
+      const up = () => lit(false);
+      // A press is a count in the input state, like a key's; the fixed step acts on it.
+      const click = (e: MouseEvent) => {
+        e.stopPropagation();
+        press();
+      };
+      const events: [string, EventListener][] = [
+        ['pointerdown', down as EventListener], ['click', click as EventListener],
+        ['pointerup', up], ['pointercancel', up], ['pointerleave', up],
+      ];
+      for (const [t, f] of events) b.addEventListener(t, f);
+      this.off.push(() => {
+        for (const [t, f] of events) b.removeEventListener(t, f);
+      });
+      this.buttons.append(b);
+    };
+    button('wf-touch-camera', 'cam', 'Switch camera (first person / chase)', () => input.cameraPresses++);
+    button('wf-touch-help', '?', 'Show or hide the help', () => input.helpPresses++);
+    this.root.append(this.buttons);
     host.append(this.root);
   }
 

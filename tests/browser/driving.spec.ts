@@ -148,7 +148,10 @@ test.describe('driving', () => {
 
   test('no on-screen touch controls with a mouse', async ({ page }) => {
     await page.mouse.click(60, 60);
+    await step(page, 1);
     await expect(page.locator('.wf-touch')).toHaveCount(0);
+    await expect(page.locator('.wf-touch-camera, .wf-touch-help')).toHaveCount(0);
+    await expect(page.locator('.wf-hud')).toContainText('H: help');
   });
 });
 
@@ -207,4 +210,86 @@ test.describe('touch', () => {
     expect(neutral).toBe(66);
     expect(astern).toBe(132);
   });
+});
+
+// A phone held upright (issue 12, item 8): the keys C and H have buttons on a touch screen.
+test.describe('touch buttons', () => {
+  test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
+  type Box = { x: number; y: number; width: number; height: number };
+  const overlap = (a: Box, b: Box) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  const centre = (b: Box) => ({ x: b.x + b.width / 2, y: b.y + b.height / 2 });
+  // A short wait: an element that is not there fails the test in seconds, not at its timeout.
+  const box = async (page: import('@playwright/test').Page, sel: string) => (await page.locator(sel).first().boundingBox({ timeout: 5_000 }))!;
+
+  test.beforeEach(async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await expectReady(page);
+    await page.locator('canvas').focus();
+    await step(page, 1);
+  });
+
+  test('a tap on the camera button switches the camera; the canvas keeps the focus', async ({ page }) => {
+    await expect(page.locator('.wf-touch-camera')).toBeVisible();
+    expect((await page.evaluate(() => window.wakefield!.camera)).mode).toBe('chase');
+    await page.touchscreen.tap(centre(await box(page, '.wf-touch-camera')).x, centre(await box(page, '.wf-touch-camera')).y);
+    await step(page, 1);
+    expect((await page.evaluate(() => window.wakefield!.camera)).mode).toBe('first');
+    await expect(page.locator('.wf-hud')).toContainText('first person');
+    expect(await page.evaluate(() => document.activeElement?.tagName)).toBe('CANVAS');
+    await page.touchscreen.tap(centre(await box(page, '.wf-touch-camera')).x, centre(await box(page, '.wf-touch-camera')).y);
+    await step(page, 1);
+    expect((await page.evaluate(() => window.wakefield!.camera)).mode).toBe('chase');
+    // The tap was the button's, not a look drag on the water.
+    expect((await page.evaluate(() => window.wakefield!.camera)).yawRad).toBe(0);
+  });
+
+  test('a tap on ? opens and closes the help; the hint names the input in use', async ({ page }, testInfo) => {
+    // A coarse pointer: the touch controls are there from the start, and so is the touch hint.
+    await expect(page.locator('.wf-hint')).toHaveText('tap ? for help');
+    await expect(page.locator('.wf-help')).toBeHidden();
+    const help = centre(await box(page, '.wf-touch-help'));
+    await page.touchscreen.tap(help.x, help.y);
+    await step(page, 1);
+    await expect(page.locator('.wf-help')).toBeVisible();
+    await expect(page.locator('.wf-help')).toContainText('camera and help');
+    await page.screenshot({ path: testInfo.outputPath('phone-help.png') });
+    await page.touchscreen.tap(help.x, help.y);
+    await step(page, 1);
+    await expect(page.locator('.wf-help')).toBeHidden();
+    // A key: the keyboard is in use now; a touch on the water: touch again.
+    await page.keyboard.press('KeyW');
+    await step(page, 1);
+    await expect(page.locator('.wf-hint')).toHaveText('H: help');
+    await page.touchscreen.tap(195, 400);
+    await step(page, 1);
+    await expect(page.locator('.wf-hint')).toHaveText('tap ? for help');
+  });
+
+  for (const [w, h] of [[390, 844], [844, 390], [320, 240]] as const) {
+    test(`at ${w}×${h} the buttons are 44 px or more, on screen, and clear of everything else`, async ({ page }, testInfo) => {
+      await page.setViewportSize({ width: w, height: h });
+      await step(page, 1);
+      const tracks = page.locator('.wf-touch > div:not(.wf-touch-buttons)');
+      const lever = (await tracks.nth(0).boundingBox())!;
+      const pad = (await tracks.nth(1).boundingBox())!;
+      const hud = await box(page, '.wf-hud');
+      const buttons = [await box(page, '.wf-touch-camera'), await box(page, '.wf-touch-help')];
+      await page.touchscreen.tap(centre(buttons[1]).x, centre(buttons[1]).y);
+      await step(page, 1);
+      await expect(page.locator('.wf-help')).toBeVisible();
+      const help = await box(page, '.wf-help');
+      expect(overlap(help, hud)).toBe(false);
+      for (const b of buttons) {
+        expect(b.width).toBeGreaterThanOrEqual(44);
+        expect(b.height).toBeGreaterThanOrEqual(44);
+        expect(b.x).toBeGreaterThanOrEqual(0);
+        expect(b.y).toBeGreaterThanOrEqual(0);
+        expect(b.x + b.width).toBeLessThanOrEqual(w);
+        expect(b.y + b.height).toBeLessThanOrEqual(h);
+        for (const other of [lever, pad, hud, help]) expect(overlap(b, other)).toBe(false);
+      }
+      expect(overlap(buttons[0], buttons[1])).toBe(false);
+      await page.screenshot({ path: testInfo.outputPath(`touch-${w}x${h}.png`) });
+    });
+  }
 });
