@@ -24,6 +24,7 @@ uniform sampler2D uSurface;
 uniform vec2 uSimOffset;     // texel (0,0)'s centre relative to the origin (m)
 uniform float uSimCell;      // m
 uniform float uSimSize;      // cells
+uniform float uSimEdgeCells; // cells over which the sim calms its border (its sponge band)
 
 uniform sampler2D uSkyDome;  // the sky's upper hemisphere (sky-dome.glsl)
 uniform float uHazeM;        // distance over which haze reaches 1 − 1/e
@@ -34,10 +35,11 @@ out float vSimFade;
 out vec4 vHaze;              // rgb: the sky's colour just above the horizon this way; a: amount
 
 // 1 inside the simulated square, fading to 0 over its absorbing band's width at the border,
-// where the sponge has already calmed the water: no seam where the domain ends.
+// where the sponge has already calmed the water: no seam where the domain ends. The band's
+// width comes from the sim (WaterSurface.edgeCells), so the two cannot drift apart.
 float simFade(vec2 uv) {
   vec2 e = min(uv, 1.0 - uv) * uSimSize;
-  return smoothstep(0.0, uSimSize / 16.0, min(e.x, e.y));
+  return smoothstep(0.0, uSimEdgeCells, min(e.x, e.y));
 }
 
 void main() {

@@ -1,6 +1,6 @@
 import { createWakefield, type Wakefield } from './app.ts';
-import type { WaterSnapshot } from './sim/water-sim.ts';
-import { OPTION_NAMES, parseTextOptions, type WakefieldOptions } from './options.ts';
+import type { WakefieldOptions, WaterSnapshot } from './types.ts';
+import { OPTION_NAMES, parseTextOptions } from './options.ts';
 import { showError } from './ui/error-panel.ts';
 import { showNotice } from './ui/notice.ts';
 
@@ -55,8 +55,10 @@ export class WakeFieldElement extends HTMLElement {
     if (this.rebuildQueued) return;
     this.rebuildQueued = true;
     queueMicrotask(() => {
+      // A build since (connectedCallback after an upgrade's attribute callbacks) already read
+      // every attribute: building again would fetch the model and make a context twice.
+      if (!this.rebuildQueued || !this.isConnected) return;
       this.rebuildQueued = false;
-      if (!this.isConnected) return;
       let options: WakefieldOptions;
       try {
         options = this.readOptions();
@@ -78,6 +80,7 @@ export class WakeFieldElement extends HTMLElement {
   }
 
   private build(options?: WakefieldOptions): void {
+    this.rebuildQueued = false;
     const before = this.wakefield;
     const boat = before?.boat;
     const camera = before?.camera;

@@ -4,14 +4,11 @@
  */
 import { defineWakeField } from './element.ts';
 
-export { createWakefield, Wakefield, type Stats } from './app.ts';
+export { createWakefield, Wakefield } from './app.ts';
 export { WakeFieldElement, defineWakeField } from './element.ts';
 export { parseObj, ObjParseError, type ObjMesh, type ObjGroup } from './model/obj.ts';
 export { loadObj } from './model/load.ts';
-export type { WakefieldOptions } from './options.ts';
-export type { BoatState } from './world/boat.ts';
-export type { CameraState } from './world/camera.ts';
-export type { WaterSnapshot } from './sim/water-sim.ts';
+export type { WakefieldOptions, BoatState, CameraState, WaterSnapshot, Stats } from './types.ts';
 export { WakefieldError, UnsupportedError, ShaderError, FramebufferError, OptionError, SimulationError, LoadError } from './errors.ts';
 
 defineWakeField();

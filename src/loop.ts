@@ -5,6 +5,12 @@
  */
 export const STEP_SECONDS = 1 / 60;
 /**
+ * The most steps one step(n) call runs (one minute of simulated time). A call runs to the end
+ * before the page can do anything else, so a bound keeps a slip of the finger (step(100000))
+ * from freezing the page for minutes; loop over calls for longer runs.
+ */
+export const MAX_STEPS_PER_CALL = 3600;
+/**
  * Longest frame time taken into account. A tab that was in the background hands back seconds
  * at once; running all of them would freeze the page, so the clock drops what is beyond this.
  */
@@ -90,5 +96,24 @@ export class Loop {
     this.running = false;
     if (this.raf) cancelAnimationFrame(this.raf);
     this.raf = 0;
+  }
+}
+
+/** Frames per second over the last second or so of real-time frames. */
+export class FpsMeter {
+  private frames = 0;
+  private since = -1;
+  private fps = 0;
+
+  /** Counts a frame drawn at `nowMs`; returns the latest rate. */
+  frame(nowMs: number): number {
+    if (this.since < 0) this.since = nowMs;
+    this.frames++;
+    if (nowMs - this.since >= 1000) {
+      this.fps = (this.frames * 1000) / (nowMs - this.since);
+      this.frames = 0;
+      this.since = nowMs;
+    }
+    return this.fps;
   }
 }

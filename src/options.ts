@@ -1,33 +1,6 @@
 import { OptionError } from './errors.ts';
+import type { WakefieldOptions } from './types.ts';
 
-/**
- * Options, with the same names as index.html's URL parameters and `<wake-field>`'s attributes.
- * An unknown or malformed value is an OptionError naming the option and the allowed values,
- * never a silent default.
- */
-export interface WakefieldOptions {
-  /** 'realtime' runs on requestAnimationFrame; 'manual' advances only with step(n). */
-  clock?: 'realtime' | 'manual';
-  /** Seeds everything random (sky clouds, foam noise), so frames are reproducible. */
-  seed?: number;
-  /** Starting camera. */
-  camera?: 'first' | 'chase';
-  /**
-   * Render resolution scale and default simulation size. 'auto' (the default) is 'medium',
-   * or 'low' where the browser draws WebGL in software (SwiftShader, llvmpipe…).
-   */
-  quality?: 'auto' | 'low' | 'medium' | 'high';
-  /** Simulation cells per side (overrides the quality's default). */
-  simSize?: number;
-  /** URL of the boat's OBJ model. */
-  model?: string;
-  /** Keyboard, pointer and touch controls. */
-  controls?: boolean;
-  /** Speed/heading read-out and help overlay. */
-  hud?: boolean;
-  /** 'sim' draws the simulation's height and spray textures instead of the scene. */
-  debug?: 'none' | 'sim';
-}
 
 /** What createWakefield runs with: every option set, 'auto' quality already chosen. */
 export interface ResolvedOptions {
@@ -40,16 +13,42 @@ export interface ResolvedOptions {
   controls: boolean;
   hud: boolean;
   debug: 'none' | 'sim';
+  /** What the chosen quality means, resolved once here and passed down. */
+  profile: QualityProfile;
 }
 
-export const QUALITY_SIM_SIZE = { low: 256, medium: 512, high: 1024 } as const;
-/** Internal render resolution relative to the canvas's CSS pixels × devicePixelRatio. */
-export const QUALITY_RENDER_SCALE = { low: 0.5, medium: 0.75, high: 1 } as const;
 /**
- * Multisampling. Off at 'low': in software rendering 4× MSAA nearly doubles the frame (BENCHMARKS.md),
- * and 'low' is the setting for machines that cannot afford it.
+ * Everything a quality setting changes, in one table: the rest of the code reads a profile and
+ * never compares quality names.
  */
-export const QUALITY_ANTIALIAS = { low: false, medium: true, high: true } as const;
+export interface QualityProfile {
+  readonly name: 'low' | 'medium' | 'high';
+  /** Simulation cells per side unless `simSize` is given. */
+  readonly simSize: number;
+  /** Internal render resolution relative to the canvas's CSS pixels × devicePixelRatio. */
+  readonly renderScale: number;
+  /**
+   * Multisampling. Off at 'low': in software rendering 4× MSAA nearly doubles the frame
+   * (docs/performance.md), and 'low' is the setting for machines that cannot afford it.
+   */
+  readonly antialias: boolean;
+  /** Pixels per side of the baked sky cube's faces. */
+  readonly skyFaceSize: number;
+  /**
+   * Quads per side of a sea-grid node. 'low': 2 m between vertices at the finest level; the
+   * normals still come per fragment from the 0.5 m sim, and in software rendering the triangles
+   * themselves are what costs.
+   */
+  readonly seaPatch: number;
+  /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
+  readonly seaTriangleBudget: number;
+}
+
+export const QUALITY_PROFILES: Readonly<Record<QualityProfile['name'], QualityProfile>> = {
+  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaTriangleBudget: 6000 },
+  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
+  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
+};
 /** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
 export const MAX_PIXEL_RATIO = 2;
 export const SIM_SIZE_MIN = 32;
@@ -62,7 +61,9 @@ type Kind =
   | { type: 'bool' }
   | { type: 'url' };
 
-const SCHEMA: Record<keyof ResolvedOptions, Kind> = {
+type OptionName = Exclude<keyof ResolvedOptions, 'profile'>;
+
+const SCHEMA: Record<OptionName, Kind> = {
   clock: { type: 'enum', values: ['realtime', 'manual'] },
   seed: { type: 'int', min: 0, max: 0xffffffff },
   camera: { type: 'enum', values: ['first', 'chase'] },
@@ -75,7 +76,7 @@ const SCHEMA: Record<keyof ResolvedOptions, Kind> = {
 };
 
 /** Option names, in the order the README lists them. */
-export const OPTION_NAMES = Object.keys(SCHEMA) as (keyof ResolvedOptions)[];
+export const OPTION_NAMES = Object.keys(SCHEMA) as OptionName[];
 
 function allowed(kind: Kind): string {
   switch (kind.type) {
@@ -88,7 +89,7 @@ function allowed(kind: Kind): string {
 
 function fail(name: string, got: unknown): never {
   const shown = typeof got === 'string' ? `"${got}"` : String(got);
-  throw new OptionError(name, `Option "${name}" must be ${allowed(SCHEMA[name as keyof ResolvedOptions])} (got ${shown}).`);
+  throw new OptionError(name, `Option "${name}" must be ${allowed(SCHEMA[name as OptionName])} (got ${shown}).`);
 }
 
 function unknown(name: string): never {
@@ -96,7 +97,7 @@ function unknown(name: string): never {
 }
 
 /** Checks one value given as JS (createWakefield) or as text (URL, attribute) and returns it typed. */
-function coerce(name: keyof ResolvedOptions, value: unknown, fromText: boolean): unknown {
+function coerce(name: OptionName, value: unknown, fromText: boolean): unknown {
   const kind = SCHEMA[name];
   switch (kind.type) {
     case 'enum':
@@ -123,7 +124,7 @@ function coerce(name: keyof ResolvedOptions, value: unknown, fromText: boolean):
 }
 
 /** Options while being resolved: quality may still be 'auto'. */
-type Draft = Omit<ResolvedOptions, 'quality'> & { quality: ResolvedOptions['quality'] | 'auto' };
+type Draft = Omit<ResolvedOptions, 'quality' | 'profile'> & { quality: ResolvedOptions['quality'] | 'auto' };
 
 function defaults(): Draft {
   return {
@@ -143,8 +144,9 @@ function finish(draft: Draft, simSizeGiven: boolean, softwareRenderer: () => boo
   // A software renderer takes 5–7 times as long for a 'medium' frame as for a 'low' one
   // (BENCHMARKS.md): 'auto' picks what the machine can draw at a usable rate.
   const quality = draft.quality === 'auto' ? (softwareRenderer() ? 'low' : 'medium') : draft.quality;
-  const out: ResolvedOptions = { ...draft, quality };
-  if (!simSizeGiven) out.simSize = QUALITY_SIM_SIZE[quality];
+  const profile = QUALITY_PROFILES[quality];
+  const out: ResolvedOptions = { ...draft, quality, profile };
+  if (!simSizeGiven) out.simSize = profile.simSize;
   return out;
 }
 
@@ -162,7 +164,7 @@ export function resolveOptions(options: WakefieldOptions | undefined, softwareRe
   for (const [name, value] of Object.entries(options)) {
     if (!(name in SCHEMA)) unknown(name);
     if (value === undefined) continue;
-    (out as unknown as Record<string, unknown>)[name] = coerce(name as keyof ResolvedOptions, value, false);
+    (out as unknown as Record<string, unknown>)[name] = coerce(name as OptionName, value, false);
     if (name === 'simSize') simSizeGiven = true;
   }
   return finish(out, simSizeGiven, softwareRenderer);

@@ -54,3 +54,17 @@ export function describeValue(value: unknown): string {
   if (typeof value === 'object') return `a ${(value as object).constructor?.name ?? 'object'}`;
   return String(value);
 }
+
+/**
+ * A step(frames) count: a whole number from 0 to `max`.
+ * @throws {TypeError} for anything else than a whole number; {RangeError} outside 0 … max.
+ */
+export function stepCount(frames: unknown, max: number): number {
+  if (typeof frames !== 'number' || !Number.isInteger(frames)) {
+    throw new TypeError(`step(frames): frames must be a whole number from 0 to ${max} (got ${describeValue(frames)}).`);
+  }
+  if (frames < 0 || frames > max) {
+    throw new RangeError(`step(frames): frames must be from 0 to ${max} (one minute) per call (got ${frames}); call it again for longer runs.`);
+  }
+  return frames;
+}

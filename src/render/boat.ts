@@ -8,7 +8,7 @@ import { indexVertices } from '../model/index-mesh.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeMetalTexels, makeWoodTexels } from './boat-textures.ts';
-import { CHUNKS, SHADERS } from './shaders.ts';
+import { CHUNKS, SHADERS } from '../shaders.ts';
 
 /** How each named group is lit and textured: the report's "different strength per part". */
 interface PartStyle {

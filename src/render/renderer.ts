@@ -1,17 +1,18 @@
 import type { GLContext } from '../gl/context.ts';
 import type { GpuTimer } from '../gl/gpu-timer.ts';
 import type { ResolvedOptions } from '../options.ts';
-import { createView, updateView, type CameraState, type View } from '../world/camera.ts';
+import { createView, updateView, type View } from '../world/camera.ts';
+import type { CameraState } from '../types.ts';
 import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
-import type { WaterSim } from '../sim/water-sim.ts';
+import type { WaterSurface } from '../sim/surface.ts';
 import * as mat4 from '../math/mat4.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import { BoatRenderer, type BoatPose } from './boat.ts';
 import { SeaRenderer } from './sea.ts';
 import { SkyRenderer } from './sky.ts';
-import { CHUNKS, SHADERS } from './shaders.ts';
+import { CHUNKS, SHADERS } from '../shaders.ts';
 
 /**
  * The frame's order. The sky is drawn last, on the far plane with the depth test, so each pixel
@@ -31,19 +32,19 @@ export class Renderer {
   private readonly viewProjEye = mat4.create();
   private readonly zero = new Float32Array(3);
   private readonly up = new Float32Array([0, 1, 0]);
-  private readonly sim: WaterSim;
+  private readonly surface: WaterSurface;
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
 
-  constructor(ctx: GLContext, scene: Scene, options: ResolvedOptions, timer: GpuTimer, sim: WaterSim, tri: FullscreenTriangle) {
+  constructor(ctx: GLContext, scene: Scene, options: ResolvedOptions, timer: GpuTimer, surface: WaterSurface, tri: FullscreenTriangle) {
     this.ctx = ctx;
     this.scene = scene;
     this.seed = options.seed;
     this.timer = timer;
-    this.sim = sim;
+    this.surface = surface;
     this.tri = tri;
-    this.sky = new SkyRenderer(ctx, scene, options.quality === 'low' ? 256 : 512);
-    this.sea = new SeaRenderer(ctx, scene, options.quality, options.seed);
+    this.sky = new SkyRenderer(ctx, scene, options.profile.skyFaceSize);
+    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
   }
 
@@ -63,15 +64,14 @@ export class Renderer {
     gl.disable(gl.DEPTH_TEST);
     p.use()
       .float('uRange', 0.15)
-      .float('uSpongeFraction', this.sim.params.spongeCells / this.sim.params.size)
-      .texture('uSurface', gl.TEXTURE_2D, this.sim.surface.handle);
+      .float('uSpongeFraction', this.surface.edgeCells / this.surface.size)
+      .texture('uSurface', gl.TEXTURE_2D, this.surface.texture);
     this.tri.draw();
   }
 
   /** `followRad`: the heading the chase camera trails (first person rides the boat's own). */
   render(width: number, height: number, camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
     const { gl } = this.ctx;
-    this.sim.updateSurface();
     if (this.debugProgram) {
       this.drawSimDebug(width, height);
       return;
@@ -95,7 +95,7 @@ export class Renderer {
     }
 
     this.timer.begin('sea');
-    this.sea.draw(this.view, this.sim, this.sky.dome.handle, timeS);
+    this.sea.draw(this.view, this.surface, this.sky.dome.handle, timeS);
     this.timer.end();
 
     this.timer.begin('sky');

@@ -26,11 +26,10 @@ export interface SeaGridConfig {
   maxSplitNodes: number;
 }
 
-export function seaGridConfig(quality: 'low' | 'medium' | 'high'): SeaGridConfig {
+/** The grid for a quality profile's patch size (QualityProfile.seaPatch). */
+export function seaGridConfig(patch: number): SeaGridConfig {
   return {
-    // 'low': 2 m between vertices at the finest level; the normals still come per fragment from
-    // the 0.5 m sim, and in software rendering the triangles themselves are what costs.
-    patch: quality === 'low' ? 4 : 16,
+    patch,
     leafSizeM: 8,
     levels: 12,
     // Above 2√2: then a node's neighbours are never more than one level coarser.

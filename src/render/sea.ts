@@ -4,12 +4,13 @@ import { Program } from '../gl/program.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import * as mat4 from '../math/mat4.ts';
-import type { WaterSim } from '../sim/water-sim.ts';
+import type { WaterSurface } from '../sim/surface.ts';
+import type { QualityProfile } from '../options.ts';
 import type { View } from '../world/camera.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeDetailTexels } from './detail-texture.ts';
 import { createSelection, patchIndices, seaGridConfig, selectSea, type SeaGridConfig, type SeaSelection } from './sea-grid.ts';
-import { CHUNKS, SHADERS } from './shaders.ts';
+import { CHUNKS, SHADERS } from '../shaders.ts';
 
 const DETAIL_TILE_M = 64;
 const DETAIL_SIZE = 256;
@@ -39,10 +40,10 @@ export class SeaRenderer {
   private readonly up = new Float32Array([0, 1, 0]);
   private readonly patchIndexCount: number;
 
-  constructor(ctx: GLContext, scene: Scene, quality: 'low' | 'medium' | 'high', seed: number) {
+  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number) {
     this.ctx = ctx;
     const { gl } = ctx;
-    this.cfg = seaGridConfig(quality);
+    this.cfg = seaGridConfig(profile.seaPatch);
     this.selection = createSelection(this.cfg);
     const n = this.cfg.patch;
     const row = n + 1;
@@ -104,7 +105,7 @@ export class SeaRenderer {
     selectSea(this.cfg, { eye: view.eye, dir: view.dir, planes: this.planes }, this.selection);
   }
 
-  draw(view: View, sim: WaterSim, skyDome: WebGLTexture | null, timeS: number): void {
+  draw(view: View, surface: WaterSurface, skyDome: WebGLTexture | null, timeS: number): void {
     const { gl } = this.ctx;
     const sel = this.selection;
     this.select(view);
@@ -120,15 +121,16 @@ export class SeaRenderer {
     mat4.lookAt(this.viewRel, this.eyeRel, this.target, this.up);
     mat4.multiply(this.viewProjRel, view.proj, this.viewRel);
 
-    const d = sim.domain;
+    const d = surface;
     const p = this.program.use();
     p.mat4('uViewProjRel', this.viewProjRel)
       .vec3v('uEyeRel', this.eyeRel)
       .vec2('uSimOffset', d.originX - ox, d.originZ - oz)
       .float('uSimCell', d.cellSizeM)
       .float('uSimSize', d.size)
+      .float('uSimEdgeCells', d.edgeCells)
       .float('uTime', timeS)
-      .texture('uSurface', gl.TEXTURE_2D, sim.surface.handle)
+      .texture('uSurface', gl.TEXTURE_2D, surface.texture)
       .texture('uDetail', gl.TEXTURE_2D, this.detail.handle)
       .texture('uSkyDome', gl.TEXTURE_2D, skyDome);
 

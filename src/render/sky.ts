@@ -7,7 +7,7 @@ import { Texture2D } from '../gl/texture.ts';
 import { TextureCube } from '../gl/texture-cube.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import type { Scene } from '../world/scene.ts';
-import { CHUNKS, SHADERS } from './shaders.ts';
+import { CHUNKS, SHADERS } from '../shaders.ts';
 
 /**
  * The sky: baked once at start-up from sky-color.glsl into three textures, so that per frame

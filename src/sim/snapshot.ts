@@ -1,22 +1,6 @@
 import { describeValue, numberIn, type Range } from '../validate.ts';
+import type { WaterSnapshot } from '../types.ts';
 
-/**
- * A CPU copy of the simulation (the public `readWater()` / `writeWater()` type): row-major N×N
- * arrays, i along +x, j along +z; (originX, originZ) is the world position of texel (0,0)'s
- * centre.
- */
-export interface WaterSnapshot {
-  size: number;
-  cellSizeM: number;
-  originX: number;
-  originZ: number;
-  /** Surface height above still water (m). */
-  height: Float32Array;
-  /** Vertical velocity of the surface (m/s). */
-  velocity: Float32Array;
-  /** Spray concentration (0..1). */
-  spray: Float32Array;
-}
 
 /**
  * What writeWater accepts in a cell. A wake stays within a metre or two and a few m/s; these

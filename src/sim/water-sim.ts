@@ -4,15 +4,15 @@ import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { PingPong } from '../gl/ping-pong.ts';
 import { Program } from '../gl/program.ts';
 import { Texture2D } from '../gl/texture.ts';
-import { CHUNKS, SHADERS } from '../render/shaders.ts';
+import { CHUNKS, SHADERS } from '../shaders.ts';
 import { Domain, displacementKernel } from './domain.ts';
 import { DEFAULT_HULL, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
-import type { WaterSnapshot } from './snapshot.ts';
+import type { WaterSnapshot } from '../types.ts';
+import type { WaterSurface } from './surface.ts';
 import { AsyncReadback } from '../gl/readback.ts';
 
-export type { WaterSnapshot } from './snapshot.ts';
 
 /** A state target: the texture and the framebuffer that writes it. */
 class StateTarget {
@@ -48,6 +48,8 @@ class StateTarget {
  */
 export class WaterSim {
   readonly params: SimParams;
+  /** The read-only face the renderer draws from. */
+  readonly view: WaterSurface;
   readonly domain: Domain;
   readonly operator: WaveOperator;
   readonly surface: Texture2D;
@@ -98,6 +100,21 @@ export class WaterSim {
     this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1 } });
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
+    const { domain, surface } = this;
+    this.view = {
+      get texture() {
+        return surface.handle;
+      },
+      get originX() {
+        return domain.originX;
+      },
+      get originZ() {
+        return domain.originZ;
+      },
+      cellSizeM: params.cellSizeM,
+      size: params.size,
+      edgeCells: params.spongeCells,
+    };
     this.setConstantUniforms();
     this.clear();
     this.copy.warmUp(this.state.read.fb);

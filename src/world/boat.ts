@@ -1,21 +1,7 @@
 import { clamp, wrapAngle } from '../math/scalar.ts';
+import type { BoatState } from '../types.ts';
 import { numberIn, objectArg, type Range } from '../validate.ts';
 
-/**
- * The boat's public state (DESIGN.md). Units: metres, m/s, radians. Heading 0 points along -z;
- * a positive heading change is a left turn (counter-clockwise seen from above).
- */
-export interface BoatState {
-  x: number;
-  z: number;
-  headingRad: number;
-  /** Along the heading; negative when going astern. */
-  speedMps: number;
-  /** -1 full astern .. +1 full ahead. */
-  throttle: number;
-  /** -1 full left .. +1 full right (the way the bow swings). */
-  rudder: number;
-}
 
 export const BOAT_FIELDS = ['x', 'z', 'headingRad', 'speedMps', 'throttle', 'rudder'] as const;
 

@@ -1,19 +1,8 @@
 import * as mat4 from '../math/mat4.ts';
+import type { CameraState } from '../types.ts';
 import { wrapAngle } from '../math/scalar.ts';
 import { describeValue, numberIn, objectArg } from '../validate.ts';
 
-/**
- * The camera's public state (DESIGN.md). yawRad/pitchRad are the look direction relative to
- * the boat: yaw 0 looks along the bow, positive yaw looks left; pitch 0 is level, negative
- * looks down. In 'chase' the camera sits behind that look direction, looking at the boat.
- */
-export interface CameraState {
-  mode: 'first' | 'chase';
-  yawRad: number;
-  pitchRad: number;
-  /** Chase distance (m), within CHASE_DISTANCE_M. */
-  distanceM: number;
-}
 
 export const PITCH_LIMIT_RAD = 1.45;
 export const CHASE_DISTANCE_M = { min: 5, max: 40, initial: 11 } as const;

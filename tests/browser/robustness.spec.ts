@@ -142,7 +142,7 @@ test.describe('values that are finite but absurd', () => {
       };
       // Past the checks, straight into the GPU state (as a driver fault or a future bug might):
       // the step's guard keeps every cell finite, and the rest of the sea is untouched.
-      const sim = (wf as unknown as { sim: { write(h: Float32Array, v: Float32Array, s: Float32Array): void } }).sim;
+      const sim = (wf as unknown as { gpu: { sim: { write(h: Float32Array, v: Float32Array, s: Float32Array): void } } }).gpu.sim;
       const bad = w.height.slice();
       bad[64 * 128 + 64] = 3e38;
       bad[10 * 128 + 20] = NaN;

@@ -1,11 +1,11 @@
 import { test, expect } from '@playwright/test';
 import { OptionError } from '../../src/errors.ts';
-import { parseTextOptions, resolveOptions, QUALITY_SIM_SIZE } from '../../src/options.ts';
+import { parseTextOptions, resolveOptions, QUALITY_PROFILES } from '../../src/options.ts';
 
 test('defaults: realtime, chase, medium, sim size from quality', () => {
   const o = resolveOptions(undefined);
   expect(o).toMatchObject({ clock: 'realtime', camera: 'chase', quality: 'medium', simSize: 512, controls: true, hud: true, debug: 'none' });
-  expect(resolveOptions({ quality: 'low' }).simSize).toBe(QUALITY_SIM_SIZE.low);
+  expect(resolveOptions({ quality: 'low' }).simSize).toBe(QUALITY_PROFILES.low.simSize);
   expect(resolveOptions({ quality: 'high' }).simSize).toBe(1024);
   expect(resolveOptions({ quality: 'low', simSize: 128 }).simSize).toBe(128);
 });

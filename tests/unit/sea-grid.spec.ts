@@ -1,11 +1,13 @@
 import { test, expect } from '@playwright/test';
+import { QUALITY_PROFILES } from '../../src/options.ts';
 import { createSelection, rangeOf, seaGridConfig, selectSea, type SeaGridConfig, type SeaSelection } from '../../src/render/sea-grid.ts';
-import { createView, updateView, type CameraState } from '../../src/world/camera.ts';
+import { createView, updateView } from '../../src/world/camera.ts';
+import type { CameraState } from '../../src/types.ts';
 import * as mat4 from '../../src/math/mat4.ts';
 import { mulberry32 } from '../../src/math/scalar.ts';
 
 // Budgets (triangles per frame) for the sea grid: stated here and in docs/architecture.md.
-const BUDGET = { low: 6_000, medium: 80_000, high: 80_000 } as const;
+
 
 function select(cfg: SeaGridConfig, cam: CameraState, x: number, z: number, h: number): { sel: SeaSelection; view: ReturnType<typeof createView> } {
   const view = createView();
@@ -56,12 +58,12 @@ const poses: CameraState[] = [];
 
 for (const quality of ['low', 'medium'] as const) {
   test(`${quality}: the grid stays within its triangle budget and draws nothing wholly behind the eye`, () => {
-    const cfg = seaGridConfig(quality);
+    const cfg = seaGridConfig(QUALITY_PROFILES[quality].seaPatch);
     let worst = 0;
     for (const [i, cam] of poses.entries()) {
       const { sel, view } = select(cfg, cam, 1234.5 * i, -987.25 * i, i * 0.7);
       worst = Math.max(worst, sel.triangles);
-      expect(sel.triangles, `pose ${i}`).toBeLessThanOrEqual(BUDGET[quality]);
+      expect(sel.triangles, `pose ${i}`).toBeLessThanOrEqual(QUALITY_PROFILES[quality].seaTriangleBudget);
       expect(sel.nodeCount).toBeLessThan(cfg.maxNodes);
       expect(sel.splitCount).toBeLessThanOrEqual(cfg.maxSplitNodes);
       const ex = view.eye[0] - sel.originX, ey = view.eye[1], ez = view.eye[2] - sel.originZ;
@@ -84,7 +86,7 @@ for (const quality of ['low', 'medium'] as const) {
 }
 
 test('the grid reaches the horizon and the sea around the camera has no hole', () => {
-  const cfg = seaGridConfig('medium');
+  const cfg = seaGridConfig(QUALITY_PROFILES.medium.seaPatch);
   const { sel, view } = select(cfg, { mode: 'chase', yawRad: 0, pitchRad: -0.1, distanceM: 11 }, 0, 0, 0);
   let far = 0;
   const ex = view.eye[0] - sel.originX, ez = view.eye[2] - sel.originZ;
@@ -102,7 +104,7 @@ test('the grid reaches the horizon and the sea around the camera has no hole', (
 });
 
 test('the selection is the same world lattice wherever the camera is: nodes do not swim', () => {
-  const cfg = seaGridConfig('low');
+  const cfg = seaGridConfig(QUALITY_PROFILES.low.seaPatch);
   const cam: CameraState = { mode: 'chase', yawRad: 0.3, pitchRad: -0.3, distanceM: 11 };
   const a = select(cfg, cam, 100, 50, 0.2).sel;
   for (let k = 0; k < a.nodeCount; k++) {

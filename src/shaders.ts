@@ -1,22 +1,22 @@
 // Every shader file, imported as text by the bundler (STYLE.md 4), and the chunks that
 // `#include` may pull in. File names travel with the text so errors can name them.
-import fullscreenVert from '../../shaders/fullscreen.vert?raw';
-import skyBakeFrag from '../../shaders/sky-bake.frag?raw';
-import skyVert from '../../shaders/sky.vert?raw';
-import skyFrag from '../../shaders/sky.frag?raw';
-import simStepFrag from '../../shaders/sim-step.frag?raw';
-import simSurfaceFrag from '../../shaders/sim-surface.frag?raw';
-import simDebugFrag from '../../shaders/sim-debug.frag?raw';
-import seaVert from '../../shaders/sea.vert?raw';
-import seaFrag from '../../shaders/sea.frag?raw';
-import boatVert from '../../shaders/boat.vert?raw';
-import boatFrag from '../../shaders/boat.frag?raw';
-import hullGlsl from '../../shaders/hull.glsl?raw';
-import noiseGlsl from '../../shaders/noise.glsl?raw';
-import skyColorGlsl from '../../shaders/sky-color.glsl?raw';
-import skyDomeGlsl from '../../shaders/sky-dome.glsl?raw';
-import tonemapGlsl from '../../shaders/tonemap.glsl?raw';
-import type { ShaderFile } from '../gl/shader-source.ts';
+import fullscreenVert from '../shaders/fullscreen.vert?raw';
+import skyBakeFrag from '../shaders/sky-bake.frag?raw';
+import skyVert from '../shaders/sky.vert?raw';
+import skyFrag from '../shaders/sky.frag?raw';
+import simStepFrag from '../shaders/sim-step.frag?raw';
+import simSurfaceFrag from '../shaders/sim-surface.frag?raw';
+import simDebugFrag from '../shaders/sim-debug.frag?raw';
+import seaVert from '../shaders/sea.vert?raw';
+import seaFrag from '../shaders/sea.frag?raw';
+import boatVert from '../shaders/boat.vert?raw';
+import boatFrag from '../shaders/boat.frag?raw';
+import hullGlsl from '../shaders/hull.glsl?raw';
+import noiseGlsl from '../shaders/noise.glsl?raw';
+import skyColorGlsl from '../shaders/sky-color.glsl?raw';
+import skyDomeGlsl from '../shaders/sky-dome.glsl?raw';
+import tonemapGlsl from '../shaders/tonemap.glsl?raw';
+import type { ShaderFile } from './gl/shader-source.ts';
 
 const file = (name: string, source: string): ShaderFile => ({ name, source });
 

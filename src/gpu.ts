@@ -1,0 +1,192 @@
+import { createContext, probeCapabilities, releaseContext, type GLContext } from './gl/context.ts';
+import { FullscreenTriangle } from './gl/fullscreen.ts';
+import { GpuTimer } from './gl/gpu-timer.ts';
+import type { ObjMesh } from './model/obj.ts';
+import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
+import { Renderer } from './render/renderer.ts';
+import type { HullShape } from './sim/hull.ts';
+import { defaultSimParams } from './sim/params.ts';
+import { cloneSnapshot } from './sim/snapshot.ts';
+import { WaterSim } from './sim/water-sim.ts';
+import type { CameraState, Stats, WaterSnapshot } from './types.ts';
+import type { BoatPose } from './world/world.ts';
+import type { Scene } from './world/scene.ts';
+
+/**
+ * Steps between CPU copies of the water (0.5 s), so a context-loss restore rolls the wake back
+ * by at most about that plus the copy's trip. Each copy is asynchronous (a pixel-pack buffer and
+ * a fence), so no frame waits for it. It is started after the last step of a batch (a frame's
+ * steps, or one step(n) call), so it holds the water the page has when it returns to the event
+ * loop, and no new one starts while one is in flight (overwriting the buffer before it is read
+ * makes the browser read it back synchronously).
+ */
+const COPY_STEPS = 30;
+/** How often a copy in flight is looked for between frames (ms): the manual clock has none. */
+const COPY_POLL_MS = 10;
+
+/**
+ * Every GL part of one Wakefield, made from descriptors (the options, the scene, the CPU mesh
+ * and hull) so that a lost context is rebuilt by the same code that built it at start-up; the
+ * water alone cannot be rebuilt, and comes back from the last CPU copy. Also the canvas's
+ * drawing-buffer size. No per-object restore(): one rebuild path is simpler.
+ */
+export class GpuBundle {
+  ctx: GLContext;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly options: ResolvedOptions;
+  private readonly scene: Scene;
+  timer!: GpuTimer;
+  private tri!: FullscreenTriangle;
+  sim!: WaterSim;
+  renderer!: Renderer;
+  private mesh: ObjMesh | null = null;
+  private hull: HullShape | null = null;
+  /** The last CPU copy of the water, for context-loss restore. */
+  snapshot: WaterSnapshot | null = null;
+  private copyStep = 0;
+  private copyTimer: ReturnType<typeof setTimeout> | undefined;
+  lost = false;
+  private sizeDirty = true;
+
+  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene) {
+    this.canvas = canvas;
+    this.options = options;
+    this.scene = scene;
+    // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
+    this.ctx = createContext(canvas, { antialias: options.profile.antialias });
+    this.build();
+  }
+
+  private build(): void {
+    this.timer = new GpuTimer(this.ctx);
+    this.tri = new FullscreenTriangle(this.ctx);
+    this.sim = new WaterSim(this.ctx, defaultSimParams(this.options.simSize), this.tri);
+    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
+    if (this.mesh) this.renderer.setBoatMesh(this.mesh);
+    if (this.hull) this.sim.hull = this.hull;
+  }
+
+  /** The boat: its GPU side, and the footprint the water feels. */
+  useMesh(mesh: ObjMesh, hull: HullShape): void {
+    this.mesh = mesh;
+    this.hull = hull;
+    if (this.lost) return;
+    this.renderer.setBoatMesh(mesh);
+    this.sim.hull = hull;
+  }
+
+  get hasMesh(): boolean {
+    return this.mesh !== null;
+  }
+
+  /** Every handle died with the context: settle the books now (deleting does nothing then). */
+  lose(): void {
+    this.lost = true;
+    this.dispose();
+  }
+
+  /**
+   * Builds everything again on a restored context and puts the water back from its last copy,
+   * or calm around (x, z) when there is none. @returns whether the wake came back.
+   */
+  restore(x: number, z: number): boolean {
+    this.ctx = { gl: this.ctx.gl, caps: probeCapabilities(this.ctx.gl), resources: this.ctx.resources };
+    this.build();
+    this.lost = false;
+    this.sizeDirty = true;
+    const snap = this.snapshot;
+    if (snap && snap.size === this.sim.params.size) {
+      this.sim.restore(snap);
+      return true;
+    }
+    this.sim.reset(x, z);
+    return false;
+  }
+
+  /** One fixed step of the water under the boat's pose after and before its own step. */
+  step(x: number, z: number, headingRad: number, prev: { x: number; z: number; headingRad: number }): void {
+    this.timer.begin('sim');
+    this.sim.step(x, z, headingRad, prev.x, prev.z, prev.headingRad);
+    this.timer.end();
+  }
+
+  /** After a batch of steps: starts a copy of the water when one is due (see COPY_STEPS). */
+  afterSteps(simSteps: number): void {
+    if (this.lost || simSteps - this.copyStep < COPY_STEPS || !this.sim.startCopy()) return;
+    this.copyStep = simSteps;
+    // Collected from a timer: with the manual clock no frame may come to collect it.
+    if (this.copyTimer === undefined) this.copyTimer = setTimeout(this.collectCopy, 0);
+  }
+
+  private readonly collectCopy = (): void => {
+    this.copyTimer = undefined;
+    if (this.lost) return;
+    // The arrays are reused, so taking a copy allocates nothing after the first.
+    const copy = this.sim.takeCopy(this.snapshot);
+    if (copy) this.snapshot = copy;
+    else if (this.sim.copyPending) this.copyTimer = setTimeout(this.collectCopy, COPY_POLL_MS);
+  };
+
+  /** A CPU copy of the water now (the last copy while the context is lost, or null). */
+  readWater(): WaterSnapshot | null {
+    if (!this.lost) return this.sim.read();
+    return this.snapshot ? cloneSnapshot(this.snapshot) : null;
+  }
+
+  /** Puts a checked copy back; it is kept as the context-loss copy too. */
+  writeWater(copy: WaterSnapshot): void {
+    this.snapshot = copy;
+    if (!this.lost) this.sim.restore(copy);
+  }
+
+  /** The canvas's size changed: the drawing buffer follows at the next frame. */
+  resized(): void {
+    this.sizeDirty = true;
+  }
+
+  /** Draws one frame: the sim's surface for this frame, then the scene. */
+  render(camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
+    this.applySize();
+    this.timer.poll();
+    this.sim.updateSurface();
+    this.renderer.render(this.canvas.width, this.canvas.height, camera, pose, followRad, timeS);
+  }
+
+  private applySize(): void {
+    if (!this.sizeDirty) return;
+    this.sizeDirty = false;
+    const dpr = Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    const scale = this.options.profile.renderScale;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr * scale));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr * scale));
+    if (this.canvas.width !== w) this.canvas.width = w;
+    if (this.canvas.height !== h) this.canvas.height = h;
+  }
+
+  /** Writes what the GPU side knows into `s`: live objects, triangles, size, pass times. */
+  fillStats(s: Stats): Stats {
+    s.liveObjects = this.ctx.resources.live();
+    s.seaTriangles = this.renderer.sea.selection.triangles;
+    s.width = this.canvas.width;
+    s.height = this.canvas.height;
+    s.gpuPassMs = this.timer.all();
+    const passes = Object.values(s.gpuPassMs);
+    s.gpuMs = passes.length ? passes.reduce((a, b) => a + b, 0) : null;
+    return s;
+  }
+
+  dispose(): void {
+    clearTimeout(this.copyTimer);
+    this.copyTimer = undefined;
+    this.timer.dispose();
+    this.renderer.dispose();
+    this.sim.dispose();
+    this.tri.dispose();
+  }
+
+  /** Frees everything and gives the context itself back now (see releaseContext). */
+  release(): void {
+    if (!this.lost) this.dispose();
+    releaseContext(this.ctx);
+  }
+}

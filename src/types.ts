@@ -1,0 +1,101 @@
+/**
+ * Wakefield's public types, in one place: the library's entry (src/index.ts), the element and
+ * the README's API section all speak of these. Units: metres, seconds, radians; y is up.
+ */
+
+/**
+ * Options, with the same names as index.html's URL parameters and `<wake-field>`'s attributes.
+ * An unknown or malformed value is an OptionError naming the option and the allowed values,
+ * never a silent default.
+ */
+export interface WakefieldOptions {
+  /** 'realtime' runs on requestAnimationFrame; 'manual' advances only with step(n). */
+  clock?: 'realtime' | 'manual';
+  /** Seeds everything random (sky clouds, foam noise), so frames are reproducible. */
+  seed?: number;
+  /** Starting camera. */
+  camera?: 'first' | 'chase';
+  /**
+   * Render resolution scale and default simulation size. 'auto' (the default) is 'medium',
+   * or 'low' where the browser draws WebGL in software (SwiftShader, llvmpipe…).
+   */
+  quality?: 'auto' | 'low' | 'medium' | 'high';
+  /** Simulation cells per side (overrides the quality's default). */
+  simSize?: number;
+  /** URL of the boat's OBJ model. */
+  model?: string;
+  /** Keyboard, pointer and touch controls. */
+  controls?: boolean;
+  /** Speed/heading read-out and help overlay. */
+  hud?: boolean;
+  /** 'sim' draws the simulation's height and spray textures instead of the scene. */
+  debug?: 'none' | 'sim';
+}
+
+/**
+ * The boat's public state . Units: metres, m/s, radians. Heading 0 points along -z;
+ * a positive heading change is a left turn (counter-clockwise seen from above).
+ */
+export interface BoatState {
+  x: number;
+  z: number;
+  headingRad: number;
+  /** Along the heading; negative when going astern. */
+  speedMps: number;
+  /** -1 full astern .. +1 full ahead. */
+  throttle: number;
+  /** -1 full left .. +1 full right (the way the bow swings). */
+  rudder: number;
+}
+
+/**
+ * The camera's public state . yawRad/pitchRad are the look direction relative to
+ * the boat: yaw 0 looks along the bow, positive yaw looks left; pitch 0 is level, negative
+ * looks down. In 'chase' the camera sits behind that look direction, looking at the boat.
+ */
+export interface CameraState {
+  mode: 'first' | 'chase';
+  yawRad: number;
+  pitchRad: number;
+  /** Chase distance (m), within CHASE_DISTANCE_M. */
+  distanceM: number;
+}
+
+/**
+ * A CPU copy of the simulation (the public `readWater()` / `writeWater()` type): row-major N×N
+ * arrays, i along +x, j along +z; (originX, originZ) is the world position of texel (0,0)'s
+ * centre.
+ */
+export interface WaterSnapshot {
+  size: number;
+  cellSizeM: number;
+  originX: number;
+  originZ: number;
+  /** Surface height above still water (m). */
+  height: Float32Array;
+  /** Vertical velocity of the surface (m/s). */
+  velocity: Float32Array;
+  /** Spray concentration (0..1). */
+  spray: Float32Array;
+}
+
+/** What `Wakefield.stats` reports. */
+export interface Stats {
+  /** Frames rendered. */
+  frames: number;
+  /** Fixed simulation steps run. */
+  simSteps: number;
+  /** Frames per second over the last second of real-time frames (0 with the manual clock). */
+  fps: number;
+  /** GPU milliseconds of a frame (the passes' sum), or null where the timer query is missing. */
+  gpuMs: number | null;
+  /** GPU milliseconds per pass (sky, sim, boat, sea …), where measured. */
+  gpuPassMs: Record<string, number>;
+  /** Sea-grid triangles drawn in the last frame. */
+  seaTriangles: number;
+  /** Live GL objects this instance holds; 0 after destroy(). */
+  liveObjects: number;
+  /** Drawing-buffer size in pixels. */
+  width: number;
+  height: number;
+}
