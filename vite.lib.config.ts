@@ -5,6 +5,14 @@ import { glslStrip } from './scripts/glsl-strip.ts';
 // The library: dist/wakefield.js, one ES module (shaders inlined as text), next to the page's
 // files: its default model, models/boat.obj, is found relative to the library's own file
 // (import.meta.url), so dist/models/ must travel with it. Types come from tsc (tsconfig.lib.json).
+//
+// Minified, whitespace included, with a source map (sources inlined) beside it. Vite's ES-library
+// default mangles names but keeps the whitespace, which is neither readable nor small; unminified
+// (comments dropped) it is about 39 KB gzipped, at its 40 KB budget. Minified it is about 32 KB,
+// for pages that load the file as it is; a bundler's output is the same size either way, since
+// the /* @__PURE__ */ annotations survive and importing the file defines <wake-field>, which
+// reaches all of it. Class names do not survive mangling (they did not before either), so an
+// error's `name` must be a fixed string, not `new.target.name` (issue 12, item 5).
 export default defineConfig({
   publicDir: false,
   plugins: [glslStrip()],
@@ -18,6 +26,9 @@ export default defineConfig({
       entry: resolve(import.meta.dirname, 'src/index.ts'),
       formats: ['es'],
       fileName: () => 'wakefield.js',
+    },
+    rolldownOptions: {
+      output: { minify: { compress: true, mangle: true, codegen: { removeWhitespace: true } } },
     },
   },
 });
