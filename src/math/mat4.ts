@@ -4,7 +4,6 @@
  * an input) and returns it; only create() allocates. Transforms such as translate() and rotateX()
  * post-multiply: out = a·T, so T applies to points before a does.
  */
-import type { Quat } from './quat.ts';
 import type { Vec3 } from './vec3.ts';
 
 /** A 4x4 column-major matrix, length 16. */
@@ -21,7 +20,7 @@ export function create(): Mat4 {
 }
 
 /** out = the identity. */
-export function identity(out: Mat4): Mat4 {
+function identity(out: Mat4): Mat4 {
   out.fill(0);
   out[0] = 1;
   out[5] = 1;
@@ -33,21 +32,6 @@ export function identity(out: Mat4): Mat4 {
 /** out = a. */
 export function copy(out: Mat4, a: Mat4): Mat4 {
   if (out !== a) out.set(a);
-  return out;
-}
-
-/** out = the 16 values given in column-major order (m{column}{row}). */
-export function set(
-  out: Mat4,
-  m00: number, m01: number, m02: number, m03: number,
-  m10: number, m11: number, m12: number, m13: number,
-  m20: number, m21: number, m22: number, m23: number,
-  m30: number, m31: number, m32: number, m33: number,
-): Mat4 {
-  out[0] = m00; out[1] = m01; out[2] = m02; out[3] = m03;
-  out[4] = m10; out[5] = m11; out[6] = m12; out[7] = m13;
-  out[8] = m20; out[9] = m21; out[10] = m22; out[11] = m23;
-  out[12] = m30; out[13] = m31; out[14] = m32; out[15] = m33;
   return out;
 }
 
@@ -81,66 +65,6 @@ export function multiply(out: Mat4, a: Mat4, b: Mat4): Mat4 {
   out[13] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
   out[14] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
   out[15] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
-  return out;
-}
-
-/** out = a⁻¹, or null (out untouched) when a is singular. */
-export function invert(out: Mat4, a: Mat4): Mat4 | null {
-  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
-  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
-  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
-  const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15];
-
-  const b00 = a00 * a11 - a01 * a10;
-  const b01 = a00 * a12 - a02 * a10;
-  const b02 = a00 * a13 - a03 * a10;
-  const b03 = a01 * a12 - a02 * a11;
-  const b04 = a01 * a13 - a03 * a11;
-  const b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30;
-  const b07 = a20 * a32 - a22 * a30;
-  const b08 = a20 * a33 - a23 * a30;
-  const b09 = a21 * a32 - a22 * a31;
-  const b10 = a21 * a33 - a23 * a31;
-  const b11 = a22 * a33 - a23 * a32;
-
-  let det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
-  if (det === 0 || !Number.isFinite(det)) return null;
-  det = 1 / det;
-
-  out[0] = (a11 * b11 - a12 * b10 + a13 * b09) * det;
-  out[1] = (a02 * b10 - a01 * b11 - a03 * b09) * det;
-  out[2] = (a31 * b05 - a32 * b04 + a33 * b03) * det;
-  out[3] = (a22 * b04 - a21 * b05 - a23 * b03) * det;
-  out[4] = (a12 * b08 - a10 * b11 - a13 * b07) * det;
-  out[5] = (a00 * b11 - a02 * b08 + a03 * b07) * det;
-  out[6] = (a32 * b02 - a30 * b05 - a33 * b01) * det;
-  out[7] = (a20 * b05 - a22 * b02 + a23 * b01) * det;
-  out[8] = (a10 * b10 - a11 * b08 + a13 * b06) * det;
-  out[9] = (a01 * b08 - a00 * b10 - a03 * b06) * det;
-  out[10] = (a30 * b04 - a31 * b02 + a33 * b00) * det;
-  out[11] = (a21 * b02 - a20 * b04 - a23 * b00) * det;
-  out[12] = (a11 * b07 - a10 * b09 - a12 * b06) * det;
-  out[13] = (a00 * b09 - a01 * b07 + a02 * b06) * det;
-  out[14] = (a31 * b01 - a30 * b03 - a32 * b00) * det;
-  out[15] = (a20 * b03 - a21 * b01 + a22 * b00) * det;
-  return out;
-}
-
-/** out = aᵀ. */
-export function transpose(out: Mat4, a: Mat4): Mat4 {
-  if (out === a) {
-    const a01 = a[1], a02 = a[2], a03 = a[3], a12 = a[6], a13 = a[7], a23 = a[11];
-    out[1] = a[4]; out[2] = a[8]; out[3] = a[12];
-    out[4] = a01; out[6] = a[9]; out[7] = a[13];
-    out[8] = a02; out[9] = a12; out[11] = a[14];
-    out[12] = a03; out[13] = a13; out[14] = a23;
-  } else {
-    out[0] = a[0]; out[1] = a[4]; out[2] = a[8]; out[3] = a[12];
-    out[4] = a[1]; out[5] = a[5]; out[6] = a[9]; out[7] = a[13];
-    out[8] = a[2]; out[9] = a[6]; out[10] = a[10]; out[11] = a[14];
-    out[12] = a[3]; out[13] = a[7]; out[14] = a[11]; out[15] = a[15];
-  }
   return out;
 }
 
@@ -224,16 +148,6 @@ export function translate(out: Mat4, a: Mat4, v: Vec3): Mat4 {
   return out;
 }
 
-/** out = a·S(v) (columns 0..2 of a scaled by v). */
-export function scale(out: Mat4, a: Mat4, v: Vec3): Mat4 {
-  const x = v[0], y = v[1], z = v[2];
-  out[0] = a[0] * x; out[1] = a[1] * x; out[2] = a[2] * x; out[3] = a[3] * x;
-  out[4] = a[4] * y; out[5] = a[5] * y; out[6] = a[6] * y; out[7] = a[7] * y;
-  out[8] = a[8] * z; out[9] = a[9] * z; out[10] = a[10] * z; out[11] = a[11] * z;
-  out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
-  return out;
-}
-
 /** out = a·Rx(rad). */
 export function rotateX(out: Mat4, a: Mat4, rad: number): Mat4 {
   const s = Math.sin(rad), c = Math.cos(rad);
@@ -300,62 +214,6 @@ export function fromTranslation(out: Mat4, v: Vec3): Mat4 {
   out[12] = v[0];
   out[13] = v[1];
   out[14] = v[2];
-  return out;
-}
-
-/** out = Ry(rad). */
-export function fromYRotation(out: Mat4, rad: number): Mat4 {
-  const s = Math.sin(rad), c = Math.cos(rad);
-  identity(out);
-  out[0] = c;
-  out[2] = -s;
-  out[8] = s;
-  out[10] = c;
-  return out;
-}
-
-/** out = T(v)·R(q) for a unit quaternion q. */
-export function fromRotationTranslation(out: Mat4, q: Quat, v: Vec3): Mat4 {
-  return fromRotationTranslationScaleXYZ(out, q, v, 1, 1, 1);
-}
-
-/** out = T(v)·R(q)·S(s) for a unit quaternion q. */
-export function fromRotationTranslationScale(out: Mat4, q: Quat, v: Vec3, s: Vec3): Mat4 {
-  return fromRotationTranslationScaleXYZ(out, q, v, s[0], s[1], s[2]);
-}
-
-function fromRotationTranslationScaleXYZ(
-  out: Mat4, q: Quat, v: Vec3, sx: number, sy: number, sz: number,
-): Mat4 {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
-  const x2 = x + x, y2 = y + y, z2 = z + z;
-  const xx = x * x2, xy = x * y2, xz = x * z2;
-  const yy = y * y2, yz = y * z2, zz = z * z2;
-  const wx = w * x2, wy = w * y2, wz = w * z2;
-  out[0] = (1 - (yy + zz)) * sx;
-  out[1] = (xy + wz) * sx;
-  out[2] = (xz - wy) * sx;
-  out[3] = 0;
-  out[4] = (xy - wz) * sy;
-  out[5] = (1 - (xx + zz)) * sy;
-  out[6] = (yz + wx) * sy;
-  out[7] = 0;
-  out[8] = (xz + wy) * sz;
-  out[9] = (yz - wx) * sz;
-  out[10] = (1 - (xx + yy)) * sz;
-  out[11] = 0;
-  out[12] = v[0];
-  out[13] = v[1];
-  out[14] = v[2];
-  out[15] = 1;
-  return out;
-}
-
-/** out = the translation part of m (m[12..14]). */
-export function getTranslation(out: Vec3, m: Mat4): Vec3 {
-  out[0] = m[12];
-  out[1] = m[13];
-  out[2] = m[14];
   return out;
 }
 

@@ -1,5 +1,5 @@
 /**
- * Scalar helpers: clamping, interpolation, angles and a small deterministic random generator.
+ * Scalar helpers: clamping, angle wrapping and a small deterministic random generator.
  * Angles are in radians.
  */
 
@@ -10,18 +10,6 @@ export function clamp(x: number, lo: number, hi: number): number {
   return x < lo ? lo : x > hi ? hi : x;
 }
 
-/** Linear interpolation a + (b - a)·t (t is not clamped). */
-export function lerp(a: number, b: number, t: number): number {
-  return a + (b - a) * t;
-}
-
-/** GLSL smoothstep: 0 at x ≤ edge0, 1 at x ≥ edge1, Hermite 3t² − 2t³ between. */
-export function smoothstep(edge0: number, edge1: number, x: number): number {
-  if (edge0 === edge1) return x < edge0 ? 0 : 1;
-  const t = clamp((x - edge0) / (edge1 - edge0), 0, 1);
-  return t * t * (3 - 2 * t);
-}
-
 /** The angle equivalent to a, in (-π, π] (so -π maps to π). */
 export function wrapAngle(a: number): number {
   if (a > -Math.PI && a <= Math.PI) return a;
@@ -30,21 +18,6 @@ export function wrapAngle(a: number): number {
   if (r <= -Math.PI) r += TWO_PI;
   else if (r > Math.PI) r -= TWO_PI;
   return r;
-}
-
-/** Interpolates from angle a to angle b the shortest way round; the result is in (-π, π]. */
-export function angleLerp(a: number, b: number, t: number): number {
-  return wrapAngle(a + wrapAngle(b - a) * t);
-}
-
-/** Degrees to radians. */
-export function degToRad(deg: number): number {
-  return (deg * Math.PI) / 180;
-}
-
-/** Radians to degrees. */
-export function radToDeg(rad: number): number {
-  return (rad * 180) / Math.PI;
 }
 
 /** A deterministic pseudo-random generator (mulberry32) returning floats in [0, 1). */
