@@ -150,61 +150,34 @@ export function translate(out: Mat4, a: Mat4, v: Vec3): Mat4 {
 
 /** out = a·Rx(rad). */
 export function rotateX(out: Mat4, a: Mat4, rad: number): Mat4 {
-  const s = Math.sin(rad), c = Math.cos(rad);
-  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
-  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
-  if (out !== a) {
-    out[0] = a[0]; out[1] = a[1]; out[2] = a[2]; out[3] = a[3];
-    out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
-  }
-  out[4] = a10 * c + a20 * s;
-  out[5] = a11 * c + a21 * s;
-  out[6] = a12 * c + a22 * s;
-  out[7] = a13 * c + a23 * s;
-  out[8] = a20 * c - a10 * s;
-  out[9] = a21 * c - a11 * s;
-  out[10] = a22 * c - a12 * s;
-  out[11] = a23 * c - a13 * s;
-  return out;
+  return rotateColumns(out, a, 1, 2, Math.sin(rad), Math.cos(rad));
 }
 
 /** out = a·Ry(rad) (a positive angle turns +x towards −z). */
 export function rotateY(out: Mat4, a: Mat4, rad: number): Mat4 {
-  const s = Math.sin(rad), c = Math.cos(rad);
-  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
-  const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
-  if (out !== a) {
-    out[4] = a[4]; out[5] = a[5]; out[6] = a[6]; out[7] = a[7];
-    out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
-  }
-  out[0] = a00 * c - a20 * s;
-  out[1] = a01 * c - a21 * s;
-  out[2] = a02 * c - a22 * s;
-  out[3] = a03 * c - a23 * s;
-  out[8] = a00 * s + a20 * c;
-  out[9] = a01 * s + a21 * c;
-  out[10] = a02 * s + a22 * c;
-  out[11] = a03 * s + a23 * c;
-  return out;
+  return rotateColumns(out, a, 0, 2, -Math.sin(rad), Math.cos(rad));
 }
 
 /** out = a·Rz(rad). */
 export function rotateZ(out: Mat4, a: Mat4, rad: number): Mat4 {
-  const s = Math.sin(rad), c = Math.cos(rad);
-  const a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
-  const a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
-  if (out !== a) {
-    out[8] = a[8]; out[9] = a[9]; out[10] = a[10]; out[11] = a[11];
-    out[12] = a[12]; out[13] = a[13]; out[14] = a[14]; out[15] = a[15];
+  return rotateColumns(out, a, 0, 1, Math.sin(rad), Math.cos(rad));
+}
+
+/**
+ * out = a post-multiplied by a rotation in the plane of axes p < q (sine s, cosine c): column p
+ * becomes c·p + s·q, column q becomes c·q − s·p, the other two are a's. Ry turns the other way
+ * round (z to x), so it passes −sin.
+ */
+function rotateColumns(out: Mat4, a: Mat4, p: number, q: number, s: number, c: number): Mat4 {
+  const P = p * 4, Q = q * 4;
+  for (let r = 0; r < 4; r++) {
+    const ap = a[P + r], aq = a[Q + r];
+    out[P + r] = ap * c + aq * s;
+    out[Q + r] = aq * c - ap * s;
   }
-  out[0] = a00 * c + a10 * s;
-  out[1] = a01 * c + a11 * s;
-  out[2] = a02 * c + a12 * s;
-  out[3] = a03 * c + a13 * s;
-  out[4] = a10 * c - a00 * s;
-  out[5] = a11 * c - a01 * s;
-  out[6] = a12 * c - a02 * s;
-  out[7] = a13 * c - a03 * s;
+  if (out !== a) {
+    for (let k = 0; k < 16; k++) if (k >> 2 !== p && k >> 2 !== q) out[k] = a[k];
+  }
   return out;
 }
 
