@@ -1,6 +1,7 @@
 import { createContext, probeCapabilities, releaseContext, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
+import { GLState } from './gl/state.ts';
 import type { ObjMesh } from './model/obj.ts';
 import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
@@ -90,7 +91,8 @@ export class GpuBundle {
    * or calm around (x, z) when there is none. @returns whether the wake came back.
    */
   restore(x: number, z: number): boolean {
-    this.ctx = { gl: this.ctx.gl, caps: probeCapabilities(this.ctx.gl), resources: this.ctx.resources };
+    // A restored context starts from GL's defaults: a new state owner knows nothing of the old.
+    this.ctx = { gl: this.ctx.gl, caps: probeCapabilities(this.ctx.gl), resources: this.ctx.resources, state: new GLState(this.ctx.gl) };
     this.build();
     this.lost = false;
     this.sizeDirty = true;

@@ -1,4 +1,5 @@
 import { UnsupportedError, WakefieldError } from '../errors.ts';
+import { GLState } from './state.ts';
 
 /**
  * One WebGL2 context and what it can do, probed once at start-up (STYLE.md 7). Everything in
@@ -48,6 +49,8 @@ export interface GLContext {
   readonly gl: WebGL2RenderingContext;
   readonly caps: Capabilities;
   readonly resources: ResourceCounter;
+  /** The one owner of the fixed-function state: passes declare what they need through it. */
+  readonly state: GLState;
 }
 
 /** Options to getContext; the defaults suit a page that other code screenshots. */
@@ -94,7 +97,7 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
       'The graphics context was lost as soon as it was made (the GPU is resetting, or the page has too many WebGL canvases). Reload the page to try again.',
     );
   }
-  return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter() };
+  return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter(), state: new GLState(gl) };
 }
 
 /** Contexts that releaseContext() gave back: the canvas keeps the lost context for good. */

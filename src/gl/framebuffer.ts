@@ -50,17 +50,11 @@ export class Framebuffer {
     this.check(`${formatName(gl, cube.desc.internalFormat)} cube face ${face}`);
   }
 
-  /** Binds for drawing and sets the viewport to the attachments' size. */
-  bind(): void {
-    const { gl } = this.ctx;
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
-    gl.viewport(0, 0, this.width, this.height);
-  }
-
   private check(formats: string): void {
     const { gl } = this.ctx;
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.ctx.state.forget();
     if (status !== gl.FRAMEBUFFER_COMPLETE) {
       const why: Record<number, string> = {
         [gl.FRAMEBUFFER_INCOMPLETE_ATTACHMENT]: 'an attachment is incomplete',

@@ -41,6 +41,7 @@ export class AsyncReadback {
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, 0);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    this.ctx.state.forget();
   }
 
   /** Whether a copy is on its way (started, not yet taken). */
@@ -57,6 +58,7 @@ export class AsyncReadback {
     gl.readPixels(0, 0, this.width, this.height, gl.RGBA, gl.FLOAT, 0);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    this.ctx.state.forget();
     this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
     if (this.fence) this.ctx.resources.add('sync');
     // Without the flush the fence may sit in the command queue and never be seen to pass.

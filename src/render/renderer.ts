@@ -56,12 +56,10 @@ export class Renderer {
   }
 
   /** ?debug=sim: the height and spray textures over the whole canvas. */
-  private drawSimDebug(width: number, height: number): void {
+  private drawSimDebug(): void {
     const { gl } = this.ctx;
     const p = this.debugProgram!;
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.viewport(0, 0, width, height);
-    gl.disable(gl.DEPTH_TEST);
+    this.ctx.state.apply({ depth: false });
     p.use()
       .float('uRange', 0.15)
       .float('uSpongeFraction', this.surface.edgeCells / this.surface.size)
@@ -71,22 +69,18 @@ export class Renderer {
 
   /** `followRad`: the heading the chase camera trails (first person rides the boat's own). */
   render(width: number, height: number, camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
-    const { gl } = this.ctx;
+    const state = this.ctx.state;
+    state.canvasWidth = width;
+    state.canvasHeight = height;
     if (this.debugProgram) {
-      this.drawSimDebug(width, height);
+      this.drawSimDebug();
       return;
     }
     updateView(this.view, camera, pose.x, pose.z, camera.mode === 'first' ? pose.headingRad : followRad, width / height);
     // The same view with the eye at the origin, for geometry given relative to the eye.
     mat4.lookAt(this.viewEye, this.zero, this.view.dir, this.up);
     mat4.multiply(this.viewProjEye, this.view.proj, this.viewEye);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.viewport(0, 0, width, height);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
-    gl.depthMask(true);
-    gl.clearColor(0, 0, 0, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    state.clear(null, 0, 0, 0, 1, true);
 
     if (this.boat) {
       this.timer.begin('boat');

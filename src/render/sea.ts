@@ -122,6 +122,8 @@ export class SeaRenderer {
     mat4.multiply(this.viewProjRel, view.proj, this.viewRel);
 
     const d = surface;
+    // Opaque, depth-tested, both faces: a wave seen from below its crest is still the sea.
+    this.ctx.state.apply({});
     const p = this.program.use();
     p.mat4('uViewProjRel', this.viewProjRel)
       .vec3v('uEyeRel', this.eyeRel)

@@ -57,7 +57,6 @@ export class SkyRenderer {
   }
 
   private bake(scene: Scene, target: TextureCube | Texture2D, defines: { DOME: 0 | 1; DISPLAY: 0 | 1 }): void {
-    const { gl } = this.ctx;
     const program = new Program(this.ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.skyBakeFrag, chunks: CHUNKS, defines });
     const fb = new Framebuffer(this.ctx, 'sky cube map');
     const tri = new FullscreenTriangle(this.ctx);
@@ -70,21 +69,19 @@ export class SkyRenderer {
         .vec3v('uHorizon', scene.horizon)
         .float('uCloudCover', scene.cloudCover)
         .vec2('uSeedOffset', scene.seedOffset[0], scene.seedOffset[1]);
-      gl.disable(gl.DEPTH_TEST);
-      gl.disable(gl.BLEND);
+      const state = this.ctx.state;
       if (target instanceof Texture2D) {
         fb.attach([target]);
-        fb.bind();
+        state.apply({ target: fb, depth: false });
         tri.draw();
       } else {
         for (let face = 0; face < 6; face++) {
           fb.attachCubeFace(target, face);
-          fb.bind();
+          state.apply({ target: fb, depth: false });
           program.int('uFace', face);
           tri.draw();
         }
       }
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     } finally {
       tri.dispose();
       fb.dispose();
@@ -92,18 +89,18 @@ export class SkyRenderer {
     }
   }
 
-  /** Draws the sky at the far plane; call after the opaque scene, with depth test LEQUAL. */
+  /**
+   * Draws the sky at the far plane after the opaque scene: with the depth test LEQUAL and no
+   * depth writes it shades only the pixels nothing else covered.
+   */
   draw(viewRotProj: Float32Array): void {
     const { gl } = this.ctx;
+    this.ctx.state.apply({ depth: 'lequal', depthWrite: false });
     this.program.use();
     this.program.mat4('uViewRotProj', viewRotProj);
     this.program.texture('uSkyDisplay', gl.TEXTURE_CUBE_MAP, this.display.handle);
-    gl.depthFunc(gl.LEQUAL);
-    gl.depthMask(false);
     this.vao.bind();
     gl.drawArrays(gl.TRIANGLES, 0, 36);
-    gl.depthMask(true);
-    gl.depthFunc(gl.LESS);
   }
 
   dispose(): void {

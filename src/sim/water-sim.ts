@@ -65,6 +65,8 @@ export class WaterSim {
   private readonly kernel: Float32Array;
   private readonly now: HullPose = { x: 0, z: 0, headingRad: 0 };
   private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
+  /** The forcing draw's scissor box, reused. */
+  private readonly box: [number, number, number, number] = [0, 0, 0, 0];
   private surfaceDirty = true;
   private readback: Float32Array | null = null;
   /** The copy in flight (context-loss insurance) and where the domain was when it was taken. */
@@ -139,13 +141,7 @@ export class WaterSim {
 
   /** Calm water everywhere. */
   clear(): void {
-    const { gl } = this.ctx;
-    gl.clearColor(0, 0, 0, 0);
-    for (const t of [this.state.read, this.state.write]) {
-      t.fb.bind();
-      gl.clear(gl.COLOR_BUFFER_BIT);
-    }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    for (const t of [this.state.read, this.state.write]) this.ctx.state.clear(t.fb, 0, 0, 0, 0, false);
     this.surfaceDirty = true;
     this.copy.cancel();
   }
@@ -166,9 +162,7 @@ export class WaterSim {
     d.update(x, z);
     d.toLocal(this.now, x, z, headingRad);
     d.toLocal(this.prev, prevX, prevZ, prevHeadingRad);
-    gl.disable(gl.DEPTH_TEST);
-    gl.disable(gl.BLEND);
-    this.state.write.fb.bind();
+    this.ctx.state.apply({ target: this.state.write.fb, depth: false });
     const read = this.state.read.texture.handle;
     this.stepProgram.use().ivec2('uShift', d.shiftX, d.shiftZ).texture('uState', gl.TEXTURE_2D, read);
     this.tri.draw();
@@ -188,10 +182,12 @@ export class WaterSim {
         .vec4('uPosePrev', this.prev.x, this.prev.z, Math.cos(prevHeadingRad), Math.sin(prevHeadingRad))
         .vec3('uHull', this.hull.halfLengthM, this.hull.halfBeamM, this.hull.draftM)
         .texture('uState', gl.TEXTURE_2D, read);
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(x0, z0, x1 - x0, z1 - z0);
+      this.box[0] = x0;
+      this.box[1] = z0;
+      this.box[2] = x1 - x0;
+      this.box[3] = z1 - z0;
+      this.ctx.state.apply({ target: this.state.write.fb, depth: false, scissor: this.box });
       this.tri.draw();
-      gl.disable(gl.SCISSOR_TEST);
     }
     this.state.swap();
     this.surfaceDirty = true;
@@ -202,9 +198,7 @@ export class WaterSim {
     if (!this.surfaceDirty) return;
     const { gl } = this.ctx;
     this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
-    gl.disable(gl.DEPTH_TEST);
-    gl.disable(gl.BLEND);
-    this.surfaceFb.bind();
+    this.ctx.state.apply({ target: this.surfaceFb, depth: false });
     this.tri.draw();
     this.surfaceDirty = false;
   }
@@ -221,6 +215,7 @@ export class WaterSim {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.state.read.fb.handle);
     gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, r);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.ctx.state.forget();
     return this.unpack(r, this.domain.originX, this.domain.originZ, into);
   }
 
