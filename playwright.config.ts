@@ -1,6 +1,6 @@
 import { defineConfig } from '@playwright/test';
 
-// Two tiers (STYLE.md 15): tests/unit runs in Node without a browser; tests/browser drives the
+// Two tiers (docs/conventions.md, 15): tests/unit runs in Node without a browser; tests/browser drives the
 // built page in headless Chromium rendering WebGL2 through ANGLE + SwiftShader, which is
 // deterministic, so screenshots are compared against committed baselines.
 const chromiumArgs = [

@@ -41,7 +41,7 @@ vec4 fetchState(ivec2 p) {
 #include "hull.glsl"
 #include "wave-op.glsl"
 
-// Displacement forcing (PHYSICS.md): where the hull went deeper this step the water goes down,
+// Displacement forcing (docs/physics.md): where the hull went deeper this step the water goes down,
 // and the same volume is given to the cells around it through the kernel (so the bow heaps water
 // up at its sides); where it came up, the reverse. The total is zero: volume is conserved.
 float displacement(vec2 p) {

@@ -1,5 +1,5 @@
 #version 300 es
-// What the sea renderer samples, made once per frame at sim resolution (PERFORMANCE.md: one
+// What the sea renderer samples, made once per frame at sim resolution (docs/performance.md: one
 // half-float tap per fragment instead of five 32-bit ones).
 //   R  height (m)
 //   G  ∂h/∂x, B  ∂h/∂z (central differences, dimensionless)

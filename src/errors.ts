@@ -1,5 +1,5 @@
 /**
- * Every fatal error Wakefield raises is one of these typed errors (STYLE.md 6). The page entry and
+ * Every fatal error Wakefield raises is one of these typed errors (docs/conventions.md, 6). The page entry and
  * the `<wake-field>` element catch them and show `message` to the user, so messages are written
  * as sentences a user can act on.
  */

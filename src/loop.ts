@@ -1,5 +1,5 @@
 /**
- * Fixed-step time ("Fix Your Timestep", STYLE.md 11). The simulation always advances in steps
+ * Fixed-step time ("Fix Your Timestep", docs/conventions.md, 11). The simulation always advances in steps
  * of exactly 1/60 s; rendering happens once per display frame and interpolates between the last
  * two steps with `alpha`.
  */

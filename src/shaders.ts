@@ -1,4 +1,4 @@
-// Every shader file, imported as text by the bundler (STYLE.md 4), and the chunks that
+// Every shader file, imported as text by the bundler (docs/conventions.md, 4), and the chunks that
 // `#include` may pull in. File names travel with the text so errors can name them.
 import fullscreenVert from '../shaders/fullscreen.vert?raw';
 import skyBakeFrag from '../shaders/sky-bake.frag?raw';

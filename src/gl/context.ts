@@ -2,7 +2,7 @@ import { UnsupportedError, WakefieldError } from '../errors.ts';
 import { GLState } from './state.ts';
 
 /**
- * One WebGL2 context and what it can do, probed once at start-up (STYLE.md 7). Everything in
+ * One WebGL2 context and what it can do, probed once at start-up (docs/conventions.md, 7). Everything in
  * src/gl/ takes a GLContext first; nothing holds a global `gl`.
  */
 export interface Capabilities {

@@ -5,7 +5,7 @@ import type { TextureCube } from './texture-cube.ts';
 
 /**
  * A framebuffer over textures. It checks its own completeness and names the formats when the
- * driver refuses them (STYLE.md 8).
+ * driver refuses them (docs/conventions.md, 8).
  */
 export class Framebuffer {
   handle: WebGLFramebuffer | null;

@@ -1,5 +1,5 @@
 /**
- * Two render targets used alternately (STYLE.md 9): a pass samples `read` and draws into
+ * Two render targets used alternately (docs/conventions.md, 9): a pass samples `read` and draws into
  * `write`, then `swap()` makes what was written the state the next pass reads.
  */
 export class PingPong<T extends { dispose(): void }> {

@@ -1,5 +1,5 @@
 /**
- * Shader sources are real files (STYLE.md 4). `#include "name.glsl"` pulls in a shared chunk;
+ * Shader sources are real files (docs/conventions.md, 4). `#include "name.glsl"` pulls in a shared chunk;
  * the expansion keeps a map from each line of the assembled source back to its file and line,
  * so a compile error names the file the author edits, not "line 1" of a joined string.
  */
@@ -58,7 +58,7 @@ export function assemble(
 
 /**
  * Turns a driver's info log into "file:line  message" lines with ±6 lines of the offending
- * file around each, the failing one marked (STYLE.md 5).
+ * file around each, the failing one marked (docs/conventions.md, 5).
  */
 export function formatCompileLog(
   log: string,

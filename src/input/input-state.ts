@@ -1,5 +1,5 @@
 /**
- * Input is state, not action (STYLE.md 12): DOM handlers only write here; the world's fixed
+ * Input is state, not action (docs/conventions.md, 12): DOM handlers only write here; the world's fixed
  * step reads it (src/world/drive.ts). Nothing in a handler touches GL or moves the boat.
  */
 export interface InputState {

@@ -16,8 +16,8 @@ import { CHUNKS, SHADERS } from '../shaders.ts';
 
 /**
  * The frame's order. The sky is drawn last, on the far plane with the depth test, so each pixel
- * is shaded once (PERFORMANCE.md: a full-screen pass costs ~14 ms in software rendering); this
- * departs from DESIGN.md's "sky first" on purpose (docs/architecture.md).
+ * is shaded once (docs/performance.md: a full-screen pass costs ~14 ms in software rendering); this
+ * departs from the original design's "sky first" on purpose (docs/architecture.md).
  */
 export class Renderer {
   readonly view: View = createView();

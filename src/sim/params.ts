@@ -4,7 +4,7 @@ import { STEP_SECONDS } from '../loop.ts';
 /**
  * Physical parameters of the water. The spring stiffness of the report's columns is given as a
  * wave speed: k = 4c²/dx² turns the "pull toward the neighbours' mean" into the 2-D wave
- * equation h_tt = c²∇²h (PHYSICS.md).
+ * equation h_tt = c²∇²h (docs/physics.md).
  */
 export interface SimParams {
   /** Cells per side. */
