@@ -3,13 +3,11 @@ import { GpuBundle } from './gpu.ts';
 import { createInputState } from './input/input-state.ts';
 import { Listeners, Notices } from './listeners.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
-import { WakefieldError } from './errors.ts';
-import { loadBoatModel } from './boat-model.ts';
+import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { resolveOptions, type ResolvedOptions } from './options.ts';
-import { checkSnapshot, cloneSnapshot } from './sim/snapshot.ts';
 import type { BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
-import { describeValue, stepCount } from './validate.ts';
+import { canvasArg, stepCount } from './validate.ts';
 import { createScene } from './world/scene.ts';
 import { createBoatPose, World } from './world/world.ts';
 
@@ -41,14 +39,10 @@ export class Wakefield {
   private failure: unknown = null;
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
-    if (!canvas || typeof (canvas as Partial<HTMLCanvasElement>).getContext !== 'function' || !(canvas as Partial<HTMLCanvasElement>).ownerDocument) {
-      throw new TypeError(`createWakefield(canvas): canvas must be an HTMLCanvasElement on a page (got ${describeValue(canvas)}).`);
-    }
-    this.canvas = canvas;
+    this.canvas = canvasArg(canvas);
     this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.world.camera.mode = this.options.camera;
-    this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed));
-    this.gpu.sim.reset(this.world.boat.x, this.world.boat.z);
+    this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.world.boat.x, this.world.boat.z);
     this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), error: (e) => this.fail(e) });
     this.dom = new DomBindings(canvas, this.options, () => this.world.camera.mode === 'first', {
       resized: () => this.handleResize(),
@@ -63,11 +57,7 @@ export class Wakefield {
   }
 
   private async init(modelGiven: boolean): Promise<void> {
-    // A model given is relative to the page, as any URL on it is. The default one ships beside
-    // the library (dist/models/ next to dist/wakefield.js), so there it is found relative to
-    // the library's own file wherever a site serves it; the page keeps it beside index.html.
-    const base = __WAKEFIELD_LIBRARY__ && !modelGiven ? import.meta.url : this.canvas.ownerDocument.baseURI;
-    const url = new URL(this.options.model, base).href;
+    const url = modelUrl(this.options.model, modelGiven, this.canvas.ownerDocument);
     try {
       const model = await loadBoatModel(url);
       if (this.destroyed) return;
@@ -167,9 +157,7 @@ export class Wakefield {
   /** A CPU copy of the water (read back from the GPU: for tests and tools, not per frame). */
   readWater(): WaterSnapshot {
     this.alive('readWater()');
-    const water = this.gpu.readWater();
-    if (!water) throw new WakefieldError('contextlost', 'readWater(): the graphics context is lost and no copy of the water was taken yet.');
-    return water;
+    return this.gpu.readWater();
   }
 
   /**
@@ -181,9 +169,7 @@ export class Wakefield {
    */
   writeWater(water: WaterSnapshot): void {
     this.alive('writeWater()');
-    const { size, cellSizeM } = this.gpu.sim.params;
-    checkSnapshot('writeWater', water, size, cellSizeM);
-    this.gpu.writeWater(cloneSnapshot(water));
+    this.gpu.writeWater(water);
     // Before `ready` the first frame is still to come; after it, show the water now.
     if (this.gpu.hasMesh && !this.gpu.lost) this.renderFrame(1);
   }

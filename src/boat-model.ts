@@ -10,6 +10,17 @@ export interface BoatModel {
 }
 
 /**
+ * Where the model is. A model given is relative to the page, as any URL on it is. The default
+ * one ships beside the library (dist/models/ next to dist/wakefield.js), so there it is found
+ * relative to the library's own file wherever a site serves it; the page keeps it beside
+ * index.html.
+ */
+export function modelUrl(model: string, given: boolean, doc: Document): string {
+  const base = __WAKEFIELD_LIBRARY__ && !given ? import.meta.url : doc.baseURI;
+  return new URL(model, base).href;
+}
+
+/**
  * Fetches and reads the boat's OBJ and derives its hull footprint, checked.
  * @throws {LoadError} when the model cannot be fetched, or parses but cannot float (naming the
  *   URL, what is wrong and what a model should look like); {ObjParseError} for malformed text.

@@ -7,7 +7,8 @@ import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
 import type { HullShape } from './sim/hull.ts';
 import { defaultSimParams } from './sim/params.ts';
-import { cloneSnapshot } from './sim/snapshot.ts';
+import { checkSnapshot, cloneSnapshot } from './sim/snapshot.ts';
+import { WakefieldError } from './errors.ts';
 import { WaterSim } from './sim/water-sim.ts';
 import type { CameraState, Stats, WaterSnapshot } from './types.ts';
 import type { BoatPose } from './world/world.ts';
@@ -49,13 +50,15 @@ export class GpuBundle {
   lost = false;
   private sizeDirty = true;
 
-  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene) {
+  /** Makes everything on the canvas, the water calm and centred on (x, z). */
+  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, x = 0, z = 0) {
     this.canvas = canvas;
     this.options = options;
     this.scene = scene;
     // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
     this.ctx = createContext(canvas, { antialias: options.profile.antialias });
     this.build();
+    this.sim.reset(x, z);
   }
 
   private build(): void {
@@ -129,14 +132,20 @@ export class GpuBundle {
     else if (this.sim.copyPending) this.copyTimer = setTimeout(this.collectCopy, COPY_POLL_MS);
   };
 
-  /** A CPU copy of the water now (the last copy while the context is lost, or null). */
-  readWater(): WaterSnapshot | null {
+  /**
+   * A CPU copy of the water now; while the context is lost, its last copy.
+   * @throws {WakefieldError} when the context is lost and no copy was taken yet.
+   */
+  readWater(): WaterSnapshot {
     if (!this.lost) return this.sim.read();
-    return this.snapshot ? cloneSnapshot(this.snapshot) : null;
+    if (this.snapshot) return cloneSnapshot(this.snapshot);
+    throw new WakefieldError('contextlost', 'readWater(): the graphics context is lost and no copy of the water was taken yet.');
   }
 
-  /** Puts a checked copy back; it is kept as the context-loss copy too. */
-  writeWater(copy: WaterSnapshot): void {
+  /** Checks a copy (see checkSnapshot) and puts it back; it is the context-loss copy too. */
+  writeWater(water: WaterSnapshot): void {
+    checkSnapshot('writeWater', water, this.sim.params.size, this.sim.params.cellSizeM);
+    const copy = cloneSnapshot(water);
     this.snapshot = copy;
     if (!this.lost) this.sim.restore(copy);
   }

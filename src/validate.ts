@@ -68,3 +68,15 @@ export function stepCount(frames: unknown, max: number): number {
   }
   return frames;
 }
+
+/**
+ * The canvas createWakefield was given.
+ * @throws {TypeError} naming the argument when it is not a canvas on a page.
+ */
+export function canvasArg(canvas: unknown): HTMLCanvasElement {
+  const c = canvas as Partial<HTMLCanvasElement> | null;
+  if (!c || typeof c.getContext !== 'function' || !c.ownerDocument) {
+    throw new TypeError(`createWakefield(canvas): canvas must be an HTMLCanvasElement on a page (got ${describeValue(canvas)}).`);
+  }
+  return canvas as HTMLCanvasElement;
+}
