@@ -16,6 +16,7 @@ import noiseGlsl from '../shaders/noise.glsl?raw';
 import skyColorGlsl from '../shaders/sky-color.glsl?raw';
 import skyDomeGlsl from '../shaders/sky-dome.glsl?raw';
 import tonemapGlsl from '../shaders/tonemap.glsl?raw';
+import waveSpringGlsl from '../shaders/wave-spring.glsl?raw';
 import type { ShaderFile } from './gl/shader-source.ts';
 
 const file = (name: string, source: string): ShaderFile => ({ name, source });
@@ -40,4 +41,6 @@ export const CHUNKS: Readonly<Record<string, string>> = {
   'sky-dome.glsl': skyDomeGlsl,
   'tonemap.glsl': tonemapGlsl,
   'hull.glsl': hullGlsl,
+  // Wave operators (src/sim/wave-operator.ts), each included as 'wave-op.glsl' by the sim step.
+  'wave-spring.glsl': waveSpringGlsl,
 };

@@ -2,9 +2,11 @@ import { SNAPSHOT_RANGES } from './snapshot.ts';
 import { displacementKernel } from './domain.ts';
 import { hullDepthAt, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
+import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 
 /**
- * The same step as shaders/sim-step.frag (with wave-spring.glsl), on the CPU, term for term.
+ * The same step as shaders/sim-step.frag, on the CPU, term for term, with the wave operator
+ * taken from the same place as the GPU's (its `cpuVelocity` twin of its GLSL chunk).
  * It is the reference the GPU is tested against, and the place to read the scheme in plain code.
  * Arrays are row-major, i along +x, j along +z, each N×N.
  */
@@ -18,9 +20,13 @@ export class ReferenceSim {
   private ns: Float32Array;
   private readonly kernel: Float32Array;
 
-  constructor(p: SimParams) {
+  private readonly operator: WaveOperator;
+
+  constructor(p: SimParams, operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(p);
+    operator.validate(p);
     this.p = p;
+    this.operator = operator;
     const n = p.size * p.size;
     this.height = new Float32Array(n);
     this.velocity = new Float32Array(n);
@@ -34,12 +40,12 @@ export class ReferenceSim {
   /** One step. Poses are relative to the new domain's texel (0,0) centre; shift as in Domain. */
   step(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
     const { size: n, dtS: dt, cellSizeM: dx } = this.p;
-    const K = (this.p.waveSpeedMps * this.p.waveSpeedMps * dt) / (dx * dx);
     const forceRadius = hull.halfLengthM + 3 * dx;
     const H = this.height;
     const V = this.velocity;
     const S = this.spray;
     const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]);
+    const height = (i: number, j: number): number => at(H, i, j);
     for (let j = 0; j < n; j++) {
       for (let i = 0; i < n; i++) {
         const si = i + shiftX;
@@ -47,8 +53,7 @@ export class ReferenceSim {
         const ch = at(H, si, sj);
         const cv = at(V, si, sj);
         const cs = at(S, si, sj);
-        const lap = at(H, si + 1, sj) + at(H, si - 1, sj) + at(H, si, sj + 1) + at(H, si, sj - 1) - 4 * ch;
-        let v = cv + K * lap;
+        let v = this.operator.cpuVelocity(height, si, sj, cv, this.p);
         const edge = Math.min(i, j, n - 1 - i, n - 1 - j);
         const band = Math.min(Math.max(1 - edge / this.p.spongeCells, 0), 1);
         const sponge = this.p.spongeRatePerS * band * band;

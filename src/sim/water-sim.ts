@@ -97,7 +97,9 @@ export class WaterSim {
       filter: gl.LINEAR,
     });
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
-    const chunks = { ...CHUNKS, 'wave-op.glsl': operator.chunk };
+    const chunk = CHUNKS[operator.chunkFile];
+    if (chunk === undefined) throw new Error(`The wave operator '${operator.name}' names ${operator.chunkFile}, which src/shaders.ts does not register.`);
+    const chunks = { ...CHUNKS, 'wave-op.glsl': chunk };
     this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 0 } });
     this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1 } });
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
