@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { test, expect } from './fixtures.ts';
+import { test, expect, noCanvasExpected, problemExpected } from './fixtures.ts';
 
 type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | null };
 
@@ -186,6 +186,7 @@ test.describe('embedding', () => {
     await page.goto('examples/embed.html'); // a page one folder down from dist/wakefield.js
     await loaded(page, '#left');
     models.length = 0;
+    problemExpected(/404 \(Not Found\) \(.*\/examples\/no-such-boat\.obj\)$/);
     const r = await page.evaluate(async () => {
       const lib = (await import(new URL('../wakefield.js', location.href).href)) as typeof import('../../src/index.ts');
       const canvas = document.createElement('canvas');
@@ -227,6 +228,7 @@ test.describe('embedding', () => {
   });
 
   test('a model that 404s or is an HTML page gives a message in the element and an error event', async ({ page }) => {
+    problemExpected(/404 \(Not Found\) \(.*\/models\/missing\.obj\)$/);
     await page.goto('examples/csp.html');
     await loaded(page, '#csp');
     for (const [model, words] of [
@@ -483,6 +485,7 @@ test.describe('context loss, the edges', () => {
   test('after a failure, fixing the attribute builds the element again', async ({ page }) => {
     await page.goto('examples/csp.html');
     await loaded(page, '#csp');
+    problemExpected(/404 \(Not Found\) \(.*\/models\/no-such-boat\.obj\)$/);
     const r = await page.evaluate(async () => {
       const el = document.getElementById('csp') as El;
       const failed = new Promise<string>((res) => el.addEventListener('error', (e) => res(((e as unknown as CustomEvent).detail as Error).message), { once: true }));
@@ -550,6 +553,7 @@ test.describe('capability fallbacks', () => {
     const panel = page.locator('.wf-error');
     await expect(panel).toContainText('lost as soon as it was made');
     await expect(panel).not.toContainText('floating-point');
+    noCanvasExpected('the only context was lost as it was made');
   });
 
   test('without WebGL2, the element shows a clear message and fires error', async ({ page }) => {
@@ -572,5 +576,6 @@ test.describe('capability fallbacks', () => {
     const panel = page.locator('wake-field').locator('.wf-error');
     await expect(panel).toContainText('no WebGL2');
     expect(errors.some((m) => m.includes('no WebGL2'))).toBe(true);
+    noCanvasExpected('the page has no WebGL2');
   });
 });

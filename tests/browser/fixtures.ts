@@ -1,21 +1,175 @@
 import { test as base, expect, type Page } from '@playwright/test';
 
 /**
- * Browser tests fail on any console error, page error or GL error. `open()` loads index.html
- * with options as URL parameters and waits for `ready` (or for the error panel).
+ * Every browser test imports `test` and `expect` from here, and fails on any console error, page
+ * error or GL error (one it causes on purpose it declares with `problemExpected()`). `open()`
+ * loads index.html with options as URL parameters and waits for `ready` (or for the error panel).
+ *
+ * The check runs in an automatic fixture's teardown, not in a `test.afterEach` of this file: a
+ * hook registered by an imported module attaches to the first spec file that imports it in a
+ * worker, so the other files would go unchecked.
+ *
+ * The GL check reads `gl.getError()` on every canvas of the page, in the document and in every
+ * open shadow root (each `<wake-field>`'s canvas lives in one), that holds a WebGL2 context. Which
+ * canvases hold one is recorded as the contexts are made (see `recordContexts`): asking a canvas
+ * for a context would make one where there was none. A test passes the check only if the page
+ * ends with at least one live WebGL2 canvas, unless it says why not with `noCanvasExpected()`
+ * (a test that never navigates its page needs no canvas and need not say so).
  */
 type Fixtures = {
   problems: string[];
   open: (params?: Record<string, string | number | boolean>, path?: string) => Promise<void>;
+  glCheck: void;
 };
+
+/** What one canvas said when checked. */
+export interface CanvasReport {
+  /** Where it is, for example `wake-field#csp › canvas` or `canvas#wakefield`. */
+  canvas: string;
+  /** `lost`: its context is lost (or released by destroy()), so it has no errors to read. */
+  state: 'live' | 'lost';
+  /** The errors gl.getError() gave, by name, until it gave NO_ERROR; reading clears them. */
+  errors: string[];
+}
+
+/** The annotation that `noCanvasExpected()` adds; a test may also give it in its details. */
+const NO_CANVAS = 'no-canvas';
+
+/**
+ * Declares that the test ends, on purpose, with no live Wakefield canvas on its page (an error
+ * panel only, every element removed or destroyed, the page closed); `why` says which.
+ */
+export function noCanvasExpected(why: string): void {
+  base.info().annotations.push({ type: NO_CANVAS, description: why });
+}
+
+/** Problems each running test said to expect, by test id (see `problemExpected`). */
+const expectedProblems = new Map<string, RegExp[]>();
+
+/**
+ * Declares that the test causes, on purpose, a console or page error matching `pattern` (a model
+ * it asks for that is not there, say). Matching errors do not fail the test; the pattern matching
+ * none does, so a stale declaration shows.
+ */
+export function problemExpected(pattern: RegExp): void {
+  const id = base.info().testId;
+  expectedProblems.set(id, [...(expectedProblems.get(id) ?? []), pattern]);
+}
+
+/** The page-side key of the canvas → context registry (a symbol: no enumerable global). */
+const REGISTRY = 'wakefield.test.contexts';
+
+/**
+ * Runs in every document before its own scripts: notes each canvas that getContext('webgl2') gave
+ * a context, with that context, so the check neither creates contexts nor calls a getContext
+ * that a test has wrapped. Tests that wrap getContext themselves wrap this one.
+ */
+function recordContexts(key: string): void {
+  if (Symbol.for(key) in window) return;
+  const contexts = new WeakMap<HTMLCanvasElement, WebGL2RenderingContext>();
+  Object.defineProperty(window, Symbol.for(key), { value: contexts });
+  const get = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    const ctx = (get as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (type === 'webgl2' && ctx instanceof WebGL2RenderingContext) contexts.set(this, ctx);
+    return ctx;
+  } as typeof HTMLCanvasElement.prototype.getContext;
+}
+
+/**
+ * Reads the GL errors of every canvas on the page that holds a WebGL2 context, in the document and
+ * in open shadow roots at any depth. Throws when the page cannot be read (closed, navigating).
+ */
+export async function readCanvases(page: Page): Promise<CanvasReport[]> {
+  return page.evaluate((key) => {
+    const contexts = (window as unknown as Record<symbol, WeakMap<HTMLCanvasElement, WebGL2RenderingContext> | undefined>)[Symbol.for(key)];
+    if (!contexts) {
+      // A page never navigated (about:blank) has no canvas and ran no init script.
+      const any = (root: Document | ShadowRoot): boolean =>
+        Array.from(root.querySelectorAll('*')).some((el) => el instanceof HTMLCanvasElement || (!!el.shadowRoot && any(el.shadowRoot)));
+      if (!any(document)) return [];
+      throw new Error('the page has canvases but no context registry: it was not opened through the fixture');
+    }
+    const names: Record<number, string> = {
+      0x500: 'INVALID_ENUM',
+      0x501: 'INVALID_VALUE',
+      0x502: 'INVALID_OPERATION',
+      0x505: 'OUT_OF_MEMORY',
+      0x506: 'INVALID_FRAMEBUFFER_OPERATION',
+      0x9242: 'CONTEXT_LOST_WEBGL',
+    };
+    const label = (el: Element): string => {
+      const root = el.getRootNode() as Document | ShadowRoot;
+      let tag = el.localName;
+      if (el.id) tag += `#${el.id}`;
+      else {
+        const same = Array.from(root.querySelectorAll(el.localName));
+        if (same.length > 1) tag += `[${same.indexOf(el)}]`;
+      }
+      return root instanceof ShadowRoot ? `${label(root.host)} › ${tag}` : tag;
+    };
+    const out: { canvas: string; state: 'live' | 'lost'; errors: string[] }[] = [];
+    const walk = (root: Document | ShadowRoot): void => {
+      for (const el of Array.from(root.querySelectorAll('*'))) {
+        const gl = el instanceof HTMLCanvasElement ? contexts.get(el) : undefined;
+        if (gl) {
+          const errors: string[] = [];
+          // A context lost on purpose reports CONTEXT_LOST_WEBGL once, which is no fault.
+          if (!gl.isContextLost()) {
+            for (let e = gl.getError(), n = 0; e !== gl.NO_ERROR && n < 8; e = gl.getError(), n++) {
+              errors.push(`${names[e] ?? 'error'} (0x${e.toString(16)})`);
+            }
+          }
+          out.push({ canvas: label(el), state: gl.isContextLost() ? 'lost' : 'live', errors });
+        }
+        if (el.shadowRoot) walk(el.shadowRoot);
+      }
+    };
+    walk(document);
+    return out;
+  }, REGISTRY);
+}
+
+/**
+ * The GL check: what is wrong with the page's canvases, one line each; empty when all is well.
+ * Reading clears the errors it reports. `canvas` says what the page should hold: `'live'` (the
+ * default) at least one live WebGL2 canvas; `'none'` none (so a stale declaration shows); `'any'`
+ * either (for a test that has already failed, which may have stopped anywhere).
+ */
+export async function checkGl(page: Page, { canvas = 'live' }: { canvas?: 'live' | 'none' | 'any' } = {}): Promise<string[]> {
+  if (page.isClosed()) {
+    return canvas === 'live' ? ['the page was closed before the GL check (a test that closes it says noCanvasExpected(why))'] : [];
+  }
+  let canvases: CanvasReport[];
+  try {
+    canvases = await readCanvases(page);
+  } catch (e) {
+    const message = (e as Error).message.split('\n')[0].replace(/^page\.evaluate: (Error: )?/, '');
+    return [`the GL check could not read the page: ${message}`];
+  }
+  const problems = canvases.flatMap((c) => c.errors.map((e) => `${c.canvas}: gl.getError() gave ${e}`));
+  const live = canvases.filter((c) => c.state === 'live').map((c) => c.canvas);
+  const lost = canvases.filter((c) => c.state === 'lost').map((c) => c.canvas);
+  if (canvas === 'live' && !live.length) {
+    const seen = lost.length ? ` (only lost ones: ${lost.join(', ')})` : '';
+    problems.push(`no live WebGL2 canvas on the page${seen}: a test that ends without one on purpose says noCanvasExpected(why)`);
+  }
+  if (canvas === 'none' && live.length) {
+    problems.push(`the test said noCanvasExpected(), but the page has a live WebGL2 canvas: ${live.join(', ')}`);
+  }
+  return problems;
+}
 
 export const test = base.extend<Fixtures>({
   problems: async ({ page }, use) => {
     const problems: string[] = [];
     page.on('console', (m) => {
-      if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+      // A failed load names no URL in its text; the message's location has it.
+      const url = m.text().startsWith('Failed to load resource') ? ` (${m.location().url})` : '';
+      if (m.type() === 'error') problems.push(`console.error: ${m.text()}${url}`);
     });
     page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+    page.on('crash', () => problems.push('the page crashed'));
     await use(problems);
   },
   open: async ({ page, problems }, use) => {
@@ -26,21 +180,27 @@ export const test = base.extend<Fixtures>({
       await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 60_000 });
     });
   },
-});
-
-test.afterEach(async ({ page, problems }) => {
-  // The page's own context: getContext returns the same one the app made, so getError sees
-  // whatever the app left behind.
-  const glError = await page
-    .evaluate(() => {
-      const c = document.querySelector('canvas');
-      const gl = c?.getContext('webgl2');
-      // A context the test left lost on purpose reports CONTEXT_LOST_WEBGL, which is no fault.
-      return gl && !gl.isContextLost() ? gl.getError() : 0;
-    })
-    .catch(() => 0);
-  expect(problems, 'console or page errors').toEqual([]);
-  expect(glError, 'gl.getError() after the test').toBe(0);
+  glCheck: [
+    async ({ page, problems }, use, testInfo) => {
+      await page.addInitScript(recordContexts, REGISTRY);
+      await use();
+      const declared = testInfo.annotations.some((a) => a.type === NO_CANVAS);
+      // A test whose body failed (or skipped) may have stopped anywhere: its GL errors still count.
+      const failed = testInfo.status !== 'passed';
+      // A test that never navigated its page (one that reads files, say) has nothing to draw.
+      const idle = !page.isClosed() && page.url() === 'about:blank';
+      const gl = await checkGl(page, { canvas: failed || (idle && !declared) ? 'any' : declared ? 'none' : 'live' });
+      const expected = expectedProblems.get(testInfo.testId) ?? [];
+      expectedProblems.delete(testInfo.testId);
+      const unexpected = problems.filter((p) => !expected.some((re) => re.test(p)));
+      const unmet = failed ? [] : expected.filter((re) => !problems.some((p) => re.test(p))).map((re) => `${re}`);
+      // Soft, so that a test failing more than one of them hears of each.
+      expect.soft(unexpected, 'console or page errors').toEqual([]);
+      expect.soft(unmet, 'problemExpected() patterns that matched no console or page error').toEqual([]);
+      expect.soft(gl, 'the GL check after the test').toEqual([]);
+    },
+    { auto: true },
+  ],
 });
 
 export async function expectReady(page: Page): Promise<void> {

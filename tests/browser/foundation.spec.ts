@@ -1,4 +1,4 @@
-import { test, expect, expectReady } from './fixtures.ts';
+import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
 
 test.describe('foundation', () => {
   test('the sky, looking up toward the sun', async ({ page, open }) => {
@@ -57,6 +57,7 @@ test.describe('foundation', () => {
     expect(r.framesBefore).toBeGreaterThan(1);
     expect(r.liveAfter).toBe(0);
     expect(r.framesGrew).toBe(0);
+    noCanvasExpected('destroy() released the only context');
   });
 
   test('an invalid option shows the error panel, in words', async ({ page, open }) => {
@@ -68,6 +69,7 @@ test.describe('foundation', () => {
     expect(unknown).toContain('quality');
     await open({ simSzie: 'big' });
     await expect(page.locator('.wf-error')).toContainText('Unknown option "simSzie"');
+    noCanvasExpected('options are checked before a context is made');
   });
 
   test("quality 'auto' picks 'low' on this software renderer and 'medium' on a GPU", async ({ page, open }) => {

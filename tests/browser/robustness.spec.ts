@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { test, expect, expectReady } from './fixtures.ts';
+import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
 
 // Issue 12's held-out findings, one test each: what a user or a fuzzer did that corrupted the
 // sea, leaked a context, froze the page or gave a mangled error, and what must happen instead.
@@ -217,6 +217,7 @@ test.describe('contexts', () => {
       const releasedCanvases: boolean[] = [];
       for (let i = 0; i < 40; i++) {
         const el = document.createElement('wake-field') as El;
+        el.setAttribute('model', '../models/boat.obj'); // as the page's own elements: left out, it is looked for beside this page
         el.setAttribute('quality', 'low');
         el.setAttribute('clock', 'manual');
         el.setAttribute('hud', 'false');
@@ -329,5 +330,6 @@ test.describe('error names', () => {
     for (const n of ['WakefieldError', 'UnsupportedError', 'ShaderError', 'FramebufferError', 'OptionError', 'SimulationError', 'LoadError']) {
       expect(names[n]).toBe(`${n}|${n}`);
     }
+    noCanvasExpected('the page refused its options before making a context');
   });
 });
