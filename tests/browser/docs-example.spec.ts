@@ -1,6 +1,7 @@
-// The example from docs/testing.md, exactly: a deterministic screenshot test against an
-// embedded <wake-field>. Keep the two in step.
-import { test, expect } from '@playwright/test';
+// The example from docs/testing.md, exactly but for the import: a deterministic screenshot test
+// against an embedded <wake-field>. Keep the two in step. Here `test` comes from the fixture, so
+// the example is held to the same console, page and GL error checks as every other test.
+import { test, expect } from './fixtures.ts';
 
 test('a wake after two seconds at full throttle looks the same every run', async ({ page }) => {
   await page.goto('examples/csp.html'); // any page with <wake-field clock="manual" …>
