@@ -4,7 +4,6 @@ import { Program } from '../gl/program.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import * as mat4 from '../math/mat4.ts';
-import { indexVertices } from '../model/index-mesh.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeMetalTexels, makeWoodTexels } from './boat-textures.ts';
@@ -48,10 +47,10 @@ export interface BoatPose {
 }
 
 /**
- * The boat: every group of the OBJ in one vertex buffer and one vertex array, indexed so that
- * shared vertices are shaded once (model/index-mesh.ts), drawn group by group. The motor and tiller turn about the motor's mount on the transom; the propeller spins
- * about its shaft behind them; the clip plane is drawn last writing depth only, so the sea is
- * never drawn inside the hull.
+ * The boat: every group of the OBJ in one vertex buffer and one index buffer, as the parser
+ * made them (shared vertices are shaded once), drawn group by group. The motor and tiller turn
+ * about the motor's mount on the transom; the propeller spins about its shaft behind them; the
+ * clip plane is drawn last writing depth only, so the sea is never drawn inside the hull.
  */
 export class BoatRenderer {
   readonly mesh: ObjMesh;
@@ -79,12 +78,10 @@ export class BoatRenderer {
     this.ctx = ctx;
     this.mesh = mesh;
     const { gl } = ctx;
-    // Index k stands for the mesh's vertex k, so each group's [first, first + count) holds.
-    const indexed = indexVertices(mesh.vertices);
-    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: indexed.vertices });
-    this.ibo = new GLBuffer(ctx, { target: gl.ELEMENT_ARRAY_BUFFER, data: indexed.indices });
-    this.indexType = indexed.indices instanceof Uint16Array ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
-    this.indexBytes = indexed.indices.BYTES_PER_ELEMENT;
+    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: mesh.vertices });
+    this.ibo = new GLBuffer(ctx, { target: gl.ELEMENT_ARRAY_BUFFER, data: mesh.indices });
+    this.indexType = mesh.indices instanceof Uint16Array ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
+    this.indexBytes = mesh.indices.BYTES_PER_ELEMENT;
     const stride = 32;
     this.vao = new VertexArray(
       ctx,

@@ -58,9 +58,16 @@ function meshProblem(m: ObjMesh): string | null {
   if (m.vertices.length !== m.vertexCount * 8) {
     return `vertices.length ${m.vertices.length} != 8 * ${m.vertexCount}`;
   }
-  if (m.vertexCount <= 0 || m.vertexCount % 3 !== 0) {
-    return `vertexCount ${m.vertexCount} is not a positive multiple of 3`;
+  const idx = m.indices;
+  const wantType = m.vertexCount <= 0x10000 ? Uint16Array : Uint32Array;
+  if (!(idx instanceof wantType)) return `indices is a ${idx.constructor.name} for ${m.vertexCount} vertices`;
+  if (idx.length <= 0 || idx.length % 3 !== 0) return `indices.length ${idx.length} is not a positive multiple of 3`;
+  const used = new Uint8Array(m.vertexCount);
+  for (let i = 0; i < idx.length; i++) {
+    if (idx[i] >= m.vertexCount) return `index ${i} is ${idx[i]}, past the ${m.vertexCount} vertices`;
+    used[idx[i]] = 1;
   }
+  if (!used.every((u) => u === 1)) return 'some vertex is never drawn';
   const d = m.vertices;
   for (let i = 0; i < d.length; i++) if (!Number.isFinite(d[i])) return `vertices[${i}] is ${d[i]}`;
   for (let i = 0; i < m.vertexCount; i++) {
@@ -82,13 +89,13 @@ function meshProblem(m: ObjMesh): string | null {
     if (b === null) return `groupBounds(${g.name}) is null`;
     for (let i = g.first; i < g.first + g.count; i++) {
       for (let k = 0; k < 3; k++) {
-        const x = d[8 * i + k];
-        if (x < b.min[k] || x > b.max[k]) return `vertex ${i} lies outside the bounds of ${g.name}`;
+        const x = d[8 * idx[i] + k];
+        if (x < b.min[k] || x > b.max[k]) return `corner ${i} lies outside the bounds of ${g.name}`;
       }
     }
     end += g.count;
   }
-  if (end !== m.vertexCount) return `groups cover ${end} of ${m.vertexCount} vertices`;
+  if (end !== idx.length) return `groups cover ${end} of ${idx.length} indices`;
   return null;
 }
 
@@ -333,7 +340,7 @@ function compareWithReference(mesh: ObjMesh, want: ValidMesh, seed: number): voi
   let i = 0;
   for (const g of want.groups) {
     for (const c of g.corners) {
-      const o = 8 * i;
+      const o = 8 * mesh.indices[i];
       for (let k = 0; k < 3; k++) {
         if (d[o + k] !== c.p[k]) fail(`vertex ${i} position ${d[o + k]} != ${c.p[k]}`);
       }

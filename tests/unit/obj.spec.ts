@@ -1,4 +1,5 @@
 import { test, expect } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { parseObj, ObjParseError, type ObjMesh } from '../../src/model/obj.ts';
 import { loadObj } from '../../src/model/load.ts';
 import { LoadError, WakefieldError } from '../../src/errors.ts';
@@ -10,15 +11,16 @@ interface Corner {
   uv: [number, number];
 }
 
-/** Vertex i of the mesh, unpacked. */
+/** Triangle corner i of the mesh (the vertex its index i names), unpacked. */
 function at(mesh: ObjMesh, i: number): Corner {
   const d = mesh.vertices;
-  const o = i * 8;
+  const o = mesh.indices[i] * 8;
   return { p: [d[o], d[o + 1], d[o + 2]], n: [d[o + 3], d[o + 4], d[o + 5]], uv: [d[o + 6], d[o + 7]] };
 }
 
+/** The position of every triangle corner, in order. */
 function positions(mesh: ObjMesh): V3[] {
-  return Array.from({ length: mesh.vertexCount }, (_, i) => at(mesh, i).p);
+  return Array.from({ length: mesh.indices.length }, (_, i) => at(mesh, i).p);
 }
 
 function expectVec(actual: number[], expected: number[], digits = 6): void {
@@ -54,6 +56,7 @@ test.describe('parseObj: statements and index forms', () => {
     expect(m.vertexCount).toBe(3);
     expect(m.vertices).toBeInstanceOf(Float32Array);
     expect(m.vertices.length).toBe(24);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2]);
     expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
     for (let i = 0; i < 3; i++) {
       expect(at(m, i).n).toEqual([0, 0, 1]);
@@ -114,7 +117,8 @@ test.describe('parseObj: statements and index forms', () => {
 
   test('a quad is fan-triangulated into (1 2 3) (1 3 4)', () => {
     const m = parseObj(QUAD + 'f 1 2 3 4\n');
-    expect(m.vertexCount).toBe(6);
+    expect(m.vertexCount).toBe(4);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2, 0, 2, 3]);
     expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 0], [1, 1, 0], [0, 1, 0]]);
     for (let i = 0; i < 6; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
     expect(m.groups).toEqual([{ name: 'default', first: 0, count: 6 }]);
@@ -129,9 +133,10 @@ test.describe('parseObj: statements and index forms', () => {
     }
     text += 'f ' + Array.from({ length: n }, (_, i) => i + 1).join(' ') + '\n';
     const m = parseObj(text);
-    expect(m.vertexCount).toBe(3 * (n - 2));
+    expect(m.indices.length).toBe(3 * (n - 2));
+    expect(m.vertexCount).toBe(n);
     expect(at(m, 3 * 500 + 2).p[0]).toBeCloseTo(Math.cos((2 * Math.PI * 502) / n), 6);
-    for (let i = 0; i < m.vertexCount; i += 97) expectVec(at(m, i).n, [0, 0, 1]);
+    for (let i = 0; i < m.indices.length; i += 97) expectVec(at(m, i).n, [0, 0, 1]);
   });
 
   test('v ignores w and any further numbers (e.g. vertex colours)', () => {
@@ -218,7 +223,7 @@ test.describe('parseObj: groups', () => {
       { name: 'deck', first: 6, count: 3 },
       { name: 'paint', first: 9, count: 6 },
     ]);
-    expect(m.vertexCount).toBe(15);
+    expect(m.indices.length).toBe(15);
     expect(m.groupBounds('deck')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
     expect(m.groupBounds('hull')).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
     expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 1] });
@@ -325,6 +330,57 @@ test.describe('parseObj: normals', () => {
     const m = parseObj('v 0 0 0\nv 3e38 0 0\nv 0 3e38 0\nvn 3e38 3e38 0\nf 1 2 3\nf 1//1 2//1 3//1\n');
     expectVec(at(m, 0).n, [0, 0, 1]);
     expectVec(at(m, 3).n, [Math.SQRT1_2, Math.SQRT1_2, 0]);
+  });
+});
+
+test.describe('parseObj: indexed vertices', () => {
+  test('the boat: corners share vertices, every vertex is drawn, every index is in range', () => {
+    const m = parseObj(readFileSync('public/models/boat.obj', 'utf8'), 'boat.obj');
+    const used = new Uint8Array(m.vertexCount);
+    let outside = 0;
+    for (const i of m.indices) {
+      if (i >= m.vertexCount) outside++;
+      used[i] = 1;
+    }
+    expect(outside).toBe(0);
+    expect(used.every((u) => u === 1)).toBe(true);
+    expect(m.vertexCount).toBeLessThan(m.indices.length / 2);
+    expect(m.indices).toBeInstanceOf(Uint16Array);
+  });
+
+  test('the same position/uv/normal indices in one group share a vertex; anything else stays apart', () => {
+    const m = parseObj(
+      TRI + 'v 1 1 0\nvt 0 0\nvt 0 0\nvn 0 0 1\n' +
+        'g a\nf 1/1/1 2/1/1 3/1/1\nf 2/1/1 4/1/1 3/1/1\n' + // 2 and 3 shared: 4 vertices
+        'f 1/2/1 2/1/1 3/1/1\n' + // uv index 2, though equal in value: a new vertex for position 1
+        'g b\nf 1/1/1 2/1/1 3/1/1\n', // another group: its own three
+    );
+    expect(m.vertexCount).toBe(4 + 1 + 3);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2, 1, 3, 2, 4, 1, 2, 5, 6, 7]);
+  });
+
+  test('corners whose normal comes from their face are not shared between faces', () => {
+    // A zero-length vn stands for the face normal, which differs between these two faces.
+    const m = parseObj(QUAD + 'v 0 0 1\nvn 0 0 0\nf 1//1 2//1 3//1\nf 1//1 5//1 2//1\n');
+    expect(m.vertexCount).toBe(6);
+    expect(at(m, 0).n).toEqual([0, 0, 1]);
+    expect(at(m, 3).n).toEqual([0, 1, 0]);
+  });
+
+  test('16-bit indices up to 65 536 vertices, 32-bit beyond', () => {
+    const strip = (n: number): string => {
+      let text = 'vn 0 0 1\n';
+      for (let i = 0; i < n; i++) text += `v ${i} ${i % 2} 0\n`;
+      for (let i = 1; i + 2 <= n; i++) text += `f ${i}//1 ${i + 1}//1 ${i + 2}//1\n`;
+      return text;
+    };
+    const small = parseObj(strip(65536));
+    expect(small.vertexCount).toBe(65536);
+    expect(small.indices).toBeInstanceOf(Uint16Array);
+    const big = parseObj(strip(65537));
+    expect(big.vertexCount).toBe(65537);
+    expect(big.indices).toBeInstanceOf(Uint32Array);
+    expect(big.indices[big.indices.length - 1]).toBe(65536);
   });
 });
 
@@ -445,9 +501,9 @@ test.describe('parseObj: a large file', () => {
     }
     const text = lines.join('\n');
     const m = parseObj(text);
-    expect(m.vertexCount).toBe(g * 6);
+    expect(m.indices.length).toBe(g * 6);
     expect(m.groups.length).toBe(Math.ceil(g / 5000));
-    expect(m.groups.reduce((n, gr) => n + gr.count, 0)).toBe(m.vertexCount);
+    expect(m.groups.reduce((n, gr) => n + gr.count, 0)).toBe(m.indices.length);
   });
 });
 

@@ -1,0 +1,332 @@
+/**
+ * The last step of reading an OBJ: the faces the builder kept become distinct interleaved
+ * vertices and triangle indices, range by range, with normals smoothed where the file gave none.
+ */
+import type { Growable } from './obj-builder.ts';
+import type { ObjBounds, ObjGroup, ObjMesh } from './obj.ts';
+
+/** A range: the faces of one group name under one material, the unit of output and smoothing. */
+export interface RangeInfo {
+  name: string;
+  material: string | null;
+  /** Whether some corner lacks a normal, so the range's normals are smoothed. */
+  smooth: boolean;
+}
+
+/**
+ * Builds the mesh. `faces` holds first corner, corner count and range id per face; `corners`
+ * holds position, uv and normal indices (-1 when absent) per corner; `order` lists range ids in
+ * output order.
+ */
+export function writeMesh(
+  file: string,
+  positions: Growable<Float32Array>,
+  uvs: Growable<Float32Array>,
+  normals: Growable<Float32Array>,
+  corners: Growable<Int32Array>,
+  faces: Growable<Int32Array>,
+  ranges: RangeInfo[],
+  order: number[],
+): ObjMesh {
+  return new MeshWriter(positions, uvs, normals, corners, faces).write(file, ranges, order);
+}
+
+/**
+ * Within a range a corner reuses the vertex of an earlier corner with the same position, uv and
+ * normal indices (found through a hash table keyed on them), so a shared vertex is stored, and
+ * shaded, once. A corner whose normal comes from its own face (a zero-length `vn`, or smoothed
+ * normals that cancel out) gets a vertex of its own: the same indices then mean a different
+ * normal on each face. Ranges never share: their normals are smoothed apart.
+ */
+class MeshWriter {
+  private readonly pos: Float32Array;
+  private readonly uv: Float32Array;
+  private readonly nrm: Float32Array;
+  private readonly corners: Int32Array;
+  private readonly faces: Int32Array;
+  private readonly faceCount: number;
+  /** Per position: the summed area vectors of the current range's faces using it. */
+  private readonly acc: Float64Array;
+  private readonly out: Float32Array;
+  private vertexCount = 0;
+  private readonly indices: Uint32Array;
+  private indexCount = 0;
+  /** Per vertex: the indices it was made from (position, uv, normal). */
+  private readonly keys: Int32Array;
+  /** Open addressing with linear probing; a slot holds a vertex id or -1. */
+  private readonly table: Int32Array;
+  private readonly mask: number;
+  /** Vertices below this id belong to earlier ranges and are never reused. */
+  private rangeFirstVertex = 0;
+  /** The vertex of each corner of the face being written. */
+  private faceVerts = new Int32Array(16);
+  /** Current range's bounds: min x y z, max x y z. */
+  private readonly box = new Float64Array(6);
+  // Normal of the face being written: unit length, or (0, 1, 0) when the face is degenerate.
+  private fx = 0;
+  private fy = 1;
+  private fz = 0;
+
+  constructor(
+    pos: Growable<Float32Array>,
+    uv: Growable<Float32Array>,
+    nrm: Growable<Float32Array>,
+    corners: Growable<Int32Array>,
+    faces: Growable<Int32Array>,
+  ) {
+    this.pos = pos.data;
+    this.uv = uv.data;
+    this.nrm = nrm.data;
+    this.corners = corners.data;
+    this.faces = faces.data;
+    this.faceCount = faces.length / 3;
+    this.acc = new Float64Array(pos.length);
+    const cornerCount = corners.length / 3;
+    let tris = 0;
+    for (let f = 0; f < this.faceCount; f++) tris += this.faces[3 * f + 1] - 2;
+    this.indices = new Uint32Array(3 * tris);
+    // At most one vertex per corner; a table at most half full keeps the probes short.
+    this.out = new Float32Array(8 * cornerCount);
+    this.keys = new Int32Array(3 * cornerCount);
+    let size = 16;
+    while (size < 2 * cornerCount) size *= 2;
+    this.table = new Int32Array(size).fill(-1);
+    this.mask = size - 1;
+  }
+
+  write(file: string, ranges: RangeInfo[], order: number[]): ObjMesh {
+    const faces = this.faces;
+    const faceCount = this.faceCount;
+    const rangeCount = ranges.length;
+    // Bucket faces by range, stably, so file order is kept within each range.
+    const start = new Int32Array(rangeCount + 1);
+    for (let f = 0; f < faceCount; f++) start[faces[3 * f + 2] + 1]++;
+    for (let r = 0; r < rangeCount; r++) start[r + 1] += start[r];
+    const byRange = new Int32Array(faceCount);
+    const fill = start.slice(0, rangeCount);
+    for (let f = 0; f < faceCount; f++) byRange[fill[faces[3 * f + 2]]++] = f;
+
+    const groups: ObjGroup[] = [];
+    const boundsByName = new Map<string, ObjBounds>();
+    const all: ObjBounds = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+    const box = this.box;
+    for (const r of order) {
+      const f0 = start[r];
+      const f1 = start[r + 1];
+      if (f0 === f1) continue;
+      const { name, material, smooth } = ranges[r];
+      if (smooth) for (let k = f0; k < f1; k++) this.accumulate(byRange[k]);
+      box.fill(Infinity, 0, 3);
+      box.fill(-Infinity, 3, 6);
+      this.rangeFirstVertex = this.vertexCount;
+      const first = this.indexCount;
+      for (let k = f0; k < f1; k++) this.writeFace(byRange[k]);
+      // Clear only what this range touched, so many ranges stay linear in total.
+      if (smooth) for (let k = f0; k < f1; k++) this.clearSums(byRange[k]);
+      void material;
+      const group: ObjGroup = { name, first, count: this.indexCount - first };
+      groups.push(group);
+      let b = boundsByName.get(name);
+      if (b === undefined) {
+        b = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+        boundsByName.set(name, b);
+      }
+      for (let j = 0; j < 3; j++) {
+        b.min[j] = Math.min(b.min[j], box[j]);
+        b.max[j] = Math.max(b.max[j], box[j + 3]);
+        all.min[j] = Math.min(all.min[j], box[j]);
+        all.max[j] = Math.max(all.max[j], box[j + 3]);
+      }
+    }
+
+    const n = this.vertexCount;
+    const copy = (b: ObjBounds): ObjBounds => ({ min: [b.min[0], b.min[1], b.min[2]], max: [b.max[0], b.max[1], b.max[2]] });
+    return {
+      name: file,
+      vertices: this.out.slice(0, 8 * n),
+      vertexCount: n,
+      // 16-bit whenever the vertices allow: half the memory for the same draw.
+      indices: n <= 0x10000 ? Uint16Array.from(this.indices) : this.indices,
+      groups,
+      bounds: all,
+      groupBounds(name: string): ObjBounds | null {
+        const b = boundsByName.get(name);
+        return b === undefined ? null : copy(b);
+      },
+    };
+  }
+
+  /**
+   * Sets fx fy fz to face f's area vector: the fan's cross products summed, which is twice the
+   * polygon's area, so larger faces weigh more when smoothing.
+   */
+  private areaVector(f: number): void {
+    const pos = this.pos;
+    const corners = this.corners;
+    const c0 = this.faces[3 * f];
+    const n = this.faces[3 * f + 1];
+    let nx = 0;
+    let ny = 0;
+    let nz = 0;
+    const p0 = 3 * corners[3 * c0];
+    const x0 = pos[p0];
+    const y0 = pos[p0 + 1];
+    const z0 = pos[p0 + 2];
+    let pb = 3 * corners[3 * c0 + 3];
+    let bx = pos[pb] - x0;
+    let by = pos[pb + 1] - y0;
+    let bz = pos[pb + 2] - z0;
+    for (let i = 2; i < n; i++) {
+      const ax = bx;
+      const ay = by;
+      const az = bz;
+      pb = 3 * corners[3 * (c0 + i)];
+      bx = pos[pb] - x0;
+      by = pos[pb + 1] - y0;
+      bz = pos[pb + 2] - z0;
+      nx += ay * bz - az * by;
+      ny += az * bx - ax * bz;
+      nz += ax * by - ay * bx;
+    }
+    this.fx = nx;
+    this.fy = ny;
+    this.fz = nz;
+  }
+
+  /** Adds face f's area vector to the sums of the positions it uses. */
+  private accumulate(f: number): void {
+    this.areaVector(f);
+    const acc = this.acc;
+    const corners = this.corners;
+    const c0 = this.faces[3 * f];
+    const n = this.faces[3 * f + 1];
+    for (let i = 0; i < n; i++) {
+      const p = 3 * corners[3 * (c0 + i)];
+      acc[p] += this.fx;
+      acc[p + 1] += this.fy;
+      acc[p + 2] += this.fz;
+    }
+  }
+
+  /** Zeroes the sums of the positions face f uses. */
+  private clearSums(f: number): void {
+    const acc = this.acc;
+    const corners = this.corners;
+    const c0 = this.faces[3 * f];
+    const n = this.faces[3 * f + 1];
+    for (let i = 0; i < n; i++) {
+      const p = 3 * corners[3 * (c0 + i)];
+      acc[p] = acc[p + 1] = acc[p + 2] = 0;
+    }
+  }
+
+  /** Writes face f's fan triangles (1 2 3) (1 3 4) … as indices. */
+  private writeFace(f: number): void {
+    this.areaVector(f);
+    const l = Math.sqrt(this.fx * this.fx + this.fy * this.fy + this.fz * this.fz);
+    if (l > 0 && Number.isFinite(l)) {
+      this.fx /= l;
+      this.fy /= l;
+      this.fz /= l;
+    } else {
+      this.fx = 0;
+      this.fy = 1;
+      this.fz = 0;
+    }
+    const c0 = this.faces[3 * f];
+    const n = this.faces[3 * f + 1];
+    if (this.faceVerts.length < n) this.faceVerts = new Int32Array(Math.max(n, 2 * this.faceVerts.length));
+    const fv = this.faceVerts;
+    for (let i = 0; i < n; i++) fv[i] = this.vertexFor(c0 + i);
+    const idx = this.indices;
+    let o = this.indexCount;
+    for (let i = 1; i + 1 < n; i++) {
+      idx[o] = fv[0];
+      idx[o + 1] = fv[i];
+      idx[o + 2] = fv[i + 1];
+      o += 3;
+    }
+    this.indexCount = o;
+  }
+
+  /** The vertex for corner c of the face being written: an earlier one of the range, or a new one. */
+  private vertexFor(c: number): number {
+    const corners = this.corners;
+    const p = corners[3 * c];
+    const t = corners[3 * c + 1];
+    const q = corners[3 * c + 2];
+    let ux = this.fx;
+    let uy = this.fy;
+    let uz = this.fz;
+    let shared = false;
+    if (q >= 0) {
+      const nrm = this.nrm;
+      const e = 3 * q;
+      // A zero-length vn was stored as 0,0,0; the face normal stands in for it.
+      if (nrm[e] !== 0 || nrm[e + 1] !== 0 || nrm[e + 2] !== 0) {
+        ux = nrm[e];
+        uy = nrm[e + 1];
+        uz = nrm[e + 2];
+        shared = true;
+      }
+    } else {
+      const acc = this.acc;
+      const sx = acc[3 * p];
+      const sy = acc[3 * p + 1];
+      const sz = acc[3 * p + 2];
+      const l = Math.sqrt(sx * sx + sy * sy + sz * sz);
+      // Opposite faces can cancel to zero; the face's own normal is the best guess then.
+      if (l > 0 && Number.isFinite(l)) {
+        ux = sx / l;
+        uy = sy / l;
+        uz = sz / l;
+        shared = true;
+      }
+    }
+    let slot = -1;
+    if (shared) {
+      const keys = this.keys;
+      const table = this.table;
+      let h = Math.imul(p, 0x9e3779b1) ^ Math.imul(t + 2, 0x85ebca77) ^ Math.imul(q + 2, 0xc2b2ae3d);
+      h ^= h >>> 16;
+      h = Math.imul(h, 0x7feb352d);
+      h ^= h >>> 15;
+      slot = h & this.mask;
+      for (let v = table[slot]; v >= 0; v = table[slot]) {
+        if (v >= this.rangeFirstVertex && keys[3 * v] === p && keys[3 * v + 1] === t && keys[3 * v + 2] === q) return v;
+        slot = (slot + 1) & this.mask;
+      }
+    }
+    const v = this.vertexCount++;
+    if (slot >= 0) {
+      this.table[slot] = v;
+      this.keys[3 * v] = p;
+      this.keys[3 * v + 1] = t;
+      this.keys[3 * v + 2] = q;
+    }
+    const pos = this.pos;
+    const out = this.out;
+    const box = this.box;
+    const o = 8 * v;
+    const x = pos[3 * p];
+    const y = pos[3 * p + 1];
+    const z = pos[3 * p + 2];
+    out[o] = x;
+    out[o + 1] = y;
+    out[o + 2] = z;
+    if (x < box[0]) box[0] = x;
+    if (y < box[1]) box[1] = y;
+    if (z < box[2]) box[2] = z;
+    if (x > box[3]) box[3] = x;
+    if (y > box[4]) box[4] = y;
+    if (z > box[5]) box[5] = z;
+    out[o + 3] = ux;
+    out[o + 4] = uy;
+    out[o + 5] = uz;
+    if (t >= 0) {
+      out[o + 6] = this.uv[2 * t];
+      out[o + 7] = this.uv[2 * t + 1];
+    }
+    return v;
+  }
+}
