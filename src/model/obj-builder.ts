@@ -92,10 +92,20 @@ class ObjBuilder {
           this.face();
           break;
         case KW_G:
-        case KW_O:
-        case KW_USEMTL:
-          // `g a b` puts faces in several groups at once; one group per face is enough here.
+          // `g a b` puts the faces in several groups at once (in Maya-style files the object
+          // and the groups enclosing it); the first name, the innermost, names them here.
           this.setName(sc.count > 1 ? sc.word(1) : 'default');
+          break;
+        case KW_O:
+          // An object has one name, so any spaces belong to it.
+          this.setName(sc.count > 1 ? sc.rest(1) : 'default');
+          break;
+        case KW_USEMTL:
+          // Not a name: exporters write one usemtl per material change inside an object, so
+          // naming groups by it merged Blender's motor, tiller and propeller into one 'Metal'.
+          // The material is a state that holds across later g and o until the next usemtl.
+          this.material = sc.count > 1 ? sc.rest(1) : null;
+          this.range = -1;
           break;
       }
     }

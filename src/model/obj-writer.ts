@@ -123,8 +123,8 @@ class MeshWriter {
       for (let k = f0; k < f1; k++) this.writeFace(byRange[k]);
       // Clear only what this range touched, so many ranges stay linear in total.
       if (smooth) for (let k = f0; k < f1; k++) this.clearSums(byRange[k]);
-      void material;
       const group: ObjGroup = { name, first, count: this.indexCount - first };
+      if (material !== null) group.material = material;
       groups.push(group);
       let b = boundsByName.get(name);
       if (b === undefined) {

@@ -18,14 +18,19 @@ export interface ObjBounds {
 }
 
 /**
- * A run of triangles sharing a group (`g`), object (`o`) or material (`usemtl`) name.
- * `first` and `count` are in indices, for
+ * A run of triangles of one group under one material. `first` and `count` are in indices, for
  * `gl.drawElements(gl.TRIANGLES, count, type, first * mesh.indices.BYTES_PER_ELEMENT)`.
  */
 export interface ObjGroup {
+  /** The group's name, from the last `g` or `o` before its faces ('default' before any). */
   name: string;
   first: number;
   count: number;
+  /**
+   * The material (`usemtl`) its faces were given; absent where no `usemtl` named one. A group
+   * whose faces use several materials has one range per material, all with the group's name.
+   */
+  material?: string;
 }
 
 /** A parsed OBJ model. */
@@ -46,22 +51,29 @@ export interface ObjMesh {
    */
   indices: Uint16Array | Uint32Array;
   /**
-   * Non-empty groups in order of first appearance; together they cover [0, indices.length).
+   * Non-empty ranges; together they cover [0, indices.length) in order. Ranges come in order of
+   * their group name's first appearance, a group's materials in order of first use; one name
+   * may have several ranges (one per material), one group and material never two.
    */
   groups: ObjGroup[];
   /** The box around every drawn position (positions no face uses are left out). */
   bounds: ObjBounds;
-  /** The box around the positions drawn by the named group, or null if there is no such group. */
+  /** The box around the positions drawn by all ranges of the named group, or null if none. */
   groupBounds(name: string): ObjBounds | null;
 }
 
 /**
  * Parses OBJ text into indexed triangles.
  *
- * Polygons are fan-triangulated; faces before any `g`, `o` or `usemtl` go to the group
- * 'default'; a name seen again later adds to its earlier group. Face corners without a `vn`
- * normal get the area-weighted average of the normals of the faces in the same group sharing
- * that position. Statements other than `v vt vn f g o usemtl` are skipped.
+ * Groups: `g` and `o` name the faces after them (the last of them wins; `g a b`, which puts
+ * faces in several groups at once, names them after the first, `a`; `o` takes the rest of its
+ * line, spaces included); faces before any go to 'default'. A name seen again adds to its
+ * earlier group. `usemtl` does not name a group: it sets the material of the faces after it,
+ * across later `g` and `o`, until the next `usemtl`.
+ *
+ * Normals: face corners without a `vn` get the area-weighted average of the normals of the faces
+ * of the same group and material sharing that position. Statements other than
+ * `v vt vn f g o usemtl` are skipped.
  *
  * @param text The file's contents (any of LF, CRLF or CR line endings; a leading BOM is ignored).
  * @param name The file name, used in error messages and as {@link ObjMesh.name}.

@@ -79,12 +79,20 @@ function meshProblem(m: ObjMesh): string | null {
     }
   }
   let end = 0;
+  const ranges = new Set<string>();
   const names = new Set<string>();
+  let last = '';
   for (const g of m.groups) {
     if (g.first !== end) return `group ${g.name} starts at ${g.first}, expected ${end}`;
     if (g.count <= 0 || g.count % 3 !== 0) return `group ${g.name} has count ${g.count}`;
-    if (names.has(g.name)) return `group ${g.name} appears twice`;
+    if (g.material !== undefined && typeof g.material !== 'string') return `group ${g.name} has material ${String(g.material)}`;
+    const key = `${g.name}\n${g.material}`;
+    if (ranges.has(key)) return `group ${g.name} with material ${g.material} appears twice`;
+    ranges.add(key);
+    // One name's ranges are neighbours.
+    if (g.name !== last && names.has(g.name)) return `group ${g.name} is split by another`;
     names.add(g.name);
+    last = g.name;
     const b = m.groupBounds(g.name);
     if (b === null) return `groupBounds(${g.name}) is null`;
     for (let i = g.first; i < g.first + g.count; i++) {
@@ -183,8 +191,8 @@ interface ExpectedCorner {
 
 interface ValidMesh {
   text: string;
-  /** Per group in output order: its name and triangle corners in order. */
-  groups: { name: string; corners: ExpectedCorner[] }[];
+  /** Per range in output order: its group name, material and triangle corners in order. */
+  groups: { name: string; material: string | null; corners: ExpectedCorner[] }[];
 }
 
 /** A number written in one of the spellings OBJ files use, and the float32 value it denotes. */
@@ -220,9 +228,14 @@ function validMesh(rng: Rng): ValidMesh {
   const uvs: number[][] = [];
   const normals: number[][] = [];
   const statements: string[] = [];
+  // The rules: g and o name the group, usemtl sets the material (held across g and o); ranges
+  // go by group name in order of first appearance, then by material in order of first use.
   const order: string[] = [];
+  const materialsOf = new Map<string, (string | null)[]>();
   const faces = new Map<string, ExpectedCorner[]>();
   let group: string | null = null;
+  let material: string | null = null;
+  const materialNames = ['wood', 'paint', 'Metal', 'mat.001', 'white'];
   const groupNames = ['hull', 'deck', 'inner', 'outer', 'cabin', 'default', 'mat.001'];
   const sep = (): string => (rng.chance(0.8) ? ' ' : rng.pick(SEPARATORS));
 
@@ -282,12 +295,21 @@ function validMesh(rng: Rng): ValidMesh {
       face.push({ p: positions[v], uv: t >= 0 ? uvs[t] : [0, 0], n: nn >= 0 ? normals[nn] : null });
     }
     statements.push(line);
-    const tris = faces.get(group) ?? [];
+    const key = `${group}\n${material}`;
+    const tris = faces.get(key) ?? [];
     for (let i = 1; i + 1 < n; i++) tris.push(face[0], face[i], face[i + 1]);
-    faces.set(group, tris);
+    faces.set(key, tris);
+    const mats = materialsOf.get(group) ?? [];
+    if (!mats.includes(material)) mats.push(material);
+    materialsOf.set(group, mats);
   };
   const openGroup = (): void => {
     const kw = rng.pick(['g', 'o', 'usemtl']);
+    if (kw === 'usemtl') {
+      material = rng.chance(0.1) ? null : rng.pick(materialNames);
+      statements.push(material === null ? 'usemtl' : `usemtl ${material}`);
+      return;
+    }
     if (kw === 'g' && rng.chance(0.1)) {
       statements.push('g');
       group = 'default';
@@ -325,7 +347,9 @@ function validMesh(rng: Rng): ValidMesh {
   }
   return {
     text,
-    groups: order.filter((name) => faces.has(name)).map((name) => ({ name, corners: faces.get(name)! })),
+    groups: order.flatMap((name) =>
+      (materialsOf.get(name) ?? []).map((m) => ({ name, material: m, corners: faces.get(`${name}\n${m}`)! })),
+    ),
   };
 }
 
@@ -333,8 +357,8 @@ function compareWithReference(mesh: ObjMesh, want: ValidMesh, seed: number): voi
   const fail = (what: string): never => {
     throw new Error(`seed ${seed}: ${what} for ${describe(want.text)}`);
   };
-  const names = mesh.groups.map((g) => `${g.name}:${g.count}`).join(' ');
-  const wantNames = want.groups.map((g) => `${g.name}:${g.corners.length}`).join(' ');
+  const names = mesh.groups.map((g) => `${g.name}/${g.material ?? '-'}:${g.count}`).join(' ');
+  const wantNames = want.groups.map((g) => `${g.name}/${g.material ?? '-'}:${g.corners.length}`).join(' ');
   if (names !== wantNames) fail(`groups ${names}, expected ${wantNames}`);
   const d = mesh.vertices;
   let i = 0;

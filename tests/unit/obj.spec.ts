@@ -215,22 +215,23 @@ test.describe('parseObj: statements and index forms', () => {
 test.describe('parseObj: groups', () => {
   const FOUR = QUAD + 'v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n';
 
-  test('faces before any group statement go to default; g, o and usemtl open groups', () => {
+  test('faces before any group statement go to default; g and o name groups, usemtl does not', () => {
     const m = parseObj(FOUR + 'f 1 2 3\ng hull\nf 1 3 4\no deck\nf 5 6 7\nusemtl paint\nf 5 7 8 6\n');
     expect(m.groups).toEqual([
       { name: 'default', first: 0, count: 3 },
       { name: 'hull', first: 3, count: 3 },
       { name: 'deck', first: 6, count: 3 },
-      { name: 'paint', first: 9, count: 6 },
+      { name: 'deck', first: 9, count: 6, material: 'paint' },
     ]);
     expect(m.indices.length).toBe(15);
     expect(m.groupBounds('deck')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
     expect(m.groupBounds('hull')).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+    expect(m.groupBounds('paint')).toBeNull();
     expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 1] });
   });
 
   test('a name seen again joins its earlier group, keeping groups contiguous in first-appearance order', () => {
-    const m = parseObj(FOUR + 'g a\nf 1 2 3\ng b\nf 5 6 7\ng a\nf 1 3 4\nusemtl b\nf 5 7 8\n');
+    const m = parseObj(FOUR + 'g a\nf 1 2 3\ng b\nf 5 6 7\ng a\nf 1 3 4\ng b\nf 5 7 8\n');
     expect(m.groups).toEqual([
       { name: 'a', first: 0, count: 6 },
       { name: 'b', first: 6, count: 6 },
@@ -240,6 +241,71 @@ test.describe('parseObj: groups', () => {
       [0, 0, 0], [1, 1, 0], [0, 1, 0],
       [0, 0, 1], [1, 0, 1], [1, 1, 1],
       [0, 0, 1], [1, 1, 1], [0, 1, 1],
+    ]);
+  });
+
+  test('a cube in the style of tinyobjloader\u2019s cube.obj: six g groups, not four named after materials', () => {
+    // Each face is `g <side> cube` (the side, inside the object) followed by a usemtl; the six
+    // sides share four materials.
+    const sides: [string, string, string][] = [
+      ['front', 'white', '5 6 7 8'],
+      ['back', 'white', '1 4 3 2'],
+      ['right', 'red', '2 3 7 6'],
+      ['top', 'white', '4 8 7 3'],
+      ['left', 'green', '1 5 8 4'],
+      ['bottom', 'light', '1 2 6 5'],
+    ];
+    let text = 'mtllib cube.mtl\n\n' + FOUR + '\n';
+    for (const [side, material, face] of sides) text += `g ${side} cube\nusemtl ${material}\nf ${face}\n\n`;
+    const m = parseObj(text, 'cube.obj');
+    expect(m.groups).toEqual(sides.map(([name, material], i) => ({ name, first: 6 * i, count: 6, material })));
+    expect(m.groupBounds('front')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
+    expect(m.groupBounds('left')).toEqual({ min: [0, 0, 0], max: [0, 1, 1] });
+    expect(m.groupBounds('white')).toBeNull();
+    expect(m.groupBounds('cube')).toBeNull();
+  });
+
+  test('a Blender-style export: o names each part, usemtl only gives its material', () => {
+    const text =
+      '# Blender 4.1.1\n# www.blender.org\nmtllib boat.mtl\n' +
+      'o Motor\nv 0 0 2\nv 0.2 0 2\nv 0.2 0.5 2\nvn 0 0 1\nvt 0 0\ns 0\nusemtl Metal\nf 1/1/1 2/1/1 3/1/1\n' +
+      'o Tiller\nv 0 0.5 1.5\nv 0 0.5 2\nv 0.1 0.6 2\nvn 0 1 0\ns 0\nusemtl Metal\nf 4/1/2 5/1/2 6/1/2\n' +
+      'o Propeller\nv 0 -0.4 2.3\nv 0.1 -0.4 2.3\nv 0 -0.3 2.3\nusemtl Metal\nf 7/1/1 8/1/1 9/1/1\n';
+    const m = parseObj(text);
+    expect(m.groups).toEqual([
+      { name: 'Motor', first: 0, count: 3, material: 'Metal' },
+      { name: 'Tiller', first: 3, count: 3, material: 'Metal' },
+      { name: 'Propeller', first: 6, count: 3, material: 'Metal' },
+    ]);
+    expect(m.groupBounds('Motor')).toEqual({ min: [0, 0, 2], max: [Math.fround(0.2), 0.5, 2] });
+    expect(m.groupBounds('Metal')).toBeNull();
+  });
+
+  test('a material change splits a group into ranges that keep its name; groupBounds covers them all', () => {
+    const m = parseObj(FOUR + 'g hull\nusemtl paint\nf 1 2 3\nusemtl wood\nf 1 3 4\nusemtl paint\nf 5 6 7\ng deck\nf 5 7 8\n');
+    expect(m.groups).toEqual([
+      // hull's faces in paint are one range (file order kept within it), then those in wood.
+      { name: 'hull', first: 0, count: 6, material: 'paint' },
+      { name: 'hull', first: 6, count: 3, material: 'wood' },
+      // The material holds across g until the next usemtl.
+      { name: 'deck', first: 9, count: 3, material: 'paint' },
+    ]);
+    expect(positions(m).slice(0, 6)).toEqual([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1]]);
+    expect(m.groupBounds('hull')).toEqual({ min: [0, 0, 0], max: [1, 1, 1] });
+    expect(m.groupBounds('deck')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
+  });
+
+  test('one name\u2019s ranges stay together, in order of first use; usemtl without a name clears the material', () => {
+    const m = parseObj(FOUR + 'g a\nusemtl x\nf 1 2 3\ng b\nf 5 6 7\ng a\nusemtl y\nf 1 3 4\nusemtl\nf 5 7 8\n');
+    expect(m.groups.map((g) => `${g.name}/${g.material ?? '-'}`)).toEqual(['a/x', 'a/y', 'a/-', 'b/x']);
+  });
+
+  test('o takes the rest of its line as the name; g takes its first name', () => {
+    const m = parseObj(FOUR + 'o Outer  Hull\nf 1 2 3\ng Inner Hull\nf 5 6 7\nusemtl Dark  Wood\nf 5 7 8\n');
+    expect(m.groups).toEqual([
+      { name: 'Outer Hull', first: 0, count: 3 },
+      { name: 'Inner', first: 3, count: 3 },
+      { name: 'Inner', first: 6, count: 3, material: 'Dark Wood' },
     ]);
   });
 
@@ -296,7 +362,7 @@ test.describe('parseObj: normals', () => {
     for (let i = 3; i < 6; i++) expectVec(at(m, i).n, [0, 0, -1]);
   });
 
-  test('usemtl groups do not smooth together either', () => {
+  test('faces of different materials do not smooth together either', () => {
     const m = parseObj(WEDGE + 'usemtl a\nf 1 2 3\nusemtl b\nf 1 4 2\n');
     expectVec(at(m, 0).n, [0, 0, 1]);
     expectVec(at(m, 3).n, [0, 1, 0]);
