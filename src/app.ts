@@ -9,6 +9,7 @@ import { Loop, STEP_SECONDS } from './loop.ts';
 import { MAX_PIXEL_RATIO, QUALITY_ANTIALIAS, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
 import { loadObj } from './model/load.ts';
 import type { ObjMesh } from './model/obj.ts';
+import { missingPartsNotice } from './model/parts.ts';
 import type { BoatPose } from './render/boat.ts';
 import { Renderer } from './render/renderer.ts';
 import { Controls } from './input/controls.ts';
@@ -195,10 +196,12 @@ export class Wakefield {
     this.tri.dispose();
   }
 
-  /** The boat's mesh: its GPU side, and the hull footprint the water feels. */
+  /** The boat's mesh: its GPU side, the hull footprint the water feels, and what it lacks. */
   private useMesh(mesh: ObjMesh): void {
-    this.renderer.setBoatMesh(mesh);
-    this.sim.hull = hullFromBounds(mesh.groupBounds('outer_hull') ?? mesh.bounds);
+    const { parts } = this.renderer.setBoatMesh(mesh);
+    this.sim.hull = hullFromBounds(parts.hullBounds);
+    const lacking = missingPartsNotice(mesh.name, parts);
+    if (lacking) this.notice(lacking, NOTICE_FADE_MS);
   }
 
   private handleContextLost(e: Event): void {

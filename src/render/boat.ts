@@ -5,6 +5,8 @@ import { Texture2D } from '../gl/texture.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import * as mat4 from '../math/mat4.ts';
 import type { ObjMesh } from '../model/obj.ts';
+import { findParts, PART, type BoatParts, type Part } from '../model/parts.ts';
+import { sheerPlane } from '../model/sheer-plane.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeMetalTexels, makeWoodTexels } from './boat-textures.ts';
 import { CHUNKS, SHADERS } from './shaders.ts';
@@ -22,14 +24,15 @@ interface PartStyle {
 
 const WOOD = 'wood' as const;
 const METAL = 'metal' as const;
-export const PART_STYLES: Record<string, PartStyle> = {
-  outer_hull: { color: [0.035, 0.09, 0.22], material: [0.9, 0.35, 60], texture: WOOD, texScale: [1, 1.6], twoSided: false },
-  inner_hull: { color: [0.52, 0.3, 0.13], material: [0.85, 0.15, 24], texture: WOOD, texScale: [1, 1.6], twoSided: false },
-  trim: { color: [0.8, 0.77, 0.7], material: [0.9, 0.25, 40], texture: WOOD, texScale: [2, 2], twoSided: true },
-  motor: { color: [0.05, 0.05, 0.055], material: [0.8, 0.9, 90], texture: METAL, texScale: [1, 1], twoSided: false },
-  tiller: { color: [0.09, 0.09, 0.1], material: [0.8, 0.6, 60], texture: METAL, texScale: [1, 1], twoSided: true },
-  propeller: { color: [0.6, 0.6, 0.62], material: [0.7, 1.2, 120], texture: METAL, texScale: [1, 1], twoSided: true },
+export const PART_STYLES: Record<Exclude<Part, typeof PART.clipPlane>, PartStyle> = {
+  [PART.outerHull]: { color: [0.035, 0.09, 0.22], material: [0.9, 0.35, 60], texture: WOOD, texScale: [1, 1.6], twoSided: false },
+  [PART.innerHull]: { color: [0.52, 0.3, 0.13], material: [0.85, 0.15, 24], texture: WOOD, texScale: [1, 1.6], twoSided: false },
+  [PART.trim]: { color: [0.8, 0.77, 0.7], material: [0.9, 0.25, 40], texture: WOOD, texScale: [2, 2], twoSided: true },
+  [PART.motor]: { color: [0.05, 0.05, 0.055], material: [0.8, 0.9, 90], texture: METAL, texScale: [1, 1], twoSided: false },
+  [PART.tiller]: { color: [0.09, 0.09, 0.1], material: [0.8, 0.6, 60], texture: METAL, texScale: [1, 1], twoSided: true },
+  [PART.propeller]: { color: [0.6, 0.6, 0.62], material: [0.7, 1.2, 120], texture: METAL, texScale: [1, 1], twoSided: true },
 };
+/** Groups that are no part: seen from both sides, since nothing says which side is inside. */
 const DEFAULT_STYLE: PartStyle = { color: [0.6, 0.6, 0.6], material: [0.9, 0.2, 30], texture: WOOD, texScale: [1, 1], twoSided: true };
 
 /** The most a motor turns either way at full rudder (rad). */
@@ -48,12 +51,18 @@ export interface BoatPose {
 
 /**
  * The boat: every group of the OBJ in one vertex buffer and one index buffer, as the parser
- * made them (shared vertices are shaded once), drawn group by group. The motor and tiller turn
- * about the motor's mount on the transom; the propeller spins about its shaft behind them; the
- * clip plane is drawn last writing depth only, so the sea is never drawn inside the hull.
+ * made them (shared vertices are shaded once), drawn group by group and styled and moved by the
+ * part each group is (model/parts.ts); groups that are no part ride with the hull. The motor and
+ * tiller turn about the motor's mount on the transom; the propeller spins about its shaft behind
+ * them; the clip plane is drawn last writing depth only, so the sea is never drawn inside the
+ * hull. A model without one gets a plane made from its hull's sheer (model/sheer-plane.ts).
  */
 export class BoatRenderer {
   readonly mesh: ObjMesh;
+  /** Which group is which part, and which parts the model lacks. */
+  readonly parts: BoatParts;
+  /** Index ranges drawn depth-only: the model's clip plane, or the one made for it. */
+  private readonly clipRanges: { first: number; count: number }[] = [];
   private readonly ctx: GLContext;
   private readonly program: Program;
   private readonly vbo: GLBuffer;
@@ -78,10 +87,28 @@ export class BoatRenderer {
     this.ctx = ctx;
     this.mesh = mesh;
     const { gl } = ctx;
-    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: mesh.vertices });
-    this.ibo = new GLBuffer(ctx, { target: gl.ELEMENT_ARRAY_BUFFER, data: mesh.indices });
-    this.indexType = mesh.indices instanceof Uint16Array ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
-    this.indexBytes = mesh.indices.BYTES_PER_ELEMENT;
+    const parts = (this.parts = findParts(mesh));
+    mesh.groups.forEach((g, i) => {
+      if (parts.ofGroup[i] === PART.clipPlane) this.clipRanges.push(g);
+    });
+    let { vertices, indices } = mesh;
+    const made = this.clipRanges.length === 0 ? sheerPlane(mesh, parts.hullGroups) : null;
+    if (made) {
+      // Appended after the model's own, so the model's ranges keep their places.
+      const base = mesh.vertexCount;
+      const total = base + made.vertices.length / 8;
+      vertices = new Float32Array(vertices.length + made.vertices.length);
+      vertices.set(mesh.vertices);
+      vertices.set(made.vertices, mesh.vertices.length);
+      indices = total <= 0x10000 ? new Uint16Array(indices.length + made.indices.length) : new Uint32Array(indices.length + made.indices.length);
+      indices.set(mesh.indices);
+      for (let k = 0; k < made.indices.length; k++) indices[mesh.indices.length + k] = base + made.indices[k];
+      this.clipRanges.push({ first: mesh.indices.length, count: made.indices.length });
+    }
+    this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: vertices });
+    this.ibo = new GLBuffer(ctx, { target: gl.ELEMENT_ARRAY_BUFFER, data: indices });
+    this.indexType = indices instanceof Uint16Array ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
+    this.indexBytes = indices.BYTES_PER_ELEMENT;
     const stride = 32;
     this.vao = new VertexArray(
       ctx,
@@ -99,13 +126,13 @@ export class BoatRenderer {
     this.program = new Program(ctx, { vert: SHADERS.boatVert, frag: SHADERS.boatFrag, chunks: CHUNKS });
     this.program.use().vec3v('uSunDir', scene.sunDir).vec3v('uSunColor', scene.sunColor);
 
-    // Pivots from the geometry, so another model with the same groups moves right too: the
+    // Pivots from the geometry, so another model with the same parts moves right too: the
     // motor steers about the vertical through its bounding box's centre in x and its front
-    // (minimum z, the clamp on the transom); the propeller spins about the z-parallel line
-    // through its bounding box's centre.
-    const motor = mesh.groupBounds('motor');
+    // (minimum z, the clamp on the transom), or the tiller's where there is no motor; the
+    // propeller spins about the z-parallel line through its bounding box's centre.
+    const motor = parts.bounds(PART.motor) ?? parts.bounds(PART.tiller);
     this.motorPivot = motor ? [(motor.min[0] + motor.max[0]) / 2, motor.min[2]] : [0, 0];
-    const prop = mesh.groupBounds('propeller');
+    const prop = parts.bounds(PART.propeller);
     this.propAxis = prop ? [(prop.min[0] + prop.max[0]) / 2, (prop.min[1] + prop.max[1]) / 2] : [0, 0];
   }
 
@@ -140,14 +167,13 @@ export class BoatRenderer {
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LESS);
     gl.cullFace(gl.BACK);
-    let clip: { first: number; count: number } | null = null;
-    for (const g of this.mesh.groups) {
-      if (g.name === 'clip_plane') {
-        clip = g;
-        continue;
-      }
-      const model = g.name === 'motor' || g.name === 'tiller' ? this.motorM : g.name === 'propeller' ? this.propM : M;
-      const style = PART_STYLES[g.name] ?? DEFAULT_STYLE;
+    const { groups } = this.mesh;
+    for (let i = 0; i < groups.length; i++) {
+      const part = this.parts.ofGroup[i];
+      if (part === PART.clipPlane) continue;
+      const g = groups[i];
+      const model = part === PART.motor || part === PART.tiller ? this.motorM : part === PART.propeller ? this.propM : M;
+      const style = part === null ? DEFAULT_STYLE : PART_STYLES[part];
       this.setModel(model);
       p.vec3('uColor', style.color[0], style.color[1], style.color[2])
         .vec3('uMaterial', style.material[0], style.material[1], style.material[2])
@@ -158,12 +184,12 @@ export class BoatRenderer {
       gl.drawElements(gl.TRIANGLES, g.count, this.indexType, g.first * this.indexBytes);
     }
     gl.disable(gl.CULL_FACE);
-    if (clip) {
+    if (this.clipRanges.length > 0) {
       // Depth only: the plane over the hull's opening hides whatever lies below it — the sea
       // inside the hull — and shows nothing itself.
       this.setModel(M);
       gl.colorMask(false, false, false, false);
-      gl.drawElements(gl.TRIANGLES, clip.count, this.indexType, clip.first * this.indexBytes);
+      for (const c of this.clipRanges) gl.drawElements(gl.TRIANGLES, c.count, this.indexType, c.first * this.indexBytes);
       gl.colorMask(true, true, true, true);
     }
     gl.bindVertexArray(null);
