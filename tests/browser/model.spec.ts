@@ -1,0 +1,173 @@
+import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { test, expect, expectReady } from './fixtures.ts';
+
+// Models other than the shipped boat, made from it here: the boat as Blender exports it (each
+// part an `o` with Blender's suffixes, then a usemtl), and the boat with no part names at all.
+
+const BOAT = readFileSync('public/models/boat.obj', 'utf8');
+
+function blenderStyle(text: string): string {
+  const names: Record<string, [string, string]> = {
+    outer_hull: ['Outer_Hull.001', 'Paint'],
+    inner_hull: ['InnerHull.003', 'Varnish'],
+    trim: ['Trim_Cube.002', 'Varnish'],
+    motor: ['Motor.001', 'Metal'],
+    tiller: ['Tiller_Cylinder.004', 'Metal'],
+    propeller: ['Propeller.001', 'Metal'],
+    clip_plane: ['Clip.001', 'Metal'],
+  };
+  let material: string | null = null;
+  const out: string[] = ['# Blender 4.1.1 OBJ File', 'mtllib boat.mtl'];
+  for (const line of text.split('\n')) {
+    if (line.startsWith('g ')) {
+      const [name, m] = names[line.slice(2).trim()];
+      out.push(`o ${name}`);
+      material = m;
+    } else {
+      if (line.startsWith('f ') && material !== null) {
+        out.push('s 0', `usemtl ${material}`);
+        material = null;
+      }
+      out.push(line);
+    }
+  }
+  return out.join('\n');
+}
+
+/** The boat's groups renamed to nothing Wakefield knows, and its clip plane left out. */
+function noParts(text: string): string {
+  let k = 0;
+  let clip = false;
+  const out: string[] = [];
+  for (const line of text.split('\n')) {
+    if (line.startsWith('g ')) {
+      clip = line.includes('clip_plane');
+      out.push(`g Object_${k++}`);
+    } else if (!(clip && line.startsWith('f '))) out.push(line);
+  }
+  return out.join('\n');
+}
+
+const OPTIONS = { clock: 'manual', quality: 'medium', hud: false, controls: false } as const;
+
+async function openModel(page: Page, open: (p: Record<string, string | number | boolean>) => Promise<void>, name: string, text: string): Promise<void> {
+  await page.route(`**/test-models/${name}`, (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
+  await open({ ...OPTIONS, model: `test-models/${name}` });
+  await expectReady(page);
+}
+
+/** Pixels of two PNGs (same size) that differ by more than 8 in some channel, decoded in the page. */
+async function differingPixels(page: Page, a: Buffer, b: Buffer): Promise<{ differing: number; total: number }> {
+  return page.evaluate(
+    async ([a64, b64]) => {
+      const decode = async (s: string) => {
+        const bytes = Uint8Array.from(atob(s), (c) => c.charCodeAt(0));
+        const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+        const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+        const ctx = c.getContext('2d')!;
+        ctx.drawImage(bitmap, 0, 0);
+        return ctx.getImageData(0, 0, bitmap.width, bitmap.height);
+      };
+      const [x, y] = await Promise.all([decode(a64), decode(b64)]);
+      if (x.width !== y.width || x.height !== y.height) return { differing: -1, total: 0 };
+      let differing = 0;
+      for (let i = 0; i < x.data.length; i += 4) {
+        for (let k = 0; k < 3; k++) {
+          if (Math.abs(x.data[i + k] - y.data[i + k]) > 8) {
+            differing++;
+            break;
+          }
+        }
+      }
+      return { differing, total: x.width * x.height };
+    },
+    [a.toString('base64'), b.toString('base64')] as const,
+  );
+}
+
+test.describe('models from elsewhere', () => {
+  test('a Blender-style export (o Motor.001, usemtl Metal …) looks like the boat: the motor turns, the clip plane is unseen, the hull painted', async ({ page, open }) => {
+    await openModel(page, open, 'boat-blender.obj', blenderStyle(BOAT));
+    // Every part was found: no notice of missing ones.
+    await expect(page.locator('.wf-notice')).toHaveCount(0);
+    const shot = async (rudder: number) => {
+      await page.evaluate((rudder) => {
+        const wf = window.wakefield!;
+        wf.setBoat({ rudder });
+        // The camera of boat.spec.ts's rudder test, so its baseline is the original's picture.
+        wf.setCamera({ mode: 'chase', yawRad: 0.25, pitchRad: -0.8, distanceM: 6 });
+        wf.step(1);
+      }, rudder);
+      return page.locator('canvas').screenshot({ animations: 'disabled' });
+    };
+    const hardOver = await shot(1);
+    const original = readFileSync('tests/browser/baselines/boat.spec.ts/boat-rudder-hard-over.png');
+    const same = await differingPixels(page, hardOver, original);
+    console.log(`against the original's rudder-hard-over picture: ${same.differing} of ${same.total} pixels differ`);
+    expect(same.differing).toBeGreaterThanOrEqual(0);
+    expect(same.differing / same.total).toBeLessThanOrEqual(0.002);
+    // And the rudder does move something: centred, the picture is another one.
+    const centred = await shot(0);
+    const moved = await differingPixels(page, hardOver, centred);
+    expect(moved.differing).toBeGreaterThan(300);
+  });
+
+  test('a model with no parts is drawn as one rigid hull, a notice names the parts, and a clip plane made from its sheer keeps the sea out', async ({ page, open }) => {
+    await openModel(page, open, 'no-parts.obj', noParts(BOAT));
+    await expect(page.locator('.wf-notice')).toHaveCount(1, { timeout: 5000 });
+    const notice = (await page.locator('.wf-notice').textContent()) ?? '';
+    for (const part of ['outer_hull', 'inner_hull', 'trim', 'motor', 'tiller', 'propeller', 'clip_plane']) expect(notice).toContain(part);
+    expect(notice).toContain('no-parts.obj');
+    expect(notice).toContain('one rigid hull');
+    // Seen from straight above, calm, then with waves running through, as boat.spec.ts's clip
+    // plane test does: the water under the hull then stands above its floor (y = −0.12 m), so
+    // without a clip plane it would fill the boat.
+    const r = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      const gl = wf.canvas.getContext('webgl2')!;
+      // A block's average colour, at a fraction of the width: 0.5 is the floor forward of
+      // midships, between the thwarts; 0.15 is open water abeam.
+      const block = (fx: number) => {
+        const W = gl.drawingBufferWidth;
+        const H = gl.drawingBufferHeight;
+        const bw = Math.round(W * 0.06);
+        const bh = Math.round(H * 0.08);
+        const px = new Uint8Array(bw * bh * 4);
+        gl.readPixels(Math.round(W * fx - bw / 2), Math.round(H * 0.58 - bh / 2), bw, bh, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return [0, 1, 2].map((c) => px.filter((_, k) => k % 4 === c).reduce((a, v) => a + v, 0) / (bw * bh));
+      };
+      const floor = () => block(0.5);
+      const view = () => {
+        wf.setCamera({ mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 9 });
+        wf.step(1);
+      };
+      view();
+      const calm = floor();
+      const sea = block(0.15);
+      wf.setBoat({ throttle: 1 });
+      wf.step(200);
+      wf.setBoat({ throttle: 0, speedMps: 0, x: wf.boat.x, z: wf.boat.z });
+      wf.step(20);
+      view();
+      const w = wf.readWater();
+      const b = wf.boat;
+      let under = -1;
+      const i0 = Math.round((b.x - w.originX) / w.cellSizeM);
+      const j0 = Math.round((b.z - w.originZ) / w.cellSizeM);
+      for (let dj = -3; dj <= 3; dj++) for (let di = -1; di <= 1; di++) under = Math.max(under, w.height[(j0 + dj) * w.size + i0 + di]);
+      return { under, calm, sea, waves: floor() };
+    });
+    console.log(`floor calm ${r.calm.map(Math.round)}, with waves ${r.waves.map(Math.round)}; open sea ${r.sea.map(Math.round)}; water under the hull ${r.under.toFixed(3)} m`);
+    expect(r.under).toBeGreaterThan(-0.12);
+    // The still sea stands above the floor too: without the plane the floor is sea-coloured
+    // even on calm water. The model's plain grey is far brighter than the sea.
+    const sum = (c: number[]) => c[0] + c[1] + c[2];
+    expect(sum(r.calm) - sum(r.sea), `floor ${r.calm.map(Math.round)} against the sea ${r.sea.map(Math.round)}`).toBeGreaterThan(100);
+    // The floor looks as it did on calm water: no sea (dark blue) or foam (white) shows in it.
+    for (let c = 0; c < 3; c++) expect(Math.abs(r.waves[c] - r.calm[c]), `floor colour ${r.waves.map(Math.round)} against ${r.calm.map(Math.round)}`).toBeLessThan(10);
+    // The notice fades on a real-time timer, so whether it still shows is left out of the picture.
+    await page.addStyleTag({ content: '.wf-notice { display: none !important; }' });
+    await expect(page.locator('canvas')).toHaveScreenshot('no-parts-from-above.png');
+  });
+});
