@@ -1,4 +1,5 @@
 import { LoadError } from '../errors.ts';
+import { decodeText } from './decode.ts';
 import { parseObj, type ObjMesh } from './obj.ts';
 
 /**
@@ -7,8 +8,11 @@ import { parseObj, type ObjMesh } from './obj.ts';
  * @param url Where the model is; its last path segment (without query or fragment) names the
  *   file in parse error messages.
  * @param fetchImpl The fetch to use (tests pass a fake).
- * @throws {LoadError} when the request fails, the server answers other than 2xx, or the answer
- *   is an HTML page (static servers often answer a missing file with their index page).
+ * The file may be UTF-8 (or ASCII) or UTF-16 of either byte order; see `decode.ts`.
+ *
+ * @throws {LoadError} when the request fails, the server answers other than 2xx, the answer
+ *   is an HTML page (static servers often answer a missing file with their index page), or it
+ *   is UTF-32 text.
  * @throws {ObjParseError} when the text is not a valid OBJ file.
  */
 export async function loadObj(url: string, fetchImpl: typeof fetch = fetch): Promise<ObjMesh> {
@@ -25,12 +29,14 @@ export async function loadObj(url: string, fetchImpl: typeof fetch = fetch): Pro
       `Could not fetch the model at ${url}: the server answered HTTP ${status}.`,
     );
   }
-  let text: string;
+  let bytes: Uint8Array;
   try {
-    text = await response.text();
+    bytes = new Uint8Array(await response.arrayBuffer());
   } catch (err) {
     throw new LoadError(url, `Could not read the model at ${url}: ${describe(err)}`);
   }
+  // Bytes, not response.text(): that reads UTF-8 whatever the file is.
+  const text = decodeText(bytes, url);
   if (isHtmlType(response) || looksLikeHtml(text)) {
     throw new LoadError(
       url,

@@ -628,6 +628,47 @@ test.describe('loadObj', () => {
     expect((byType as LoadError).message).toContain('is not an OBJ file (got an HTML page)');
   });
 
+  test('UTF-16 text, either byte order, with a byte-order mark or without, reads as UTF-8 does', async () => {
+    // Decimals, as in real files: read as UTF-8, `1.5` in UTF-16 is the tokens 1 . 5.
+    const text = 'v 0 0 0\n# h\u00fclle\nv 1.5 0 0\nv 0 1 0\nf 1 2 3\n';
+    const le = new Uint8Array(2 * text.length);
+    for (let i = 0; i < text.length; i++) {
+      le[2 * i] = text.charCodeAt(i) & 0xff;
+      le[2 * i + 1] = text.charCodeAt(i) >> 8;
+    }
+    const be = le.map((_, i) => le[i ^ 1]);
+    const cat = (...parts: number[][]) => new Uint8Array(parts.flat());
+    const bodies: [string, Uint8Array<ArrayBuffer>][] = [
+      ['UTF-16LE with BOM', cat([0xff, 0xfe], [...le])],
+      ['UTF-16BE with BOM', cat([0xfe, 0xff], [...be])],
+      ['UTF-16LE without BOM', le],
+      ['UTF-16BE without BOM', be],
+      ['UTF-8 with BOM', cat([0xef, 0xbb, 0xbf], [...new TextEncoder().encode(text)])],
+    ];
+    for (const [what, body] of bodies) {
+      const mesh = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
+      expect(mesh, what).not.toBeInstanceOf(Error);
+      expect((mesh as ObjMesh).indices.length, what).toBe(3);
+      expect(at(mesh as ObjMesh, 1).p, what).toEqual([1.5, 0, 0]);
+    }
+  });
+
+  test('a UTF-16 file with an error names the right line', async () => {
+    const text = TRI + 'f 1 2 7\n';
+    const body = new Uint8Array(2 + 2 * text.length);
+    body.set([0xff, 0xfe]);
+    for (let i = 0; i < text.length; i++) body[2 + 2 * i] = text.charCodeAt(i);
+    const err = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
+    expect((err as ObjParseError).message).toBe('hull.obj:4: face index 7 is out of range (the file has 3 vertices so far)');
+  });
+
+  test('UTF-32 text is refused, naming the encoding', async () => {
+    const body = new Uint8Array([0xff, 0xfe, 0, 0, 0x76, 0, 0, 0]);
+    const err = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).message).toBe('The model at hull.obj is UTF-32 text, which is not read; save it as UTF-8.');
+  });
+
   test('an ObjParseError passes through, naming the file', async () => {
     const bad = fakeFetch(() => new Response('v 0 0 0\nf 1 2 3\n'));
     const err = await loadObj('/a/b/hull.obj', bad).catch((e: unknown) => e);
