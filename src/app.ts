@@ -7,7 +7,7 @@ import { WaterSim, type WaterSnapshot } from './sim/water-sim.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { Loop, STEP_SECONDS } from './loop.ts';
 import { MAX_PIXEL_RATIO, QUALITY_ANTIALIAS, QUALITY_RENDER_SCALE, resolveOptions, type ResolvedOptions, type WakefieldOptions } from './options.ts';
-import { loadObj } from './model/load.ts';
+import { loadObj, progressNotice } from './model/load.ts';
 import type { ObjMesh } from './model/obj.ts';
 import { missingPartsNotice } from './model/parts.ts';
 import type { BoatPose } from './render/boat.ts';
@@ -166,7 +166,8 @@ export class Wakefield {
     const url = new URL(this.options.model, base).href;
     let mesh: ObjMesh;
     try {
-      mesh = await loadObj(url);
+      // A download that takes over a second says how far it has come, until it ends.
+      mesh = await loadObj(url, { onProgress: progressNotice((message) => this.notice(message)) });
     } catch (e) {
       this.fail(e);
       throw e;

@@ -86,6 +86,24 @@ async function differingPixels(page: Page, a: Buffer, b: Buffer): Promise<{ diff
   );
 }
 
+test.describe('loading a model', () => {
+  test('a download taking over a second shows how far it has come, and the notice goes when it ends', async ({ page, open }) => {
+    let release!: () => void;
+    const held = new Promise<void>((r) => (release = r));
+    await page.route('**/test-models/slow-boat.obj', async (route) => {
+      await held;
+      await route.fulfill({ body: BOAT, contentType: 'text/plain' });
+    });
+    const opened = open({ clock: 'manual', quality: 'low', hud: false, controls: false, model: 'test-models/slow-boat.obj' });
+    const notice = page.locator('.wf-notice');
+    await expect(notice).toHaveText(/^Loading the boat model… 0 KB/, { timeout: 10_000 });
+    release();
+    await opened;
+    await expectReady(page);
+    await expect(notice).toHaveCount(0);
+  });
+});
+
 test.describe('models from elsewhere', () => {
   test('a Blender-style export (o Motor.001, usemtl Metal …) looks like the boat: the motor turns, the clip plane is unseen, the hull painted', async ({ page, open }) => {
     await openModel(page, open, 'boat-blender.obj', blenderStyle(BOAT));

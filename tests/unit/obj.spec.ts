@@ -1,7 +1,7 @@
 import { test, expect } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { parseObj, ObjParseError, type ObjMesh } from '../../src/model/obj.ts';
-import { loadObj } from '../../src/model/load.ts';
+import { formatBytes, loadObj, LOAD_TIMEOUT_MS, progressNotice, type LoadProgress } from '../../src/model/load.ts';
 import { LoadError, WakefieldError } from '../../src/errors.ts';
 
 type V3 = [number, number, number];
@@ -667,6 +667,114 @@ test.describe('loadObj', () => {
     const err = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
     expect(err).toBeInstanceOf(LoadError);
     expect((err as LoadError).message).toBe('The model at hull.obj is UTF-32 text, which is not read; save it as UTF-8.');
+  });
+
+  /** A body that sends `pieces` (byte counts of OBJ text), `gapMs` apart, then ends or stalls. */
+  const streamed = (pieces: number[], gapMs: number, end = true): ReadableStream<Uint8Array> => {
+    const text = new TextEncoder().encode(OBJ + '#'.repeat(pieces.reduce((a, b) => a + b, 0)));
+    let sent = 0;
+    let k = 0;
+    return new ReadableStream({
+      async pull(c) {
+        if (k === pieces.length) {
+          if (end) c.close();
+          else await new Promise(() => undefined); // never another byte
+          return;
+        }
+        if (k > 0) await new Promise((r) => setTimeout(r, gapMs));
+        const n = k === pieces.length - 1 ? text.length - sent : pieces[k];
+        c.enqueue(text.slice(sent, sent + n));
+        sent += n;
+        k++;
+      },
+    });
+  };
+
+  test('a server that never answers: a LoadError naming the URL and the time, and the request aborted', async () => {
+    expect(LOAD_TIMEOUT_MS).toBe(30_000);
+    let signal: AbortSignal | undefined;
+    const never: typeof fetch = (_input, init) => {
+      signal = init?.signal ?? undefined;
+      return new Promise<Response>(() => undefined); // ignores the signal, too
+    };
+    const t0 = performance.now();
+    const err = await loadObj('https://example.test/slow.obj', { fetch: never, timeoutMs: 100 }).catch((e: unknown) => e);
+    expect(performance.now() - t0).toBeLessThan(2000);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).url).toBe('https://example.test/slow.obj');
+    expect((err as LoadError).message).toBe('The model at https://example.test/slow.obj did not arrive within 0.1 s.');
+    expect(signal?.aborted).toBe(true);
+  });
+
+  test('a download that stalls part-way times out too, saying how much came', async () => {
+    const stalls = fakeFetch(() => new Response(streamed([5000], 0, false)));
+    const err = await loadObj('slow.obj', { fetch: stalls, timeoutMs: 100 }).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).message).toBe('The model at slow.obj stopped arriving: nothing came for 0.1 s (5 KB so far).');
+  });
+
+  test('a slow download that keeps coming is not cut off; progress is told per piece, then done', async () => {
+    const calls: LoadProgress[] = [];
+    const pieces = [1000, 1000, 1000, 1000];
+    const size = OBJ.length + 4000;
+    const mesh = await loadObj('boat.obj', {
+      fetch: fakeFetch(() => new Response(streamed(pieces, 60), { headers: { 'content-length': String(size) } })),
+      timeoutMs: 150, // less than the whole download takes (3 gaps of 60 ms and more)
+      onProgress: (p) => calls.push(p),
+    });
+    expect(mesh.indices.length).toBe(3);
+    expect(calls.map((c) => [c.loadedBytes, c.totalBytes, c.done])).toEqual([
+      [0, null, false],
+      [1000, size, false],
+      [2000, size, false],
+      [3000, size, false],
+      [size, size, false],
+      [size, size, true],
+    ]);
+    expect(calls[calls.length - 1].elapsedMs).toBeGreaterThanOrEqual(150);
+  });
+
+  test('progress ends with done after a failure too; no total without a Content-Length', async () => {
+    const calls: LoadProgress[] = [];
+    await loadObj('gone.obj', { fetch: fakeFetch(() => new Response('x', { status: 404 })), onProgress: (p) => calls.push(p) }).catch(() => undefined);
+    expect(calls.map((c) => c.done)).toEqual([false, true]);
+    calls.length = 0;
+    await loadObj('boat.obj', { fetch: fakeFetch(() => new Response(streamed([10], 0))), onProgress: (p) => calls.push(p) });
+    expect(calls.every((c) => c.totalBytes === null)).toBe(true);
+  });
+
+  test('timeoutMs must be a positive number', async () => {
+    for (const timeoutMs of [0, -1, NaN]) {
+      const err = await loadObj('boat.obj', { fetch: fakeFetch(() => new Response(OBJ)), timeoutMs }).catch((e: unknown) => e);
+      expect(err, String(timeoutMs)).toBeInstanceOf(RangeError);
+    }
+    expect((await loadObj('boat.obj', { fetch: fakeFetch(() => new Response(OBJ)), timeoutMs: Infinity })).indices.length).toBe(3);
+  });
+
+  test('progressNotice: nothing for a quick load; past the delay, how far in MB; cleared at the end', async () => {
+    const seen: (string | null)[] = [];
+    const at = (loadedBytes: number, elapsedMs: number, done = false): LoadProgress => ({ loadedBytes, totalBytes: 50e6, elapsedMs, done });
+    const quick = progressNotice((m) => seen.push(m), 30);
+    quick(at(0, 0));
+    quick(at(1e6, 10));
+    quick(at(1e6, 12, true));
+    await new Promise((r) => setTimeout(r, 60));
+    expect(seen).toEqual([]);
+
+    const slow = progressNotice((m) => seen.push(m), 30);
+    slow(at(0, 0));
+    await new Promise((r) => setTimeout(r, 60)); // stalled: the delay passes with no piece
+    slow(at(12.34e6, 70));
+    slow(at(12.35e6, 71)); // the same words: not said again
+    slow(at(50e6, 90));
+    slow(at(50e6, 91, true));
+    expect(seen).toEqual([
+      'Loading the boat model… 0 KB of 50 MB',
+      'Loading the boat model… 12.3 MB of 50 MB',
+      'Loading the boat model… 50 MB of 50 MB',
+      null,
+    ]);
+    expect([formatBytes(860_000), formatBytes(99_999), formatBytes(1_260_000)]).toEqual(['0.9 MB', '100 KB', '1.3 MB']);
   });
 
   test('an ObjParseError passes through, naming the file', async () => {
