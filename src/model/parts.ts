@@ -22,7 +22,7 @@ export type Part = (typeof PART)[keyof typeof PART];
 /** Every part, in the order notices list them. */
 export const PARTS: readonly Part[] = Object.values(PART);
 
-/** Other first words that mean a part (the issue tracker's Blender test named it `Clip`). */
+/** Other first words that mean a part: a Blender user's clip plane is often just `Clip`. */
 const ALIASES: readonly [string[], Part][] = [[['clip'], PART.clipPlane]];
 
 /** Each part's words (`outer_hull` → outer, hull), then the aliases. */
