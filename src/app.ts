@@ -4,6 +4,7 @@ import { createInputState } from './input/input-state.ts';
 import { Listeners, Notices } from './listeners.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
+import { progressNotice } from './model/load.ts';
 import { resolveOptions, type ResolvedOptions } from './options.ts';
 import type { BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
@@ -59,9 +60,11 @@ export class Wakefield {
   private async init(modelGiven: boolean): Promise<void> {
     const url = modelUrl(this.options.model, modelGiven, this.canvas.ownerDocument);
     try {
-      const model = await loadBoatModel(url);
+      // A download that takes over a second says how far it has come, until it ends.
+      const model = await loadBoatModel(url, progressNotice((message) => this.notices.show(message)));
       if (this.destroyed) return;
       this.gpu.useMesh(model.mesh, model.hull);
+      if (model.lacking) this.notices.show(model.lacking, NOTICE_FADE_MS);
     } catch (e) {
       this.fail(e);
       throw e;

@@ -1,12 +1,15 @@
 import { LoadError } from './errors.ts';
-import { loadObj } from './model/load.ts';
+import { loadObj, type LoadProgress } from './model/load.ts';
 import type { ObjMesh } from './model/obj.ts';
+import { findParts, missingPartsNotice } from './model/parts.ts';
 import { hullFromBounds, type HullShape } from './sim/hull.ts';
 
 /** A boat the water can carry: its mesh and the footprint the sim feels. */
 export interface BoatModel {
   mesh: ObjMesh;
   hull: HullShape;
+  /** A sentence naming the parts the model lacks (drawn as one rigid hull), or null. */
+  lacking: string | null;
 }
 
 /**
@@ -21,14 +24,17 @@ export function modelUrl(model: string, given: boolean, doc: Document): string {
 }
 
 /**
- * Fetches and reads the boat's OBJ and derives its hull footprint, checked.
+ * Fetches and reads the boat's OBJ and derives its hull footprint, checked, from its hull part
+ * (model/parts.ts: the outer hull, else the inner, else the largest group), so a motor reaching
+ * deeper than the keel does not deepen the wake. `onProgress` hears how the download goes.
  * @throws {LoadError} when the model cannot be fetched, or parses but cannot float (naming the
  *   URL, what is wrong and what a model should look like); {ObjParseError} for malformed text.
  */
-export async function loadBoatModel(url: string): Promise<BoatModel> {
-  const mesh = await loadObj(url);
+export async function loadBoatModel(url: string, onProgress?: (p: LoadProgress) => void): Promise<BoatModel> {
+  const mesh = await loadObj(url, { onProgress });
+  const parts = findParts(mesh);
   try {
-    return { mesh, hull: hullFromBounds(mesh.groupBounds('outer_hull') ?? mesh.bounds) };
+    return { mesh, hull: hullFromBounds(parts.hullBounds), lacking: missingPartsNotice(mesh.name, parts) };
   } catch (e) {
     throw new LoadError(
       url,

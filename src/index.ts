@@ -7,7 +7,7 @@ import { defineWakeField } from './element.ts';
 export { createWakefield, Wakefield } from './app.ts';
 export { WakeFieldElement, defineWakeField } from './element.ts';
 export { parseObj, ObjParseError, type ObjMesh, type ObjGroup } from './model/obj.ts';
-export { loadObj } from './model/load.ts';
+export { loadObj, type LoadObjOptions, type LoadProgress } from './model/load.ts';
 export type { WakefieldOptions, BoatState, CameraState, WaterSnapshot, Stats } from './types.ts';
 export { WakefieldError, UnsupportedError, ShaderError, FramebufferError, OptionError, SimulationError, LoadError } from './errors.ts';
 

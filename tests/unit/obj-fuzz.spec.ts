@@ -58,9 +58,16 @@ function meshProblem(m: ObjMesh): string | null {
   if (m.vertices.length !== m.vertexCount * 8) {
     return `vertices.length ${m.vertices.length} != 8 * ${m.vertexCount}`;
   }
-  if (m.vertexCount <= 0 || m.vertexCount % 3 !== 0) {
-    return `vertexCount ${m.vertexCount} is not a positive multiple of 3`;
+  const idx = m.indices;
+  const wantType = m.vertexCount <= 0x10000 ? Uint16Array : Uint32Array;
+  if (!(idx instanceof wantType)) return `indices is a ${idx.constructor.name} for ${m.vertexCount} vertices`;
+  if (idx.length <= 0 || idx.length % 3 !== 0) return `indices.length ${idx.length} is not a positive multiple of 3`;
+  const used = new Uint8Array(m.vertexCount);
+  for (let i = 0; i < idx.length; i++) {
+    if (idx[i] >= m.vertexCount) return `index ${i} is ${idx[i]}, past the ${m.vertexCount} vertices`;
+    used[idx[i]] = 1;
   }
+  if (!used.every((u) => u === 1)) return 'some vertex is never drawn';
   const d = m.vertices;
   for (let i = 0; i < d.length; i++) if (!Number.isFinite(d[i])) return `vertices[${i}] is ${d[i]}`;
   for (let i = 0; i < m.vertexCount; i++) {
@@ -72,23 +79,31 @@ function meshProblem(m: ObjMesh): string | null {
     }
   }
   let end = 0;
+  const ranges = new Set<string>();
   const names = new Set<string>();
+  let last = '';
   for (const g of m.groups) {
     if (g.first !== end) return `group ${g.name} starts at ${g.first}, expected ${end}`;
     if (g.count <= 0 || g.count % 3 !== 0) return `group ${g.name} has count ${g.count}`;
-    if (names.has(g.name)) return `group ${g.name} appears twice`;
+    if (g.material !== undefined && typeof g.material !== 'string') return `group ${g.name} has material ${String(g.material)}`;
+    const key = `${g.name}\n${g.material}`;
+    if (ranges.has(key)) return `group ${g.name} with material ${g.material} appears twice`;
+    ranges.add(key);
+    // One name's ranges are neighbours.
+    if (g.name !== last && names.has(g.name)) return `group ${g.name} is split by another`;
     names.add(g.name);
+    last = g.name;
     const b = m.groupBounds(g.name);
     if (b === null) return `groupBounds(${g.name}) is null`;
     for (let i = g.first; i < g.first + g.count; i++) {
       for (let k = 0; k < 3; k++) {
-        const x = d[8 * i + k];
-        if (x < b.min[k] || x > b.max[k]) return `vertex ${i} lies outside the bounds of ${g.name}`;
+        const x = d[8 * idx[i] + k];
+        if (x < b.min[k] || x > b.max[k]) return `corner ${i} lies outside the bounds of ${g.name}`;
       }
     }
     end += g.count;
   }
-  if (end !== m.vertexCount) return `groups cover ${end} of ${m.vertexCount} vertices`;
+  if (end !== idx.length) return `groups cover ${end} of ${idx.length} indices`;
   return null;
 }
 
@@ -176,8 +191,8 @@ interface ExpectedCorner {
 
 interface ValidMesh {
   text: string;
-  /** Per group in output order: its name and triangle corners in order. */
-  groups: { name: string; corners: ExpectedCorner[] }[];
+  /** Per range in output order: its group name, material and triangle corners in order. */
+  groups: { name: string; material: string | null; corners: ExpectedCorner[] }[];
 }
 
 /** A number written in one of the spellings OBJ files use, and the float32 value it denotes. */
@@ -213,9 +228,14 @@ function validMesh(rng: Rng): ValidMesh {
   const uvs: number[][] = [];
   const normals: number[][] = [];
   const statements: string[] = [];
+  // The rules: g and o name the group, usemtl sets the material (held across g and o); ranges
+  // go by group name in order of first appearance, then by material in order of first use.
   const order: string[] = [];
+  const materialsOf = new Map<string, (string | null)[]>();
   const faces = new Map<string, ExpectedCorner[]>();
   let group: string | null = null;
+  let material: string | null = null;
+  const materialNames = ['wood', 'paint', 'Metal', 'mat.001', 'white'];
   const groupNames = ['hull', 'deck', 'inner', 'outer', 'cabin', 'default', 'mat.001'];
   const sep = (): string => (rng.chance(0.8) ? ' ' : rng.pick(SEPARATORS));
 
@@ -275,12 +295,21 @@ function validMesh(rng: Rng): ValidMesh {
       face.push({ p: positions[v], uv: t >= 0 ? uvs[t] : [0, 0], n: nn >= 0 ? normals[nn] : null });
     }
     statements.push(line);
-    const tris = faces.get(group) ?? [];
+    const key = `${group}\n${material}`;
+    const tris = faces.get(key) ?? [];
     for (let i = 1; i + 1 < n; i++) tris.push(face[0], face[i], face[i + 1]);
-    faces.set(group, tris);
+    faces.set(key, tris);
+    const mats = materialsOf.get(group) ?? [];
+    if (!mats.includes(material)) mats.push(material);
+    materialsOf.set(group, mats);
   };
   const openGroup = (): void => {
     const kw = rng.pick(['g', 'o', 'usemtl']);
+    if (kw === 'usemtl') {
+      material = rng.chance(0.1) ? null : rng.pick(materialNames);
+      statements.push(material === null ? 'usemtl' : `usemtl ${material}`);
+      return;
+    }
     if (kw === 'g' && rng.chance(0.1)) {
       statements.push('g');
       group = 'default';
@@ -318,7 +347,9 @@ function validMesh(rng: Rng): ValidMesh {
   }
   return {
     text,
-    groups: order.filter((name) => faces.has(name)).map((name) => ({ name, corners: faces.get(name)! })),
+    groups: order.flatMap((name) =>
+      (materialsOf.get(name) ?? []).map((m) => ({ name, material: m, corners: faces.get(`${name}\n${m}`)! })),
+    ),
   };
 }
 
@@ -326,14 +357,14 @@ function compareWithReference(mesh: ObjMesh, want: ValidMesh, seed: number): voi
   const fail = (what: string): never => {
     throw new Error(`seed ${seed}: ${what} for ${describe(want.text)}`);
   };
-  const names = mesh.groups.map((g) => `${g.name}:${g.count}`).join(' ');
-  const wantNames = want.groups.map((g) => `${g.name}:${g.corners.length}`).join(' ');
+  const names = mesh.groups.map((g) => `${g.name}/${g.material ?? '-'}:${g.count}`).join(' ');
+  const wantNames = want.groups.map((g) => `${g.name}/${g.material ?? '-'}:${g.corners.length}`).join(' ');
   if (names !== wantNames) fail(`groups ${names}, expected ${wantNames}`);
   const d = mesh.vertices;
   let i = 0;
   for (const g of want.groups) {
     for (const c of g.corners) {
-      const o = 8 * i;
+      const o = 8 * mesh.indices[i];
       for (let k = 0; k < 3; k++) {
         if (d[o + k] !== c.p[k]) fail(`vertex ${i} position ${d[o + k]} != ${c.p[k]}`);
       }

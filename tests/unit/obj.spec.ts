@@ -1,6 +1,7 @@
 import { test, expect } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { parseObj, ObjParseError, type ObjMesh } from '../../src/model/obj.ts';
-import { loadObj } from '../../src/model/load.ts';
+import { formatBytes, loadObj, LOAD_TIMEOUT_MS, progressNotice, type LoadProgress } from '../../src/model/load.ts';
 import { LoadError, WakefieldError } from '../../src/errors.ts';
 
 type V3 = [number, number, number];
@@ -10,15 +11,16 @@ interface Corner {
   uv: [number, number];
 }
 
-/** Vertex i of the mesh, unpacked. */
+/** Triangle corner i of the mesh (the vertex its index i names), unpacked. */
 function at(mesh: ObjMesh, i: number): Corner {
   const d = mesh.vertices;
-  const o = i * 8;
+  const o = mesh.indices[i] * 8;
   return { p: [d[o], d[o + 1], d[o + 2]], n: [d[o + 3], d[o + 4], d[o + 5]], uv: [d[o + 6], d[o + 7]] };
 }
 
+/** The position of every triangle corner, in order. */
 function positions(mesh: ObjMesh): V3[] {
-  return Array.from({ length: mesh.vertexCount }, (_, i) => at(mesh, i).p);
+  return Array.from({ length: mesh.indices.length }, (_, i) => at(mesh, i).p);
 }
 
 function expectVec(actual: number[], expected: number[], digits = 6): void {
@@ -54,6 +56,7 @@ test.describe('parseObj: statements and index forms', () => {
     expect(m.vertexCount).toBe(3);
     expect(m.vertices).toBeInstanceOf(Float32Array);
     expect(m.vertices.length).toBe(24);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2]);
     expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
     for (let i = 0; i < 3; i++) {
       expect(at(m, i).n).toEqual([0, 0, 1]);
@@ -114,7 +117,8 @@ test.describe('parseObj: statements and index forms', () => {
 
   test('a quad is fan-triangulated into (1 2 3) (1 3 4)', () => {
     const m = parseObj(QUAD + 'f 1 2 3 4\n');
-    expect(m.vertexCount).toBe(6);
+    expect(m.vertexCount).toBe(4);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2, 0, 2, 3]);
     expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 0], [1, 1, 0], [0, 1, 0]]);
     for (let i = 0; i < 6; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
     expect(m.groups).toEqual([{ name: 'default', first: 0, count: 6 }]);
@@ -129,9 +133,10 @@ test.describe('parseObj: statements and index forms', () => {
     }
     text += 'f ' + Array.from({ length: n }, (_, i) => i + 1).join(' ') + '\n';
     const m = parseObj(text);
-    expect(m.vertexCount).toBe(3 * (n - 2));
+    expect(m.indices.length).toBe(3 * (n - 2));
+    expect(m.vertexCount).toBe(n);
     expect(at(m, 3 * 500 + 2).p[0]).toBeCloseTo(Math.cos((2 * Math.PI * 502) / n), 6);
-    for (let i = 0; i < m.vertexCount; i += 97) expectVec(at(m, i).n, [0, 0, 1]);
+    for (let i = 0; i < m.indices.length; i += 97) expectVec(at(m, i).n, [0, 0, 1]);
   });
 
   test('v ignores w and any further numbers (e.g. vertex colours)', () => {
@@ -210,22 +215,23 @@ test.describe('parseObj: statements and index forms', () => {
 test.describe('parseObj: groups', () => {
   const FOUR = QUAD + 'v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n';
 
-  test('faces before any group statement go to default; g, o and usemtl open groups', () => {
+  test('faces before any group statement go to default; g and o name groups, usemtl does not', () => {
     const m = parseObj(FOUR + 'f 1 2 3\ng hull\nf 1 3 4\no deck\nf 5 6 7\nusemtl paint\nf 5 7 8 6\n');
     expect(m.groups).toEqual([
       { name: 'default', first: 0, count: 3 },
       { name: 'hull', first: 3, count: 3 },
       { name: 'deck', first: 6, count: 3 },
-      { name: 'paint', first: 9, count: 6 },
+      { name: 'deck', first: 9, count: 6, material: 'paint' },
     ]);
-    expect(m.vertexCount).toBe(15);
+    expect(m.indices.length).toBe(15);
     expect(m.groupBounds('deck')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
     expect(m.groupBounds('hull')).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+    expect(m.groupBounds('paint')).toBeNull();
     expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 1] });
   });
 
   test('a name seen again joins its earlier group, keeping groups contiguous in first-appearance order', () => {
-    const m = parseObj(FOUR + 'g a\nf 1 2 3\ng b\nf 5 6 7\ng a\nf 1 3 4\nusemtl b\nf 5 7 8\n');
+    const m = parseObj(FOUR + 'g a\nf 1 2 3\ng b\nf 5 6 7\ng a\nf 1 3 4\ng b\nf 5 7 8\n');
     expect(m.groups).toEqual([
       { name: 'a', first: 0, count: 6 },
       { name: 'b', first: 6, count: 6 },
@@ -235,6 +241,71 @@ test.describe('parseObj: groups', () => {
       [0, 0, 0], [1, 1, 0], [0, 1, 0],
       [0, 0, 1], [1, 0, 1], [1, 1, 1],
       [0, 0, 1], [1, 1, 1], [0, 1, 1],
+    ]);
+  });
+
+  test('a cube in the style of tinyobjloader\u2019s cube.obj: six g groups, not four named after materials', () => {
+    // Each face is `g <side> cube` (the side, inside the object) followed by a usemtl; the six
+    // sides share four materials.
+    const sides: [string, string, string][] = [
+      ['front', 'white', '5 6 7 8'],
+      ['back', 'white', '1 4 3 2'],
+      ['right', 'red', '2 3 7 6'],
+      ['top', 'white', '4 8 7 3'],
+      ['left', 'green', '1 5 8 4'],
+      ['bottom', 'light', '1 2 6 5'],
+    ];
+    let text = 'mtllib cube.mtl\n\n' + FOUR + '\n';
+    for (const [side, material, face] of sides) text += `g ${side} cube\nusemtl ${material}\nf ${face}\n\n`;
+    const m = parseObj(text, 'cube.obj');
+    expect(m.groups).toEqual(sides.map(([name, material], i) => ({ name, first: 6 * i, count: 6, material })));
+    expect(m.groupBounds('front')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
+    expect(m.groupBounds('left')).toEqual({ min: [0, 0, 0], max: [0, 1, 1] });
+    expect(m.groupBounds('white')).toBeNull();
+    expect(m.groupBounds('cube')).toBeNull();
+  });
+
+  test('a Blender-style export: o names each part, usemtl only gives its material', () => {
+    const text =
+      '# Blender 4.1.1\n# www.blender.org\nmtllib boat.mtl\n' +
+      'o Motor\nv 0 0 2\nv 0.2 0 2\nv 0.2 0.5 2\nvn 0 0 1\nvt 0 0\ns 0\nusemtl Metal\nf 1/1/1 2/1/1 3/1/1\n' +
+      'o Tiller\nv 0 0.5 1.5\nv 0 0.5 2\nv 0.1 0.6 2\nvn 0 1 0\ns 0\nusemtl Metal\nf 4/1/2 5/1/2 6/1/2\n' +
+      'o Propeller\nv 0 -0.4 2.3\nv 0.1 -0.4 2.3\nv 0 -0.3 2.3\nusemtl Metal\nf 7/1/1 8/1/1 9/1/1\n';
+    const m = parseObj(text);
+    expect(m.groups).toEqual([
+      { name: 'Motor', first: 0, count: 3, material: 'Metal' },
+      { name: 'Tiller', first: 3, count: 3, material: 'Metal' },
+      { name: 'Propeller', first: 6, count: 3, material: 'Metal' },
+    ]);
+    expect(m.groupBounds('Motor')).toEqual({ min: [0, 0, 2], max: [Math.fround(0.2), 0.5, 2] });
+    expect(m.groupBounds('Metal')).toBeNull();
+  });
+
+  test('a material change splits a group into ranges that keep its name; groupBounds covers them all', () => {
+    const m = parseObj(FOUR + 'g hull\nusemtl paint\nf 1 2 3\nusemtl wood\nf 1 3 4\nusemtl paint\nf 5 6 7\ng deck\nf 5 7 8\n');
+    expect(m.groups).toEqual([
+      // hull's faces in paint are one range (file order kept within it), then those in wood.
+      { name: 'hull', first: 0, count: 6, material: 'paint' },
+      { name: 'hull', first: 6, count: 3, material: 'wood' },
+      // The material holds across g until the next usemtl.
+      { name: 'deck', first: 9, count: 3, material: 'paint' },
+    ]);
+    expect(positions(m).slice(0, 6)).toEqual([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1]]);
+    expect(m.groupBounds('hull')).toEqual({ min: [0, 0, 0], max: [1, 1, 1] });
+    expect(m.groupBounds('deck')).toEqual({ min: [0, 0, 1], max: [1, 1, 1] });
+  });
+
+  test('one name\u2019s ranges stay together, in order of first use; usemtl without a name clears the material', () => {
+    const m = parseObj(FOUR + 'g a\nusemtl x\nf 1 2 3\ng b\nf 5 6 7\ng a\nusemtl y\nf 1 3 4\nusemtl\nf 5 7 8\n');
+    expect(m.groups.map((g) => `${g.name}/${g.material ?? '-'}`)).toEqual(['a/x', 'a/y', 'a/-', 'b/x']);
+  });
+
+  test('o takes the rest of its line as the name; g takes its first name', () => {
+    const m = parseObj(FOUR + 'o Outer  Hull\nf 1 2 3\ng Inner Hull\nf 5 6 7\nusemtl Dark  Wood\nf 5 7 8\n');
+    expect(m.groups).toEqual([
+      { name: 'Outer Hull', first: 0, count: 3 },
+      { name: 'Inner', first: 3, count: 3 },
+      { name: 'Inner', first: 6, count: 3, material: 'Dark Wood' },
     ]);
   });
 
@@ -291,7 +362,7 @@ test.describe('parseObj: normals', () => {
     for (let i = 3; i < 6; i++) expectVec(at(m, i).n, [0, 0, -1]);
   });
 
-  test('usemtl groups do not smooth together either', () => {
+  test('faces of different materials do not smooth together either', () => {
     const m = parseObj(WEDGE + 'usemtl a\nf 1 2 3\nusemtl b\nf 1 4 2\n');
     expectVec(at(m, 0).n, [0, 0, 1]);
     expectVec(at(m, 3).n, [0, 1, 0]);
@@ -325,6 +396,57 @@ test.describe('parseObj: normals', () => {
     const m = parseObj('v 0 0 0\nv 3e38 0 0\nv 0 3e38 0\nvn 3e38 3e38 0\nf 1 2 3\nf 1//1 2//1 3//1\n');
     expectVec(at(m, 0).n, [0, 0, 1]);
     expectVec(at(m, 3).n, [Math.SQRT1_2, Math.SQRT1_2, 0]);
+  });
+});
+
+test.describe('parseObj: indexed vertices', () => {
+  test('the boat: corners share vertices, every vertex is drawn, every index is in range', () => {
+    const m = parseObj(readFileSync('public/models/boat.obj', 'utf8'), 'boat.obj');
+    const used = new Uint8Array(m.vertexCount);
+    let outside = 0;
+    for (const i of m.indices) {
+      if (i >= m.vertexCount) outside++;
+      used[i] = 1;
+    }
+    expect(outside).toBe(0);
+    expect(used.every((u) => u === 1)).toBe(true);
+    expect(m.vertexCount).toBeLessThan(m.indices.length / 2);
+    expect(m.indices).toBeInstanceOf(Uint16Array);
+  });
+
+  test('the same position/uv/normal indices in one group share a vertex; anything else stays apart', () => {
+    const m = parseObj(
+      TRI + 'v 1 1 0\nvt 0 0\nvt 0 0\nvn 0 0 1\n' +
+        'g a\nf 1/1/1 2/1/1 3/1/1\nf 2/1/1 4/1/1 3/1/1\n' + // 2 and 3 shared: 4 vertices
+        'f 1/2/1 2/1/1 3/1/1\n' + // uv index 2, though equal in value: a new vertex for position 1
+        'g b\nf 1/1/1 2/1/1 3/1/1\n', // another group: its own three
+    );
+    expect(m.vertexCount).toBe(4 + 1 + 3);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2, 1, 3, 2, 4, 1, 2, 5, 6, 7]);
+  });
+
+  test('corners whose normal comes from their face are not shared between faces', () => {
+    // A zero-length vn stands for the face normal, which differs between these two faces.
+    const m = parseObj(QUAD + 'v 0 0 1\nvn 0 0 0\nf 1//1 2//1 3//1\nf 1//1 5//1 2//1\n');
+    expect(m.vertexCount).toBe(6);
+    expect(at(m, 0).n).toEqual([0, 0, 1]);
+    expect(at(m, 3).n).toEqual([0, 1, 0]);
+  });
+
+  test('16-bit indices up to 65 536 vertices, 32-bit beyond', () => {
+    const strip = (n: number): string => {
+      let text = 'vn 0 0 1\n';
+      for (let i = 0; i < n; i++) text += `v ${i} ${i % 2} 0\n`;
+      for (let i = 1; i + 2 <= n; i++) text += `f ${i}//1 ${i + 1}//1 ${i + 2}//1\n`;
+      return text;
+    };
+    const small = parseObj(strip(65536));
+    expect(small.vertexCount).toBe(65536);
+    expect(small.indices).toBeInstanceOf(Uint16Array);
+    const big = parseObj(strip(65537));
+    expect(big.vertexCount).toBe(65537);
+    expect(big.indices).toBeInstanceOf(Uint32Array);
+    expect(big.indices[big.indices.length - 1]).toBe(65536);
   });
 });
 
@@ -445,9 +567,9 @@ test.describe('parseObj: a large file', () => {
     }
     const text = lines.join('\n');
     const m = parseObj(text);
-    expect(m.vertexCount).toBe(g * 6);
+    expect(m.indices.length).toBe(g * 6);
     expect(m.groups.length).toBe(Math.ceil(g / 5000));
-    expect(m.groups.reduce((n, gr) => n + gr.count, 0)).toBe(m.vertexCount);
+    expect(m.groups.reduce((n, gr) => n + gr.count, 0)).toBe(m.indices.length);
   });
 });
 
@@ -504,6 +626,155 @@ test.describe('loadObj', () => {
     ).catch((e: unknown) => e);
     expect(byType).toBeInstanceOf(LoadError);
     expect((byType as LoadError).message).toContain('is not an OBJ file (got an HTML page)');
+  });
+
+  test('UTF-16 text, either byte order, with a byte-order mark or without, reads as UTF-8 does', async () => {
+    // Decimals, as in real files: read as UTF-8, `1.5` in UTF-16 is the tokens 1 . 5.
+    const text = 'v 0 0 0\n# h\u00fclle\nv 1.5 0 0\nv 0 1 0\nf 1 2 3\n';
+    const le = new Uint8Array(2 * text.length);
+    for (let i = 0; i < text.length; i++) {
+      le[2 * i] = text.charCodeAt(i) & 0xff;
+      le[2 * i + 1] = text.charCodeAt(i) >> 8;
+    }
+    const be = le.map((_, i) => le[i ^ 1]);
+    const cat = (...parts: number[][]) => new Uint8Array(parts.flat());
+    const bodies: [string, Uint8Array<ArrayBuffer>][] = [
+      ['UTF-16LE with BOM', cat([0xff, 0xfe], [...le])],
+      ['UTF-16BE with BOM', cat([0xfe, 0xff], [...be])],
+      ['UTF-16LE without BOM', le],
+      ['UTF-16BE without BOM', be],
+      ['UTF-8 with BOM', cat([0xef, 0xbb, 0xbf], [...new TextEncoder().encode(text)])],
+    ];
+    for (const [what, body] of bodies) {
+      const mesh = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
+      expect(mesh, what).not.toBeInstanceOf(Error);
+      expect((mesh as ObjMesh).indices.length, what).toBe(3);
+      expect(at(mesh as ObjMesh, 1).p, what).toEqual([1.5, 0, 0]);
+    }
+  });
+
+  test('a UTF-16 file with an error names the right line', async () => {
+    const text = TRI + 'f 1 2 7\n';
+    const body = new Uint8Array(2 + 2 * text.length);
+    body.set([0xff, 0xfe]);
+    for (let i = 0; i < text.length; i++) body[2 + 2 * i] = text.charCodeAt(i);
+    const err = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
+    expect((err as ObjParseError).message).toBe('hull.obj:4: face index 7 is out of range (the file has 3 vertices so far)');
+  });
+
+  test('UTF-32 text is refused, naming the encoding', async () => {
+    const body = new Uint8Array([0xff, 0xfe, 0, 0, 0x76, 0, 0, 0]);
+    const err = await loadObj('hull.obj', fakeFetch(() => new Response(body))).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).message).toBe('The model at hull.obj is UTF-32 text, which is not read; save it as UTF-8.');
+  });
+
+  /** A body that sends `pieces` (byte counts of OBJ text), `gapMs` apart, then ends or stalls. */
+  const streamed = (pieces: number[], gapMs: number, end = true): ReadableStream<Uint8Array> => {
+    const text = new TextEncoder().encode(OBJ + '#'.repeat(pieces.reduce((a, b) => a + b, 0)));
+    let sent = 0;
+    let k = 0;
+    return new ReadableStream({
+      async pull(c) {
+        if (k === pieces.length) {
+          if (end) c.close();
+          else await new Promise(() => undefined); // never another byte
+          return;
+        }
+        if (k > 0) await new Promise((r) => setTimeout(r, gapMs));
+        const n = k === pieces.length - 1 ? text.length - sent : pieces[k];
+        c.enqueue(text.slice(sent, sent + n));
+        sent += n;
+        k++;
+      },
+    });
+  };
+
+  test('a server that never answers: a LoadError naming the URL and the time, and the request aborted', async () => {
+    expect(LOAD_TIMEOUT_MS).toBe(30_000);
+    let signal: AbortSignal | undefined;
+    const never: typeof fetch = (_input, init) => {
+      signal = init?.signal ?? undefined;
+      return new Promise<Response>(() => undefined); // ignores the signal, too
+    };
+    const t0 = performance.now();
+    const err = await loadObj('https://example.test/slow.obj', { fetch: never, timeoutMs: 100 }).catch((e: unknown) => e);
+    expect(performance.now() - t0).toBeLessThan(2000);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).url).toBe('https://example.test/slow.obj');
+    expect((err as LoadError).message).toBe('The model at https://example.test/slow.obj did not arrive within 0.1 s.');
+    expect(signal?.aborted).toBe(true);
+  });
+
+  test('a download that stalls part-way times out too, saying how much came', async () => {
+    const stalls = fakeFetch(() => new Response(streamed([5000], 0, false)));
+    const err = await loadObj('slow.obj', { fetch: stalls, timeoutMs: 100 }).catch((e: unknown) => e);
+    expect(err).toBeInstanceOf(LoadError);
+    expect((err as LoadError).message).toBe('The model at slow.obj stopped arriving: nothing came for 0.1 s (5 KB so far).');
+  });
+
+  test('a slow download that keeps coming is not cut off; progress is told per piece, then done', async () => {
+    const calls: LoadProgress[] = [];
+    const pieces = [1000, 1000, 1000, 1000];
+    const size = OBJ.length + 4000;
+    const mesh = await loadObj('boat.obj', {
+      fetch: fakeFetch(() => new Response(streamed(pieces, 60), { headers: { 'content-length': String(size) } })),
+      timeoutMs: 150, // less than the whole download takes (3 gaps of 60 ms and more)
+      onProgress: (p) => calls.push(p),
+    });
+    expect(mesh.indices.length).toBe(3);
+    expect(calls.map((c) => [c.loadedBytes, c.totalBytes, c.done])).toEqual([
+      [0, null, false],
+      [1000, size, false],
+      [2000, size, false],
+      [3000, size, false],
+      [size, size, false],
+      [size, size, true],
+    ]);
+    expect(calls[calls.length - 1].elapsedMs).toBeGreaterThanOrEqual(150);
+  });
+
+  test('progress ends with done after a failure too; no total without a Content-Length', async () => {
+    const calls: LoadProgress[] = [];
+    await loadObj('gone.obj', { fetch: fakeFetch(() => new Response('x', { status: 404 })), onProgress: (p) => calls.push(p) }).catch(() => undefined);
+    expect(calls.map((c) => c.done)).toEqual([false, true]);
+    calls.length = 0;
+    await loadObj('boat.obj', { fetch: fakeFetch(() => new Response(streamed([10], 0))), onProgress: (p) => calls.push(p) });
+    expect(calls.every((c) => c.totalBytes === null)).toBe(true);
+  });
+
+  test('timeoutMs must be a positive number', async () => {
+    for (const timeoutMs of [0, -1, NaN]) {
+      const err = await loadObj('boat.obj', { fetch: fakeFetch(() => new Response(OBJ)), timeoutMs }).catch((e: unknown) => e);
+      expect(err, String(timeoutMs)).toBeInstanceOf(RangeError);
+    }
+    expect((await loadObj('boat.obj', { fetch: fakeFetch(() => new Response(OBJ)), timeoutMs: Infinity })).indices.length).toBe(3);
+  });
+
+  test('progressNotice: nothing for a quick load; past the delay, how far in MB; cleared at the end', async () => {
+    const seen: (string | null)[] = [];
+    const at = (loadedBytes: number, elapsedMs: number, done = false): LoadProgress => ({ loadedBytes, totalBytes: 50e6, elapsedMs, done });
+    const quick = progressNotice((m) => seen.push(m), 30);
+    quick(at(0, 0));
+    quick(at(1e6, 10));
+    quick(at(1e6, 12, true));
+    await new Promise((r) => setTimeout(r, 60));
+    expect(seen).toEqual([]);
+
+    const slow = progressNotice((m) => seen.push(m), 30);
+    slow(at(0, 0));
+    await new Promise((r) => setTimeout(r, 60)); // stalled: the delay passes with no piece
+    slow(at(12.34e6, 70));
+    slow(at(12.35e6, 71)); // the same words: not said again
+    slow(at(50e6, 90));
+    slow(at(50e6, 91, true));
+    expect(seen).toEqual([
+      'Loading the boat model… 0 KB of 50 MB',
+      'Loading the boat model… 12.3 MB of 50 MB',
+      'Loading the boat model… 50 MB of 50 MB',
+      null,
+    ]);
+    expect([formatBytes(860_000), formatBytes(99_999), formatBytes(1_260_000)]).toEqual(['0.9 MB', '100 KB', '1.3 MB']);
   });
 
   test('an ObjParseError passes through, naming the file', async () => {
