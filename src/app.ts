@@ -77,6 +77,8 @@ export class Wakefield {
   private handleContextLost(e: Event): void {
     // Without preventDefault the browser never hands the context back.
     e.preventDefault();
+    // The loss of the context an earlier Wakefield on this canvas gave back: ours is to come.
+    if (this.gpu.waiting) return;
     this.gpu.lose();
     this.updateRunning();
     this.dom.showLost(true);
@@ -86,10 +88,10 @@ export class Wakefield {
   private handleContextRestored(): void {
     if (this.destroyed) return;
     try {
-      const wakeBack = this.gpu.restore(this.world.boat.x, this.world.boat.z);
+      const back = this.gpu.restore(this.world.boat.x, this.world.boat.z);
       this.dom.showLost(false);
-      if (wakeBack) this.notices.show(null);
-      else this.notices.show('The graphics context was restored; the wake was reset.', NOTICE_FADE_MS);
+      if (back === 'calm') this.notices.show('The graphics context was restored; the wake was reset.', NOTICE_FADE_MS);
+      else if (back === 'wake') this.notices.show(null);
       if (this.gpu.hasMesh) this.renderFrame(1);
       this.updateRunning();
     } catch (err) {

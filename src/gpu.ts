@@ -1,4 +1,4 @@
-import { createContext, probeCapabilities, releaseContext, type GLContext } from './gl/context.ts';
+import { createContext, probeCapabilities, reclaimContext, releaseContext, ResourceCounter, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { GLState } from './gl/state.ts';
@@ -6,7 +6,7 @@ import type { ObjMesh } from './model/obj.ts';
 import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
 import type { HullShape } from './sim/hull.ts';
-import { defaultSimParams } from './sim/params.ts';
+import { defaultSimParams, type SimParams } from './sim/params.ts';
 import { checkSnapshot, cloneSnapshot } from './sim/snapshot.ts';
 import { WakefieldError } from './errors.ts';
 import { WaterSim } from './sim/water-sim.ts';
@@ -48,26 +48,47 @@ export class GpuBundle {
   private copyStep = 0;
   private copyTimer: ReturnType<typeof setTimeout> | undefined;
   lost = false;
+  /** Waiting for a context an earlier Wakefield on this canvas released (reclaimContext). */
+  private reclaiming = false;
+  /** Whether the GL parts exist (not before a reclaimed context returns, nor after a loss). */
+  private built = false;
   private sizeDirty = true;
+  readonly params: SimParams;
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
   constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, x = 0, z = 0) {
     this.canvas = canvas;
     this.options = options;
     this.scene = scene;
+    this.params = defaultSimParams(options.simSize);
+    const reclaimed = reclaimContext(canvas);
+    if (reclaimed) {
+      // The last Wakefield on this canvas gave its context back; it returns with a restored
+      // event, and restore() builds everything then, as after any loss. Until then nothing is
+      // built, so the capabilities are probed on restore.
+      this.ctx = { gl: reclaimed, caps: null as unknown as GLContext['caps'], resources: new ResourceCounter(), state: new GLState(reclaimed) };
+      this.lost = this.reclaiming = true;
+      return;
+    }
     // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
     this.ctx = createContext(canvas, { antialias: options.profile.antialias });
     this.build();
     this.sim.reset(x, z);
   }
 
+  /** Waiting for the context an earlier Wakefield on this canvas gave back. */
+  get waiting(): boolean {
+    return this.reclaiming;
+  }
+
   private build(): void {
     this.timer = new GpuTimer(this.ctx);
     this.tri = new FullscreenTriangle(this.ctx);
-    this.sim = new WaterSim(this.ctx, defaultSimParams(this.options.simSize), this.tri);
+    this.sim = new WaterSim(this.ctx, this.params, this.tri);
     this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
     if (this.mesh) this.renderer.setBoatMesh(this.mesh);
     if (this.hull) this.sim.hull = this.hull;
+    this.built = true;
   }
 
   /** The boat: its GPU side, and the footprint the water feels. */
@@ -91,21 +112,25 @@ export class GpuBundle {
 
   /**
    * Builds everything again on a restored context and puts the water back from its last copy,
-   * or calm around (x, z) when there is none. @returns whether the wake came back.
+   * or calm around (x, z) when there is none.
+   * @returns 'wake' when the wake came back, 'calm' when it was reset, 'first' when this was
+   *   the first context (a reclaimed one): then there was no wake to lose.
    */
-  restore(x: number, z: number): boolean {
+  restore(x: number, z: number): 'wake' | 'calm' | 'first' {
+    const first = this.reclaiming;
+    this.reclaiming = false;
     // A restored context starts from GL's defaults: a new state owner knows nothing of the old.
     this.ctx = { gl: this.ctx.gl, caps: probeCapabilities(this.ctx.gl), resources: this.ctx.resources, state: new GLState(this.ctx.gl) };
     this.build();
     this.lost = false;
     this.sizeDirty = true;
     const snap = this.snapshot;
-    if (snap && snap.size === this.sim.params.size) {
+    if (snap && snap.size === this.params.size) {
       this.sim.restore(snap);
-      return true;
+      return 'wake';
     }
     this.sim.reset(x, z);
-    return false;
+    return first ? 'first' : 'calm';
   }
 
   /** One fixed step of the water under the boat's pose after and before its own step. */
@@ -144,7 +169,7 @@ export class GpuBundle {
 
   /** Checks a copy (see checkSnapshot) and puts it back; it is the context-loss copy too. */
   writeWater(water: WaterSnapshot): void {
-    checkSnapshot('writeWater', water, this.sim.params.size, this.sim.params.cellSizeM);
+    checkSnapshot('writeWater', water, this.params.size, this.params.cellSizeM);
     const copy = cloneSnapshot(water);
     this.snapshot = copy;
     if (!this.lost) this.sim.restore(copy);
@@ -177,10 +202,10 @@ export class GpuBundle {
   /** Writes what the GPU side knows into `s`: live objects, triangles, size, pass times. */
   fillStats(s: Stats): Stats {
     s.liveObjects = this.ctx.resources.live();
-    s.seaTriangles = this.renderer.sea.selection.triangles;
+    s.seaTriangles = this.built ? this.renderer.sea.selection.triangles : 0;
     s.width = this.canvas.width;
     s.height = this.canvas.height;
-    s.gpuPassMs = this.timer.all();
+    s.gpuPassMs = this.built ? this.timer.all() : {};
     const passes = Object.values(s.gpuPassMs);
     s.gpuMs = passes.length ? passes.reduce((a, b) => a + b, 0) : null;
     return s;
@@ -189,6 +214,8 @@ export class GpuBundle {
   dispose(): void {
     clearTimeout(this.copyTimer);
     this.copyTimer = undefined;
+    if (!this.built) return;
+    this.built = false;
     this.timer.dispose();
     this.renderer.dispose();
     this.sim.dispose();
@@ -197,7 +224,7 @@ export class GpuBundle {
 
   /** Frees everything and gives the context itself back now (see releaseContext). */
   release(): void {
-    if (!this.lost) this.dispose();
-    releaseContext(this.ctx);
+    this.dispose();
+    if (!this.reclaiming) releaseContext(this.ctx);
   }
 }

@@ -83,12 +83,6 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
         'Try a current Chrome, Edge, Firefox or Safari with hardware acceleration on.',
     );
   }
-  if (released.has(gl)) {
-    throw new WakefieldError(
-      'canvas',
-      "This canvas's WebGL context was released by an earlier Wakefield's destroy(): give the new one a canvas of its own.",
-    );
-  }
   // Born lost (the GPU is resetting, or the page has too many contexts): every probe below
   // would fail and blame a missing capability, so say what happened instead.
   if (gl.isContextLost()) {
@@ -100,17 +94,59 @@ export function createContext(canvas: HTMLCanvasElement, options: ContextOptions
   return { gl, caps: probeCapabilities(gl), resources: new ResourceCounter(), state: new GLState(gl) };
 }
 
-/** Contexts that releaseContext() gave back: the canvas keeps the lost context for good. */
-const released = new WeakSet<WebGL2RenderingContext>();
+/** A context releaseContext() gave back, and how far the browser has got with it. */
+interface Released {
+  readonly gl: WebGL2RenderingContext;
+  /** A lost context hands out no extensions: this one is kept from before the loss. */
+  readonly ext: WEBGL_lose_context;
+  /** The lost event has been dispatched: only then does the browser allow a restore. */
+  dispatched: boolean;
+  /** A new Wakefield wants the context back once that is allowed. */
+  wanted: boolean;
+}
+/** By canvas, so asking about a canvas never makes it a context. */
+const released = new WeakMap<HTMLCanvasElement | OffscreenCanvas, Released>();
 
 /**
  * Gives the context back to the browser now rather than at garbage collection: browsers cap the
  * live contexts of a page (about 16 in Chromium) and evict the oldest, which can be a mounted
- * Wakefield's. After this the canvas cannot be drawn with WebGL again.
+ * Wakefield's. A later Wakefield on the same canvas asks for it back with reclaimContext().
  */
 export function releaseContext(ctx: GLContext): void {
-  released.add(ctx.gl);
-  if (!ctx.gl.isContextLost()) ctx.gl.getExtension('WEBGL_lose_context')?.loseContext();
+  const { gl } = ctx;
+  if (gl.isContextLost() || released.has(gl.canvas)) return;
+  const ext = gl.getExtension('WEBGL_lose_context');
+  if (!ext) return;
+  const r: Released = { gl, ext, dispatched: false, wanted: false };
+  released.set(gl.canvas, r);
+  (gl.canvas as HTMLCanvasElement).addEventListener(
+    'webglcontextlost',
+    (e) => {
+      // Without preventDefault the browser never hands the context back. It allows the restore
+      // once the dispatch is over, so the flag (and a restore asked for meanwhile) waits a task.
+      e.preventDefault();
+      setTimeout(() => {
+        r.dispatched = true;
+        if (r.wanted) r.ext.restoreContext();
+      }, 0);
+    },
+    { once: true },
+  );
+  ext.loseContext();
+}
+
+/**
+ * For a canvas whose context an earlier Wakefield released: asks the browser for it back and
+ * returns it, still lost; a 'webglcontextrestored' event on the canvas says when it is back.
+ * Null when the canvas holds no released context.
+ */
+export function reclaimContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
+  const r = released.get(canvas);
+  if (!r) return null;
+  released.delete(canvas);
+  if (r.dispatched) r.ext.restoreContext();
+  else r.wanted = true;
+  return r.gl;
 }
 
 /**

@@ -174,7 +174,7 @@ test.describe('embedding', () => {
     expect(r.small).toBe('TypeError: writeWater: the copy is 128² cells of 0.5 m; this water is 256² cells of 0.5 m.');
     expect(r.nan).toBe('TypeError: writeWater: height[1234] is NaN, not a finite number.');
     expect(r.short).toBe('TypeError: writeWater: spray must be a Float32Array of 65536 values.');
-    expect(r.none).toBe('TypeError: writeWater: expected a copy from readWater().');
+    expect(r.none).toBe('TypeError: writeWater: expected a copy from readWater() (got null).');
     expect(r.unchanged).toBe(true);
   });
 

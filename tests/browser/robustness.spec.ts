@@ -181,27 +181,65 @@ test.describe('values that are finite but absurd', () => {
       with2d.getContext('2d');
       const withGl1 = document.createElement('canvas');
       withGl1.getContext('webgl');
-      const released = document.createElement('canvas');
-      const first = new Ctor(released, { clock: 'manual', quality: 'low', hud: false, controls: false });
-      first.destroy();
       return {
         nul: attempt(() => new Ctor(null)),
         div: attempt(() => new Ctor(document.createElement('div'))),
         with2d: attempt(() => new Ctor(with2d, { clock: 'manual' })),
         withGl1: attempt(() => new Ctor(withGl1, { clock: 'manual' })),
-        released: attempt(() => new Ctor(released, { clock: 'manual' })),
       };
     });
     expect(r.nul).toMatch(/^TypeError: createWakefield\(canvas\): canvas must be an HTMLCanvasElement .*\(got null\)\.$/);
     expect(r.div).toMatch(/^TypeError: createWakefield\(canvas\).*\(got a HTMLDivElement\)\.$/);
     expect(r.with2d).toMatch(/already has a 2-D context/);
     expect(r.withGl1).toMatch(/already has a WebGL 1 context/);
-    expect(r.released).toMatch(/released by an earlier Wakefield's destroy\(\)/);
     for (const v of Object.values(r)) expect(v).not.toMatch(/no WebGL2|Cannot read properties/);
   });
 });
 
 test.describe('contexts', () => {
+  test('a canvas whose Wakefield was destroyed takes a new one, which gets the context back', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false });
+    await expectReady(page);
+    const r = await page.evaluate(async () => {
+      type W = { ready: Promise<void>; destroy(): void; step(n?: number): void; readonly contextLost: boolean; readonly stats: { frames: number; liveObjects: number } };
+      const Ctor = window.wakefield!.constructor as new (c: unknown, o?: unknown) => W;
+      const canvas = document.createElement('canvas');
+      Object.assign(canvas.style, { width: '160px', height: '90px' });
+      document.body.append(canvas);
+      const opts = { clock: 'manual', quality: 'low', hud: false, controls: false };
+      const first = new Ctor(canvas, opts);
+      await first.ready;
+      first.destroy();
+      const releasedLost = canvas.getContext('webgl2')!.isContextLost();
+      // At once, in the same task (as a framework's remount does), and again after a while.
+      const second = new Ctor(canvas, opts);
+      await second.ready;
+      await new Promise((res) => setTimeout(res, 200));
+      second.step(5);
+      const secondOk = { lost: second.contextLost, frames: second.stats.frames, live: second.stats.liveObjects };
+      second.destroy();
+      await new Promise((res) => setTimeout(res, 200));
+      const third = new Ctor(canvas, opts);
+      await third.ready;
+      await new Promise((res) => setTimeout(res, 200));
+      third.step(5);
+      const p = new Uint8Array(4);
+      const gl = canvas.getContext('webgl2')!;
+      gl.readPixels(10, 10, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
+      const thirdOk = { lost: third.contextLost, frames: third.stats.frames, pixel: Array.from(p) };
+      third.destroy();
+      canvas.remove();
+      return { releasedLost, secondOk, thirdOk, notice: document.querySelector('.wf-notice')?.textContent ?? null };
+    });
+    expect(r.releasedLost, 'destroy() gave the context back').toBe(true);
+    expect(r.secondOk.lost).toBe(false);
+    expect(r.secondOk.frames).toBeGreaterThan(0);
+    expect(r.secondOk.live).toBeGreaterThan(10);
+    expect(r.thirdOk.lost).toBe(false);
+    expect(r.thirdOk.pixel.slice(0, 3).some((c) => c > 20), 'the third draws the scene').toBe(true);
+    expect(r.notice, 'no loss notice for a context that was given back on purpose').toBeNull();
+  });
+
   test('destroy() gives the context back; one element survives 40 append/remove cycles of another', async ({ page }) => {
     test.setTimeout(180_000);
     await page.goto('examples/embed.html');
