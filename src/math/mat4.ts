@@ -42,29 +42,15 @@ export function multiply(out: Mat4, a: Mat4, b: Mat4): Mat4 {
   const a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
   const a30 = a[12], a31 = a[13], a32 = a[14], a33 = a[15];
 
-  let b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-  out[0] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
-  out[1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
-  out[2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
-  out[3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
-
-  b0 = b[4]; b1 = b[5]; b2 = b[6]; b3 = b[7];
-  out[4] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
-  out[5] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
-  out[6] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
-  out[7] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
-
-  b0 = b[8]; b1 = b[9]; b2 = b[10]; b3 = b[11];
-  out[8] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
-  out[9] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
-  out[10] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
-  out[11] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
-
-  b0 = b[12]; b1 = b[13]; b2 = b[14]; b3 = b[15];
-  out[12] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
-  out[13] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
-  out[14] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
-  out[15] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+  // Column by column: out's column c is a times b's column c. `a` is read whole first, so
+  // out may be a or b.
+  for (let c = 0; c < 16; c += 4) {
+    const b0 = b[c], b1 = b[c + 1], b2 = b[c + 2], b3 = b[c + 3];
+    out[c] = b0 * a00 + b1 * a10 + b2 * a20 + b3 * a30;
+    out[c + 1] = b0 * a01 + b1 * a11 + b2 * a21 + b3 * a31;
+    out[c + 2] = b0 * a02 + b1 * a12 + b2 * a22 + b3 * a32;
+    out[c + 3] = b0 * a03 + b1 * a13 + b2 * a23 + b3 * a33;
+  }
   return out;
 }
 
@@ -89,6 +75,20 @@ export function perspective(out: Mat4, fovy: number, aspect: number, near: numbe
   return out;
 }
 
+/** unit()'s result: (x, y, z) scaled to length 1, or zero when it has none. Reused. */
+const unitV = new Float64Array(3);
+function unit(x: number, y: number, z: number): void {
+  let len = x * x + y * y + z * z;
+  if (len > 0) {
+    len = 1 / Math.sqrt(len);
+    unitV[0] = x * len;
+    unitV[1] = y * len;
+    unitV[2] = z * len;
+  } else {
+    unitV[0] = unitV[1] = unitV[2] = 0;
+  }
+}
+
 /** out = a view matrix at eye looking at center (center ends up on −z, up roughly on +y). */
 export function lookAt(out: Mat4, eye: Vec3, center: Vec3, up: Vec3): Mat4 {
   const ex = eye[0], ey = eye[1], ez = eye[2];
@@ -101,31 +101,10 @@ export function lookAt(out: Mat4, eye: Vec3, center: Vec3, up: Vec3): Mat4 {
   z2 *= len;
 
   const ux = up[0], uy = up[1], uz = up[2];
-  let x0 = uy * z2 - uz * z1, x1 = uz * z0 - ux * z2, x2 = ux * z1 - uy * z0;
-  len = x0 * x0 + x1 * x1 + x2 * x2;
-  if (len > 0) {
-    len = 1 / Math.sqrt(len);
-    x0 *= len;
-    x1 *= len;
-    x2 *= len;
-  } else {
-    x0 = 0;
-    x1 = 0;
-    x2 = 0;
-  }
-
-  let y0 = z1 * x2 - z2 * x1, y1 = z2 * x0 - z0 * x2, y2 = z0 * x1 - z1 * x0;
-  len = y0 * y0 + y1 * y1 + y2 * y2;
-  if (len > 0) {
-    len = 1 / Math.sqrt(len);
-    y0 *= len;
-    y1 *= len;
-    y2 *= len;
-  } else {
-    y0 = 0;
-    y1 = 0;
-    y2 = 0;
-  }
+  unit(uy * z2 - uz * z1, uz * z0 - ux * z2, ux * z1 - uy * z0);
+  const x0 = unitV[0], x1 = unitV[1], x2 = unitV[2];
+  unit(z1 * x2 - z2 * x1, z2 * x0 - z0 * x2, z0 * x1 - z1 * x0);
+  const y0 = unitV[0], y1 = unitV[1], y2 = unitV[2];
 
   out[0] = x0; out[1] = y0; out[2] = z0; out[3] = 0;
   out[4] = x1; out[5] = y1; out[6] = z1; out[7] = 0;

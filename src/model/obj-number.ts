@@ -3,19 +3,14 @@
  * reader (`obj-scanner.ts`), apart because it is the one piece of numerics in it.
  */
 
+import { CH_0, CH_9, CH_DOT, CH_E, CH_MINUS, CH_PLUS, CH_e } from './obj-chars.ts';
+
 // 10^0 … 10^22 are exact doubles, so m·10^k and m/10^k are correctly rounded for m < 2^53.
 const POW10 = [
   1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
   1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
-const CH_PLUS = 43;
-const CH_MINUS = 45;
-const CH_DOT = 46;
-const CH_0 = 48;
-const CH_9 = 57;
-const CH_E = 69;
-const CH_e = 101;
 
 /**
  * The decimal number s[a, b) (`[+-]digits[.digits][(e|E)[+-]digits]`, digits allowed on either
@@ -24,55 +19,26 @@ const CH_e = 101;
  */
 export function parseDecimal(s: string, a: number, b: number): number {
   let i = a;
-  let neg = false;
-  let c = i < b ? s.charCodeAt(i) : 0;
-  if (c === CH_PLUS || c === CH_MINUS) {
-    neg = c === CH_MINUS;
-    i++;
-  }
-  let mant = 0;
-  let sig = 0; // significant digits kept in mant
+  const neg = i < b && s.charCodeAt(i) === CH_MINUS;
+  if (neg || (i < b && s.charCodeAt(i) === CH_PLUS)) i++;
+  run.mant = run.sig = run.count = 0;
+  i = digitRun(s, i, b, true);
+  const whole = run.count;
   let exp = 0;
-  let digits = 0;
-  for (; i < b; i++) {
-    c = s.charCodeAt(i);
-    if (c < CH_0 || c > CH_9) break;
-    digits++;
-    if (mant !== 0 || c !== CH_0) {
-      mant = mant * 10 + (c - CH_0);
-      sig++;
-    }
-  }
   if (i < b && s.charCodeAt(i) === CH_DOT) {
-    for (i++; i < b; i++) {
-      c = s.charCodeAt(i);
-      if (c < CH_0 || c > CH_9) break;
-      digits++;
-      if (mant !== 0 || c !== CH_0) {
-        mant = mant * 10 + (c - CH_0);
-        sig++;
-      }
-      exp--;
-    }
+    i = digitRun(s, i + 1, b, true);
+    exp = -(run.count - whole);
   }
-  if (digits === 0) return NaN;
+  if (run.count === 0) return NaN;
+  const { mant, sig } = run;
   if (i < b && (s.charCodeAt(i) === CH_E || s.charCodeAt(i) === CH_e)) {
     i++;
-    let eneg = false;
-    c = i < b ? s.charCodeAt(i) : 0;
-    if (c === CH_PLUS || c === CH_MINUS) {
-      eneg = c === CH_MINUS;
-      i++;
-    }
-    const e0 = i;
-    let e = 0;
-    for (; i < b; i++) {
-      c = s.charCodeAt(i);
-      if (c < CH_0 || c > CH_9) break;
-      if (e < 100000) e = e * 10 + (c - CH_0);
-    }
-    if (i === e0) return NaN;
-    exp += eneg ? -e : e;
+    const eneg = i < b && s.charCodeAt(i) === CH_MINUS;
+    if (eneg || (i < b && s.charCodeAt(i) === CH_PLUS)) i++;
+    run.mant = run.sig = run.count = 0;
+    i = digitRun(s, i, b, false);
+    if (run.count === 0) return NaN;
+    exp += eneg ? -run.mant : run.mant;
   }
   if (i !== b) return NaN;
   if (mant === 0) return neg ? -0 : 0;
@@ -82,4 +48,29 @@ export function parseDecimal(s: string, a: number, b: number): number {
     return neg ? -x : x;
   }
   return parseFloat(s.slice(a, b));
+}
+
+/** What digitRun read: the value so far, its significant digits, and all digits. */
+const run = { mant: 0, sig: 0, count: 0 };
+
+/**
+ * Reads the digits of s from i (before b) into `run` and returns where they end. `significant`:
+ * leading zeros do not count in `sig` (a mantissa); else the value stops growing past 10^5
+ * (an exponent, whose size beyond that only means overflow or zero).
+ */
+function digitRun(s: string, i: number, b: number, significant: boolean): number {
+  for (; i < b; i++) {
+    const c = s.charCodeAt(i);
+    if (c < CH_0 || c > CH_9) break;
+    run.count++;
+    if (significant) {
+      if (run.mant !== 0 || c !== CH_0) {
+        run.mant = run.mant * 10 + (c - CH_0);
+        run.sig++;
+      }
+    } else if (run.mant < 100000) {
+      run.mant = run.mant * 10 + (c - CH_0);
+    }
+  }
+  return i;
 }

@@ -8,6 +8,7 @@
  */
 import { WakefieldError } from '../errors.ts';
 import { parseDecimal } from './obj-number.ts';
+import { CH_0, CH_9, CH_BACKSLASH, CH_BOM, CH_CR, CH_LF, CH_MINUS, CH_PLUS, CH_SLASH, CH_SPACE } from './obj-chars.ts';
 
 /**
  * The OBJ text is malformed. `message` reads `file:line: reason`, e.g.
@@ -50,16 +51,6 @@ const INDEX_WORDS = [
   ['normal index', 'normal', 'normals'],
 ] as const;
 
-const CH_SPACE = 32;
-const CH_PLUS = 43;
-const CH_MINUS = 45;
-const CH_SLASH = 47;
-const CH_0 = 48;
-const CH_9 = 57;
-const CH_BACKSLASH = 92;
-const CH_LF = 10;
-const CH_CR = 13;
-const CH_BOM = 0xfeff;
 
 function isBlank(c: number): boolean {
   // Control characters count as blanks, like tabs. A BOM in mid-file (from concatenated files)

@@ -115,14 +115,14 @@ class MeshWriter {
       const f1 = start[r + 1];
       if (f0 === f1) continue;
       const { name, material, smooth } = ranges[r];
-      if (smooth) for (let k = f0; k < f1; k++) this.accumulate(byRange[k]);
+      if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], true);
       box.fill(Infinity, 0, 3);
       box.fill(-Infinity, 3, 6);
       this.rangeFirstVertex = this.vertexCount;
       const first = this.indexCount;
       for (let k = f0; k < f1; k++) this.writeFace(byRange[k]);
       // Clear only what this range touched, so many ranges stay linear in total.
-      if (smooth) for (let k = f0; k < f1; k++) this.clearSums(byRange[k]);
+      if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], false);
       const group: ObjGroup = { name, first, count: this.indexCount - first };
       if (material !== null) group.material = material;
       groups.push(group);
@@ -193,30 +193,25 @@ class MeshWriter {
     this.fz = nz;
   }
 
-  /** Adds face f's area vector to the sums of the positions it uses. */
-  private accumulate(f: number): void {
-    this.areaVector(f);
+  /**
+   * Adds face f's area vector to the sums of the positions it uses (`add`), or zeroes those
+   * sums again for the next range (not `add`).
+   */
+  private sums(f: number, add: boolean): void {
+    if (add) this.areaVector(f);
     const acc = this.acc;
     const corners = this.corners;
     const c0 = this.faces[3 * f];
     const n = this.faces[3 * f + 1];
     for (let i = 0; i < n; i++) {
       const p = 3 * corners[3 * (c0 + i)];
-      acc[p] += this.fx;
-      acc[p + 1] += this.fy;
-      acc[p + 2] += this.fz;
-    }
-  }
-
-  /** Zeroes the sums of the positions face f uses. */
-  private clearSums(f: number): void {
-    const acc = this.acc;
-    const corners = this.corners;
-    const c0 = this.faces[3 * f];
-    const n = this.faces[3 * f + 1];
-    for (let i = 0; i < n; i++) {
-      const p = 3 * corners[3 * (c0 + i)];
-      acc[p] = acc[p + 1] = acc[p + 2] = 0;
+      if (add) {
+        acc[p] += this.fx;
+        acc[p + 1] += this.fy;
+        acc[p + 2] += this.fz;
+      } else {
+        acc[p] = acc[p + 1] = acc[p + 2] = 0;
+      }
     }
   }
 

@@ -340,9 +340,11 @@ test.describe('context loss', () => {
       const el = document.getElementById('csp') as El;
       const wf = el.wakefield!;
       wf.setBoat({ throttle: 1 });
-      wf.step(300); // a copy is started every 30 steps, and collected once the GPU has made it
-      await new Promise((res) => setTimeout(res, 50));
+      wf.step(300); // a copy starts after the steps, and is collected once the GPU has made it
+      // readWater() waits for the GPU to finish the 300 steps (the asynchronous copy does not),
+      // so a moment later the copy has been collected.
       const before = wf.readWater();
+      await new Promise((res) => setTimeout(res, 100));
       const gl = el.shadowRoot!.querySelector('canvas')!.getContext('webgl2')!;
       const ext = gl.getExtension('WEBGL_lose_context')!;
       const lost = new Promise((res) => el.shadowRoot!.querySelector('canvas')!.addEventListener('webglcontextlost', res, { once: true }));
