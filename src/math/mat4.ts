@@ -4,10 +4,10 @@
  * an input) and returns it; only create() allocates. Transforms such as translate() and rotateX()
  * post-multiply: out = a·T, so T applies to points before a does.
  */
-import type { Vec3 } from './vec3.ts';
-
 /** A 4x4 column-major matrix, length 16. */
 export type Mat4 = Float32Array;
+/** A 3-component vector (x, y, z), as lookAt, translate and fromTranslation take it. */
+export type Vec3 = ArrayLike<number>;
 
 /** A new identity matrix. */
 export function create(): Mat4 {

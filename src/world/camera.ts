@@ -123,7 +123,7 @@ export function updateView(
   tmpTarget[1] = out.eye[1] + dy;
   tmpTarget[2] = out.eye[2] + dz;
   // lookAt only reads the eye's three numbers; a Float64Array serves.
-  mat4.lookAt(out.view, out.eye as unknown as Float32Array, tmpTarget, UP);
+  mat4.lookAt(out.view, out.eye, tmpTarget, UP);
   out.aspect = aspect;
   mat4.perspective(out.proj, FOV_Y_RAD, aspect, out.near, out.far);
   mat4.multiply(out.viewProj, out.proj, out.view);

@@ -1,7 +1,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
 import { createView, updateView } from '../../src/world/camera.ts';
-import * as vec3 from '../../src/math/vec3.ts';
+import { projectPoint } from '../project-point.ts';
 
 // Screenshots at 320×240 and quality 'low' (a 160×120 drawing buffer, 256² sim): small enough
 // for software rendering, large enough to show the wake's V, the glint and the horizon.
@@ -80,7 +80,7 @@ test.describe('the sea', () => {
       const view = createView();
       updateView(view, { mode: 'chase', yawRad: yaw, pitchRad: -0.25, distanceM: 11 }, 0, 0, 0, w / h);
       return points.map((p) => {
-        const c = vec3.transformMat4(vec3.create(), vec3.fromValues(p[0], p[1], p[2]), view.viewProj);
+        const c = projectPoint(view.viewProj, p);
         return [Math.round(((c[0] + 1) / 2) * w - 0.5), Math.round(((c[1] + 1) / 2) * h - 0.5)];
       });
     };

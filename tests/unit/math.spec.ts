@@ -2,7 +2,7 @@ import { test, expect } from '@playwright/test';
 import * as mat4 from '../../src/math/mat4.ts';
 import type { Mat4 } from '../../src/math/mat4.ts';
 import { clamp, mulberry32, wrapAngle } from '../../src/math/scalar.ts';
-import * as vec3 from '../../src/math/vec3.ts';
+import { projectPoint } from '../project-point.ts';
 
 const { PI } = Math;
 
@@ -20,12 +20,12 @@ function expectClose(actual: ArrayLike<number>, expected: ArrayLike<number>, eps
   }
 }
 
-const v = (x: number, y: number, z: number) => vec3.fromValues(x, y, z);
+const v = (x: number, y: number, z: number) => Float32Array.of(x, y, z);
 const IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 /** Applies m to the point p (a fresh vector). */
 function apply(m: Mat4, p: Float32Array): Float32Array {
-  return vec3.transformMat4(vec3.create(), p, m);
+  return projectPoint(m, p);
 }
 
 /** m's upper 3x3 applied to the direction d (translation ignored). */
@@ -125,32 +125,19 @@ test.describe('scalar', () => {
 });
 
 // ---------------------------------------------------------------------------------------------
-// vec3
+// the tests' point projection (tests/project-point.ts), which the mat4 tests below rely on
 
-test.describe('vec3', () => {
-  test('create, fromValues', () => {
-    const a = vec3.create();
-    expect(a).toBeInstanceOf(Float32Array);
-    expectClose(a, [0, 0, 0], 0);
-    expectClose(vec3.fromValues(1, 2, 3), [1, 2, 3], 0);
-  });
-
-  test('transformMat4 treats a point (w = 1) and divides by w', () => {
-    const m = mat4.fromTranslation(mat4.create(), v(10, 20, 30));
-    expectClose(apply(m, v(1, 2, 3)), [11, 22, 33]);
-    // A projective matrix: w' = 2 → the result is halved.
-    const p = mat4.create();
-    p[15] = 2;
-    expectClose(apply(p, v(2, 4, 6)), [1, 2, 3]);
-    // w' = 0: no division.
-    const z = mat4.create();
-    z[15] = 0;
-    expectClose(apply(z, v(2, 4, 6)), [2, 4, 6]);
-    // Aliasing.
-    const a = v(1, 2, 3);
-    vec3.transformMat4(a, a, m);
-    expectClose(a, [11, 22, 33]);
-  });
+test('projectPoint treats a point (w = 1) and divides by w', () => {
+  const m = mat4.fromTranslation(mat4.create(), v(10, 20, 30));
+  expectClose(apply(m, v(1, 2, 3)), [11, 22, 33]);
+  // A projective matrix: w' = 2 → the result is halved.
+  const p = mat4.create();
+  p[15] = 2;
+  expectClose(apply(p, v(2, 4, 6)), [1, 2, 3]);
+  // w' = 0: no division.
+  const z = mat4.create();
+  z[15] = 0;
+  expectClose(apply(z, v(2, 4, 6)), [2, 4, 6]);
 });
 
 // ---------------------------------------------------------------------------------------------
