@@ -28,9 +28,8 @@ uniform vec4 uSpray;        // threshold (m/s), growth (1/s per m/s), decay (1/s
 // Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
 uniform vec4 uPoseNow;
 uniform vec4 uPosePrev;
-uniform float uKernel[25];
-const float MAX_HEIGHT_M = 20.0;
-const float MAX_SPEED_MPS = 100.0;  // volume exchange weights, 5×5, summing to 1
+uniform float uKernel[25];  // volume exchange weights, 5×5, summing to 1
+// MAX_HEIGHT_M and MAX_SPEED_MPS are defines from src/sim/snapshot.ts's SNAPSHOT_RANGES.
 
 vec4 fetchState(ivec2 p) {
   ivec2 n = textureSize(uState, 0);

@@ -60,11 +60,14 @@ export class Wakefield {
   private async init(modelGiven: boolean): Promise<void> {
     const url = modelUrl(this.options.model, modelGiven, this.canvas.ownerDocument);
     try {
-      // A download that takes over a second says how far it has come, until it ends.
-      const model = await loadBoatModel(url, progressNotice((message) => this.notices.show(message)));
+      // A download that takes over a second says how far it has come, until it ends; neither
+      // it nor the parts notice may hide or clear the notice of a lost context.
+      const model = await loadBoatModel(url, progressNotice((message) => this.gpu.lost || this.notices.show(message)));
+      // A canvas whose context an earlier Wakefield gave back: ready waits for its return.
+      await this.gpu.arrived;
       if (this.destroyed) return;
       this.gpu.useMesh(model.mesh, model.hull);
-      if (model.lacking) this.notices.show(model.lacking, NOTICE_FADE_MS);
+      if (model.lacking && !this.gpu.lost) this.notices.show(model.lacking, NOTICE_FADE_MS);
     } catch (e) {
       this.fail(e);
       throw e;

@@ -1,4 +1,4 @@
-import { createContext, probeCapabilities, reclaimContext, releaseContext, ResourceCounter, type GLContext } from './gl/context.ts';
+import { createContext, probeCapabilities, reclaimContext, releaseContext, releaseWhenRestored, ResourceCounter, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { GLState } from './gl/state.ts';
@@ -7,7 +7,7 @@ import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
 import type { HullShape } from './sim/hull.ts';
 import { defaultSimParams, type SimParams } from './sim/params.ts';
-import { checkSnapshot, cloneSnapshot } from './sim/snapshot.ts';
+import { checkSnapshot, packSnapshot, unpackRaw, type RawWater } from './sim/snapshot.ts';
 import { WakefieldError } from './errors.ts';
 import { WaterSim } from './sim/water-sim.ts';
 import type { CameraState, Stats, WaterSnapshot } from './types.ts';
@@ -43,8 +43,8 @@ export class GpuBundle {
   renderer!: Renderer;
   private mesh: ObjMesh | null = null;
   private hull: HullShape | null = null;
-  /** The last CPU copy of the water, for context-loss restore. */
-  snapshot: WaterSnapshot | null = null;
+  /** The last CPU copy of the water, for context-loss restore, as the GPU holds it. */
+  private copy: RawWater | null = null;
   private copyStep = 0;
   private copyTimer: ReturnType<typeof setTimeout> | undefined;
   lost = false;
@@ -68,26 +68,46 @@ export class GpuBundle {
       // built, so the capabilities are probed on restore.
       this.ctx = { gl: reclaimed, caps: null as unknown as GLContext['caps'], resources: new ResourceCounter(), state: new GLState(reclaimed) };
       this.lost = this.reclaiming = true;
+      this.arrived = new Promise((resolve) => (this.arrive = resolve));
       return;
     }
     // A canvas keeps the attributes of its first context: on a reused canvas this one is ignored.
     this.ctx = createContext(canvas, { antialias: options.profile.antialias });
-    this.build();
+    try {
+      this.build();
+    } catch (e) {
+      releaseContext(this.ctx);
+      throw e;
+    }
     this.sim.reset(x, z);
+    this.arrived = Promise.resolve();
   }
+
+  /** Resolves once the bundle has a context: at once, or when a reclaimed one has come back. */
+  readonly arrived: Promise<void>;
+  private arrive: (() => void) | null = null;
 
   /** Waiting for the context an earlier Wakefield on this canvas gave back. */
   get waiting(): boolean {
     return this.reclaiming;
   }
 
+  /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
   private build(): void {
-    this.timer = new GpuTimer(this.ctx);
-    this.tri = new FullscreenTriangle(this.ctx);
-    this.sim = new WaterSim(this.ctx, this.params, this.tri);
-    this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
-    if (this.mesh) this.renderer.setBoatMesh(this.mesh);
-    if (this.hull) this.sim.hull = this.hull;
+    try {
+      this.timer = new GpuTimer(this.ctx);
+      this.tri = new FullscreenTriangle(this.ctx);
+      this.sim = new WaterSim(this.ctx, this.params, this.tri);
+      this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
+      if (this.mesh) this.renderer.setBoatMesh(this.mesh);
+      if (this.hull) this.sim.hull = this.hull;
+    } catch (e) {
+      this.renderer?.dispose();
+      this.sim?.dispose();
+      this.tri?.dispose();
+      this.timer?.dispose();
+      throw e;
+    }
     this.built = true;
   }
 
@@ -124,9 +144,10 @@ export class GpuBundle {
     this.build();
     this.lost = false;
     this.sizeDirty = true;
-    const snap = this.snapshot;
-    if (snap && snap.size === this.params.size) {
-      this.sim.restore(snap);
+    this.arrive?.();
+    this.arrive = null;
+    if (this.copy) {
+      this.sim.restoreRaw(this.copy);
       return 'wake';
     }
     this.sim.reset(x, z);
@@ -152,8 +173,8 @@ export class GpuBundle {
     this.copyTimer = undefined;
     if (this.lost) return;
     // The arrays are reused, so taking a copy allocates nothing after the first.
-    const copy = this.sim.takeCopy(this.snapshot);
-    if (copy) this.snapshot = copy;
+    const copy = this.sim.takeCopy(this.copy);
+    if (copy) this.copy = copy;
     else if (this.sim.copyPending) this.copyTimer = setTimeout(this.collectCopy, COPY_POLL_MS);
   };
 
@@ -163,16 +184,15 @@ export class GpuBundle {
    */
   readWater(): WaterSnapshot {
     if (!this.lost) return this.sim.read();
-    if (this.snapshot) return cloneSnapshot(this.snapshot);
+    if (this.copy) return unpackRaw(this.copy, this.params.size, this.params.cellSizeM);
     throw new WakefieldError('contextlost', 'readWater(): the graphics context is lost and no copy of the water was taken yet.');
   }
 
   /** Checks a copy (see checkSnapshot) and puts it back; it is the context-loss copy too. */
   writeWater(water: WaterSnapshot): void {
     checkSnapshot('writeWater', water, this.params.size, this.params.cellSizeM);
-    const copy = cloneSnapshot(water);
-    this.snapshot = copy;
-    if (!this.lost) this.sim.restore(copy);
+    this.copy = packSnapshot(water, this.copy);
+    if (!this.lost) this.sim.restoreRaw(this.copy);
   }
 
   /** The canvas's size changed: the drawing buffer follows at the next frame. */
@@ -225,6 +245,8 @@ export class GpuBundle {
   /** Frees everything and gives the context itself back now (see releaseContext). */
   release(): void {
     this.dispose();
-    if (!this.reclaiming) releaseContext(this.ctx);
+    // Lost (or still on its way back): the browser may yet restore it, so give it back then.
+    if (this.lost) releaseWhenRestored(this.ctx);
+    else releaseContext(this.ctx);
   }
 }

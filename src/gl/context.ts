@@ -61,6 +61,7 @@ export interface ContextOptions {
 
 /** Creates the WebGL2 context and probes what it can render to; throws UnsupportedError. */
 export function createContext(canvas: HTMLCanvasElement, options: ContextOptions = {}): GLContext {
+  claimCanvas(canvas);
   const gl = canvas.getContext('webgl2', {
     antialias: options.antialias ?? true,
     alpha: false,
@@ -136,6 +137,31 @@ export function releaseContext(ctx: GLContext): void {
 }
 
 /**
+ * For a context destroyed while lost: the browser may still hand it back (the loss was
+ * prevented from being final), so it is released as soon as it does, unless a newer Wakefield
+ * on the canvas has taken it by then.
+ */
+export function releaseWhenRestored(ctx: GLContext): void {
+  const canvas = ctx.gl.canvas as HTMLCanvasElement;
+  const owners = (restoredOwners.get(canvas) ?? 0) + 1;
+  restoredOwners.set(canvas, owners);
+  canvas.addEventListener(
+    'webglcontextrestored',
+    () => {
+      if (restoredOwners.get(canvas) === owners) releaseContext(ctx);
+    },
+    { once: true },
+  );
+}
+/** A count per canvas, so a release waiting for a restore knows a newer owner came. */
+const restoredOwners = new WeakMap<HTMLCanvasElement, number>();
+
+/** A newer Wakefield on this canvas: a release still waiting for a restore stands down. */
+export function claimCanvas(canvas: HTMLCanvasElement): void {
+  restoredOwners.set(canvas, (restoredOwners.get(canvas) ?? 0) + 1);
+}
+
+/**
  * For a canvas whose context an earlier Wakefield released: asks the browser for it back and
  * returns it, still lost; a 'webglcontextrestored' event on the canvas says when it is back.
  * Null when the canvas holds no released context.
@@ -143,6 +169,7 @@ export function releaseContext(ctx: GLContext): void {
 export function reclaimContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
   const r = released.get(canvas);
   if (!r) return null;
+  claimCanvas(canvas);
   released.delete(canvas);
   if (r.dispatched) r.ext.restoreContext();
   else r.wanted = true;

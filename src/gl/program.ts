@@ -93,10 +93,6 @@ export class Program {
     return u.location;
   }
 
-  has(name: string): boolean {
-    return this.uniforms.get(name)?.location != null;
-  }
-
   // Setters take the program as bound (call use() first); a uniform the compiler dropped is
   // ignored, so a shader variant that leaves one out keeps working.
   float(name: string, v: number): this {

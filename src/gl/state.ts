@@ -45,6 +45,8 @@ export class GLState {
   private cullFace: boolean | undefined;
   private scissorTest: boolean | undefined;
   private readonly box = [0, 0, 0, 0];
+  /** What clear() needs (all the defaults: colour and depth written, no scissor), reused. */
+  private readonly clearPass: { target: Framebuffer | null } = { target: null };
 
   constructor(gl: WebGL2RenderingContext) {
     this.gl = gl;
@@ -111,7 +113,8 @@ export class GLState {
    * scissor that clear() obeys are set for it, so a pass's leftovers cannot clip a clear.
    */
   clear(target: Framebuffer | null, r: number, g: number, b: number, a: number, depth: boolean): void {
-    this.apply({ target, colorWrite: true, depthWrite: true, scissor: null });
+    this.clearPass.target = target;
+    this.apply(this.clearPass);
     const gl = this.gl;
     gl.clearColor(r, g, b, a);
     gl.clear(gl.COLOR_BUFFER_BIT | (depth ? gl.DEPTH_BUFFER_BIT : 0));

@@ -6,6 +6,7 @@ import type { CameraState } from '../types.ts';
 import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
+import type { PassState } from '../gl/state.ts';
 import type { WaterSurface } from '../sim/surface.ts';
 import * as mat4 from '../math/mat4.ts';
 import type { ObjMesh } from '../model/obj.ts';
@@ -14,6 +15,9 @@ import type { BoatPose } from '../world/world.ts';
 import { SeaRenderer } from './sea.ts';
 import { SkyRenderer } from './sky.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
+
+/** ?debug=sim: the textures over the canvas. */
+const DEBUG_PASS: PassState = { depth: false };
 
 /**
  * The frame's order. The sky is drawn last, on the far plane with the depth test, so each pixel
@@ -60,7 +64,7 @@ export class Renderer {
   private drawSimDebug(): void {
     const { gl } = this.ctx;
     const p = this.debugProgram!;
-    this.ctx.state.apply({ depth: false });
+    this.ctx.state.apply(DEBUG_PASS);
     p.use()
       .float('uRange', 0.15)
       .float('uSpongeFraction', this.surface.edgeCells / this.surface.size)

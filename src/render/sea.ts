@@ -1,6 +1,7 @@
 import type { GLContext } from '../gl/context.ts';
 import { GLBuffer } from '../gl/buffer.ts';
 import { Program } from '../gl/program.ts';
+import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import * as mat4 from '../math/mat4.ts';
@@ -20,6 +21,9 @@ const DETAIL_SIZE = 256;
  * (one instanced draw), plus the nodes that cross the eye's plane as an index list over a few
  * copies of the patch (one more draw). Displaced by the simulation, shaded in sea.frag.
  */
+/** Opaque, depth-tested, both faces: a wave seen from below its crest is still the sea. */
+const SEA_PASS: PassState = {};
+
 export class SeaRenderer {
   readonly cfg: SeaGridConfig;
   readonly selection: SeaSelection;
@@ -122,8 +126,7 @@ export class SeaRenderer {
     mat4.multiply(this.viewProjRel, view.proj, this.viewRel);
 
     const d = surface;
-    // Opaque, depth-tested, both faces: a wave seen from below its crest is still the sea.
-    this.ctx.state.apply({});
+    this.ctx.state.apply(SEA_PASS);
     const p = this.program.use();
     p.mat4('uViewProjRel', this.viewProjRel)
       .vec3v('uEyeRel', this.eyeRel)

@@ -3,6 +3,7 @@ import { GLBuffer } from '../gl/buffer.ts';
 import { Framebuffer } from '../gl/framebuffer.ts';
 import { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
+import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { TextureCube } from '../gl/texture-cube.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
@@ -17,6 +18,9 @@ import { CHUNKS, SHADERS } from '../shaders.ts';
  *   sea's reflections and haze, which only ever look up;
  * - `display`: the sky tone-mapped to RGBA8, a cube map, drawn each frame around the camera.
  */
+/** At the far plane, after the opaque scene: only where nothing else was drawn. */
+const SKY_PASS: PassState = { depth: 'lequal', depthWrite: false };
+
 export class SkyRenderer {
   readonly cube: TextureCube;
   readonly dome: Texture2D;
@@ -95,7 +99,7 @@ export class SkyRenderer {
    */
   draw(viewRotProj: Float32Array): void {
     const { gl } = this.ctx;
-    this.ctx.state.apply({ depth: 'lequal', depthWrite: false });
+    this.ctx.state.apply(SKY_PASS);
     this.program.use();
     this.program.mat4('uViewRotProj', viewRotProj);
     this.program.texture('uSkyDisplay', gl.TEXTURE_CUBE_MAP, this.display.handle);

@@ -11,7 +11,8 @@ export const SNAPSHOT_RANGES: Record<'height' | 'velocity' | 'spray' | 'origin',
   height: { min: -20, max: 20, unit: 'm' },
   velocity: { min: -100, max: 100, unit: 'm/s' },
   spray: { min: 0, max: 1 },
-  origin: { min: -1e6, max: 1e6, unit: 'm' },
+  // The boat's own range, plus the most a domain's corner lies behind it (2048 cells of 0.5 m, halved).
+  origin: { min: -1e6 - 512, max: 1e6 + 512, unit: 'm' },
 };
 
 /**
@@ -41,16 +42,41 @@ export function checkSnapshot(call: string, water: unknown, size: number, cellSi
   }
 }
 
-/** A deep copy (the arrays too), into `into`'s arrays when it has the same size. */
-export function cloneSnapshot(s: WaterSnapshot, into?: WaterSnapshot | null): WaterSnapshot {
-  if (into && into.size === s.size) {
-    into.cellSizeM = s.cellSizeM;
-    into.originX = s.originX;
-    into.originZ = s.originZ;
-    into.height.set(s.height);
-    into.velocity.set(s.velocity);
-    into.spray.set(s.spray);
-    return into;
+/**
+ * The water as the GPU holds it: RGBA texels (height, velocity, spray, 0), row-major, and where
+ * texel (0,0)'s centre is. The context-loss copy is kept so: it comes from the GPU and goes
+ * back to it without being taken apart and put together again.
+ */
+export interface RawWater {
+  texels: Float32Array;
+  originX: number;
+  originZ: number;
+}
+
+/** A snapshot's arrays as texels, into `into` when it has room. */
+export function packSnapshot(s: WaterSnapshot, into?: RawWater | null): RawWater {
+  const n = s.size * s.size;
+  const texels = into && into.texels.length === n * 4 ? into.texels : new Float32Array(n * 4);
+  for (let k = 0; k < n; k++) {
+    texels[k * 4] = s.height[k];
+    texels[k * 4 + 1] = s.velocity[k];
+    texels[k * 4 + 2] = s.spray[k];
+    texels[k * 4 + 3] = 0;
   }
-  return { ...s, height: s.height.slice(), velocity: s.velocity.slice(), spray: s.spray.slice() };
+  return { texels, originX: s.originX, originZ: s.originZ };
+}
+
+/** Texels as a snapshot of `size`² cells of `cellSizeM`, with new arrays. */
+export function unpackRaw(r: RawWater, size: number, cellSizeM: number): WaterSnapshot {
+  const n = size * size;
+  const height = new Float32Array(n);
+  const velocity = new Float32Array(n);
+  const spray = new Float32Array(n);
+  const t = r.texels;
+  for (let k = 0; k < n; k++) {
+    height[k] = t[k * 4];
+    velocity[k] = t[k * 4 + 1];
+    spray[k] = t[k * 4 + 2];
+  }
+  return { size, cellSizeM, originX: r.originX, originZ: r.originZ, height, velocity, spray };
 }

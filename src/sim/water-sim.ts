@@ -10,15 +10,26 @@ import { DEFAULT_HULL, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 import type { WaterSnapshot } from '../types.ts';
+import { packSnapshot, SNAPSHOT_RANGES, unpackRaw, type RawWater } from './snapshot.ts';
 import type { WaterSurface } from './surface.ts';
 import { AsyncReadback } from '../gl/readback.ts';
+import type { PassState } from '../gl/state.ts';
 
+
+/** The step's bounds on every cell: the same as what writeWater accepts (a float literal each). */
+const STATE_BOUNDS = {
+  MAX_HEIGHT_M: SNAPSHOT_RANGES.height.max.toFixed(1),
+  MAX_SPEED_MPS: SNAPSHOT_RANGES.velocity.max.toFixed(1),
+};
 
 /** A state target: the texture and the framebuffer that writes it. */
 class StateTarget {
   readonly texture: Texture2D;
   readonly fb: Framebuffer;
-  constructor(ctx: GLContext, size: number, label: string) {
+  /** The step's passes into it (made once: nothing is allocated per step). */
+  readonly pass: PassState;
+  readonly forcingPass: PassState;
+  constructor(ctx: GLContext, size: number, label: string, box: readonly [number, number, number, number]) {
     const { gl } = ctx;
     const f32 = ctx.caps.simFormat === 'rgba32f';
     this.texture = new Texture2D(ctx, {
@@ -30,6 +41,8 @@ class StateTarget {
       filter: gl.NEAREST,
     });
     this.fb = new Framebuffer(ctx, label, [this.texture]);
+    this.pass = { target: this.fb, depth: false };
+    this.forcingPass = { target: this.fb, depth: false, scissor: box };
   }
   dispose(): void {
     this.fb.dispose();
@@ -57,6 +70,7 @@ export class WaterSim {
   private readonly ctx: GLContext;
   private readonly state: PingPong<StateTarget>;
   private readonly surfaceFb: Framebuffer;
+  private readonly surfacePass: PassState;
   /** The step without the hull's forcing (the whole domain), and with it (a square around it). */
   private readonly stepProgram: Program;
   private readonly forcingProgram: Program;
@@ -69,6 +83,8 @@ export class WaterSim {
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
   private surfaceDirty = true;
   private readback: Float32Array | null = null;
+  /** Texels packed from arrays for an upload (writeWater), reused. */
+  private packed: RawWater | null = null;
   /** The copy in flight (context-loss insurance) and where the domain was when it was taken. */
   private readonly copy: AsyncReadback;
   private copyOriginX = 0;
@@ -87,7 +103,7 @@ export class WaterSim {
     }
     this.domain = new Domain(params.size, params.cellSizeM);
     this.kernel = displacementKernel(params.displacementSigmaCells);
-    this.state = new PingPong(new StateTarget(ctx, params.size, 'water state A'), new StateTarget(ctx, params.size, 'water state B'));
+    this.state = new PingPong(new StateTarget(ctx, params.size, 'water state A', this.box), new StateTarget(ctx, params.size, 'water state B', this.box));
     this.surface = new Texture2D(ctx, {
       width: params.size,
       height: params.size,
@@ -97,11 +113,12 @@ export class WaterSim {
       filter: gl.LINEAR,
     });
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
+    this.surfacePass = { target: this.surfaceFb, depth: false };
     const chunk = CHUNKS[operator.chunkFile];
     if (chunk === undefined) throw new Error(`The wave operator '${operator.name}' names ${operator.chunkFile}, which src/shaders.ts does not register.`);
     const chunks = { ...CHUNKS, 'wave-op.glsl': chunk };
-    this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 0 } });
-    this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1 } });
+    this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 0, ...STATE_BOUNDS } });
+    this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1, ...STATE_BOUNDS } });
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
     const { domain, surface } = this;
@@ -164,7 +181,7 @@ export class WaterSim {
     d.update(x, z);
     d.toLocal(this.now, x, z, headingRad);
     d.toLocal(this.prev, prevX, prevZ, prevHeadingRad);
-    this.ctx.state.apply({ target: this.state.write.fb, depth: false });
+    this.ctx.state.apply(this.state.write.pass);
     const read = this.state.read.texture.handle;
     this.stepProgram.use().ivec2('uShift', d.shiftX, d.shiftZ).texture('uState', gl.TEXTURE_2D, read);
     this.tri.draw();
@@ -188,7 +205,7 @@ export class WaterSim {
       this.box[1] = z0;
       this.box[2] = x1 - x0;
       this.box[3] = z1 - z0;
-      this.ctx.state.apply({ target: this.state.write.fb, depth: false, scissor: this.box });
+      this.ctx.state.apply(this.state.write.forcingPass);
       this.tri.draw();
     }
     this.state.swap();
@@ -200,17 +217,16 @@ export class WaterSim {
     if (!this.surfaceDirty) return;
     const { gl } = this.ctx;
     this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
-    this.ctx.state.apply({ target: this.surfaceFb, depth: false });
+    this.ctx.state.apply(this.surfacePass);
     this.tri.draw();
     this.surfaceDirty = false;
   }
 
   /**
    * Reads the state back (a GPU→CPU copy that waits for the GPU: for tests and tools, not per
-   * frame; `startCopy()` is the one that never stalls). With `into` (a snapshot of the same
-   * size) its arrays are reused instead of allocated.
+   * frame; `startCopy()` is the one that never stalls).
    */
-  read(into?: WaterSnapshot): WaterSnapshot {
+  read(): WaterSnapshot {
     const { gl } = this.ctx;
     const n = this.params.size;
     const r = (this.readback ??= new Float32Array(n * n * 4));
@@ -218,7 +234,7 @@ export class WaterSim {
     gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, r);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     this.ctx.state.forget();
-    return this.unpack(r, this.domain.originX, this.domain.originZ, into);
+    return unpackRaw({ texels: r, originX: this.domain.originX, originZ: this.domain.originZ }, n, this.params.cellSizeM);
   }
 
   /**
@@ -237,56 +253,49 @@ export class WaterSim {
     return this.copy.pending;
   }
 
-  /** The copy `startCopy()` began, once the GPU has made it; null while it is not ready. */
-  takeCopy(into?: WaterSnapshot | null): WaterSnapshot | null {
+  /**
+   * The copy `startCopy()` began, once the GPU has made it, into `into`'s texels (reused, so
+   * taking copies allocates nothing after the first); null while it is not ready.
+   */
+  takeCopy(into: RawWater | null): RawWater | null {
     const n = this.params.size;
-    const r = (this.readback ??= new Float32Array(n * n * 4));
-    if (!this.copy.poll(r)) return null;
-    return this.unpack(r, this.copyOriginX, this.copyOriginZ, into ?? undefined);
+    const texels = into && into.texels.length === n * n * 4 ? into.texels : new Float32Array(n * n * 4);
+    if (!this.copy.poll(texels)) return null;
+    const out = into ?? { texels, originX: 0, originZ: 0 };
+    out.texels = texels;
+    out.originX = this.copyOriginX;
+    out.originZ = this.copyOriginZ;
+    return out;
   }
 
-  /** RGBA texels into a snapshot's three arrays. */
-  private unpack(r: Float32Array, originX: number, originZ: number, into?: WaterSnapshot): WaterSnapshot {
-    const n = this.params.size;
-    const reuse = into !== undefined && into.size === n;
-    const height = reuse ? into.height : new Float32Array(n * n);
-    const velocity = reuse ? into.velocity : new Float32Array(n * n);
-    const spray = reuse ? into.spray : new Float32Array(n * n);
-    for (let k = 0; k < n * n; k++) {
-      height[k] = r[k * 4];
-      velocity[k] = r[k * 4 + 1];
-      spray[k] = r[k * 4 + 2];
-    }
-    if (reuse) {
-      into.originX = originX;
-      into.originZ = originZ;
-      return into;
-    }
-    return { size: n, cellSizeM: this.params.cellSizeM, originX, originZ, height, velocity, spray };
-  }
-
-  /** Puts back a snapshot (after a context loss): the domain's place and the water in it. */
+  /** Puts back a snapshot: the domain's place and the water in it. */
   restore(s: WaterSnapshot): void {
-    this.domain.originCellX = Math.round(s.originX / s.cellSizeM);
-    this.domain.originCellZ = Math.round(s.originZ / s.cellSizeM);
-    this.domain.shiftX = this.domain.shiftZ = 0;
-    this.write(s.height, s.velocity, s.spray);
+    this.restoreRaw((this.packed = packSnapshot(s, this.packed)));
   }
 
-  /** Replaces the state. Arrays as in WaterSnapshot. */
+  /** Puts back water as texels (the context-loss copy): the domain's place and the water. */
+  restoreRaw(r: RawWater): void {
+    const cell = this.params.cellSizeM;
+    this.domain.originCellX = Math.round(r.originX / cell);
+    this.domain.originCellZ = Math.round(r.originZ / cell);
+    this.domain.shiftX = this.domain.shiftZ = 0;
+    this.upload(r.texels);
+  }
+
+  /** Replaces the state with these arrays (as in WaterSnapshot), where the domain is. */
   write(height: Float32Array, velocity: Float32Array, spray: Float32Array): void {
+    const { size, cellSizeM } = this.params;
+    const s = { size, cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
+    this.upload((this.packed = packSnapshot(s, this.packed)).texels);
+  }
+
+  private upload(texels: Float32Array): void {
     const { gl } = this.ctx;
     const n = this.params.size;
-    const data = new Float32Array(n * n * 4);
-    for (let k = 0; k < n * n; k++) {
-      data[k * 4] = height[k];
-      data[k * 4 + 1] = velocity[k];
-      data[k * 4 + 2] = spray[k];
-    }
     const t = this.state.read.texture;
     gl.bindTexture(gl.TEXTURE_2D, t.handle);
     // FLOAT data is accepted for both RGBA32F and RGBA16F textures.
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, n, gl.RGBA, gl.FLOAT, data);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, n, gl.RGBA, gl.FLOAT, texels);
     gl.bindTexture(gl.TEXTURE_2D, null);
     this.surfaceDirty = true;
     // A copy in flight holds the water this replaced.

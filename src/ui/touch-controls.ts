@@ -89,7 +89,7 @@ export class TouchControls {
     this.leverKnob = lever.knob;
 
     // Top right: clear of the lever and the pad (bottom corners) and of the read-out (top
-    // left); the help overlay moves down out of their way (Hud.toggleHelp).
+    // left); the help overlay moves down out of their way (Hud.placeHelp).
     this.buttons = doc.createElement('div');
     this.buttons.className = TOUCH_BUTTONS_CLASS;
     Object.assign(this.buttons.style, { position: 'absolute', top: '10px', right: '10px', display: 'flex', gap: '8px', pointerEvents: 'none' });

@@ -159,7 +159,7 @@ test.describe('values that are finite but absurd', () => {
     });
     expect(r.huge).toMatch(/^RangeError: writeWater: height\[77\] is 3\.0*\d*e\+38; it must be from -20 … 20 m\.$/);
     expect(r.spray).toBe('RangeError: writeWater: spray[5] is 2; it must be from 0 … 1.');
-    expect(r.origin).toBe('RangeError: writeWater: originX must be from -1000000 … 1000000 m (got 1e+300).');
+    expect(r.origin).toBe('RangeError: writeWater: originX must be from -1000512 … 1000512 m (got 1e+300).');
     expect(r.nonFinite).toBe(0);
     expect(r.maxH).toBeLessThanOrEqual(20);
   });
@@ -214,9 +214,10 @@ test.describe('contexts', () => {
       // At once, in the same task (as a framework's remount does), and again after a while.
       const second = new Ctor(canvas, opts);
       await second.ready;
-      await new Promise((res) => setTimeout(res, 200));
+      // ready waits for the context to come back: the instance is whole as soon as it resolves.
+      const lostAtReady = second.contextLost;
       second.step(5);
-      const secondOk = { lost: second.contextLost, frames: second.stats.frames, live: second.stats.liveObjects };
+      const secondOk = { lostAtReady, lost: second.contextLost, frames: second.stats.frames, live: second.stats.liveObjects };
       second.destroy();
       await new Promise((res) => setTimeout(res, 200));
       const third = new Ctor(canvas, opts);
@@ -232,6 +233,7 @@ test.describe('contexts', () => {
       return { releasedLost, secondOk, thirdOk, notice: document.querySelector('.wf-notice')?.textContent ?? null };
     });
     expect(r.releasedLost, 'destroy() gave the context back').toBe(true);
+    expect(r.secondOk.lostAtReady, 'ready resolves only once the context is back').toBe(false);
     expect(r.secondOk.lost).toBe(false);
     expect(r.secondOk.frames).toBeGreaterThan(0);
     expect(r.secondOk.live).toBeGreaterThan(10);
