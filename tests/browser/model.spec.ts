@@ -1,53 +1,12 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
+import { blenderStyle, noParts } from '../boat-variants.ts';
 
 // Models other than the shipped boat, made from it here: the boat as Blender exports it (each
 // part an `o` with Blender's suffixes, then a usemtl), and the boat with no part names at all.
 
 const BOAT = readFileSync('public/models/boat.obj', 'utf8');
-
-function blenderStyle(text: string): string {
-  const names: Record<string, [string, string]> = {
-    outer_hull: ['Outer_Hull.001', 'Paint'],
-    inner_hull: ['InnerHull.003', 'Varnish'],
-    trim: ['Trim_Cube.002', 'Varnish'],
-    motor: ['Motor.001', 'Metal'],
-    tiller: ['Tiller_Cylinder.004', 'Metal'],
-    propeller: ['Propeller.001', 'Metal'],
-    clip_plane: ['Clip.001', 'Metal'],
-  };
-  let material: string | null = null;
-  const out: string[] = ['# Blender 4.1.1 OBJ File', 'mtllib boat.mtl'];
-  for (const line of text.split('\n')) {
-    if (line.startsWith('g ')) {
-      const [name, m] = names[line.slice(2).trim()];
-      out.push(`o ${name}`);
-      material = m;
-    } else {
-      if (line.startsWith('f ') && material !== null) {
-        out.push('s 0', `usemtl ${material}`);
-        material = null;
-      }
-      out.push(line);
-    }
-  }
-  return out.join('\n');
-}
-
-/** The boat's groups renamed to nothing Wakefield knows, and its clip plane left out. */
-function noParts(text: string): string {
-  let k = 0;
-  let clip = false;
-  const out: string[] = [];
-  for (const line of text.split('\n')) {
-    if (line.startsWith('g ')) {
-      clip = line.includes('clip_plane');
-      out.push(`g Object_${k++}`);
-    } else if (!(clip && line.startsWith('f '))) out.push(line);
-  }
-  return out.join('\n');
-}
 
 const OPTIONS = { clock: 'manual', quality: 'medium', hud: false, controls: false } as const;
 
