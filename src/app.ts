@@ -1,7 +1,7 @@
 import { isSoftwareRenderer } from './gl/context.ts';
 import { GpuBundle } from './gpu.ts';
 import { createInputState } from './input/input-state.ts';
-import { Listeners, Notices } from './listeners.ts';
+import { Listeners, NOTICE_FADE_MS, Notices } from './listeners.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { progressNotice } from './model/load.ts';
@@ -12,8 +12,6 @@ import { canvasArg, stepCount } from './validate.ts';
 import { createScene } from './world/scene.ts';
 import { createBoatPose, World } from './world/world.ts';
 
-/** How long a notice about something past (the wake was reset) stays up. */
-const NOTICE_FADE_MS = 6000;
 
 /**
  * One Wakefield on one canvas: the public API (docs/architecture.md has the contract), wiring
@@ -43,7 +41,7 @@ export class Wakefield {
     this.canvas = canvasArg(canvas);
     this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.world.camera.mode = this.options.camera;
-    this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.world.boat.x, this.world.boat.z);
+    this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.notices, this.world.boat.x, this.world.boat.z);
     this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), error: (e) => this.fail(e) });
     this.dom = new DomBindings(canvas, this.options, () => this.world.camera.mode === 'first', {
       resized: () => this.handleResize(),
@@ -52,8 +50,7 @@ export class Wakefield {
       contextRestored: () => this.handleContextRestored(),
     });
     this.ready = this.init(typeof options?.model === 'string');
-    // A rejected ready that nobody awaits must not surface as an unhandled rejection: the
-    // failure is also reported through onError.
+    // Unawaited, a rejected ready must not be an unhandled rejection: onError reports it too.
     this.ready.catch(() => undefined);
   }
 
@@ -80,25 +77,19 @@ export class Wakefield {
   private handleContextLost(e: Event): void {
     // Without preventDefault the browser never hands the context back.
     e.preventDefault();
-    // The loss of the context an earlier Wakefield on this canvas gave back: ours is to come.
-    if (this.gpu.waiting) return;
-    this.gpu.lose();
+    if (!this.gpu.lose()) return;
     this.updateRunning();
     this.dom.showLost(true);
-    this.notices.show('The graphics context was lost (the GPU was reset or is busy). Waiting for the browser to restore it…');
   }
 
   private handleContextRestored(): void {
     if (this.destroyed) return;
+    this.dom.showLost(false);
     try {
-      const back = this.gpu.restore(this.world.boat.x, this.world.boat.z);
-      this.dom.showLost(false);
-      if (back === 'calm') this.notices.show('The graphics context was restored; the wake was reset.', NOTICE_FADE_MS);
-      else if (back === 'wake') this.notices.show(null);
+      this.gpu.restore(this.world.boat.x, this.world.boat.z);
       if (this.gpu.hasMesh) this.renderFrame(1);
       this.updateRunning();
     } catch (err) {
-      this.dom.showLost(false);
       this.notices.show(null);
       this.fail(err);
     }

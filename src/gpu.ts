@@ -13,6 +13,7 @@ import { WaterSim } from './sim/water-sim.ts';
 import type { CameraState, Stats, WaterSnapshot } from './types.ts';
 import type { BoatPose } from './world/world.ts';
 import type { Scene } from './world/scene.ts';
+import { NOTICE_FADE_MS, type Notices } from './listeners.ts';
 
 /**
  * Steps between CPU copies of the water (0.5 s), so a context-loss restore rolls the wake back
@@ -37,6 +38,8 @@ export class GpuBundle {
   private readonly canvas: HTMLCanvasElement;
   private readonly options: ResolvedOptions;
   private readonly scene: Scene;
+  /** Where the bundle says that the context was lost or restored, and whether the wake came back. */
+  private readonly notices: Notices;
   timer!: GpuTimer;
   private tri!: FullscreenTriangle;
   sim!: WaterSim;
@@ -56,8 +59,9 @@ export class GpuBundle {
   readonly params: SimParams;
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
-  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, x = 0, z = 0) {
+  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, x = 0, z = 0) {
     this.canvas = canvas;
+    this.notices = notices;
     this.options = options;
     this.scene = scene;
     this.params = defaultSimParams(options.simSize);
@@ -87,10 +91,6 @@ export class GpuBundle {
   readonly arrived: Promise<void>;
   private arrive: (() => void) | null = null;
 
-  /** Waiting for the context an earlier Wakefield on this canvas gave back. */
-  get waiting(): boolean {
-    return this.reclaiming;
-  }
 
   /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
   private build(): void {
@@ -124,19 +124,25 @@ export class GpuBundle {
     return this.mesh !== null;
   }
 
-  /** Every handle died with the context: settle the books now (deleting does nothing then). */
-  lose(): void {
+  /**
+   * Every handle died with the context: settle the books now (deleting does nothing then).
+   * @returns false for the loss of a context an earlier Wakefield on this canvas gave back
+   *   (ours is yet to come), true for a real loss.
+   */
+  lose(): boolean {
+    if (this.reclaiming) return false;
     this.lost = true;
     this.dispose();
+    this.notices.show('The graphics context was lost (the GPU was reset or is busy). Waiting for the browser to restore it…');
+    return true;
   }
 
   /**
    * Builds everything again on a restored context and puts the water back from its last copy,
-   * or calm around (x, z) when there is none.
-   * @returns 'wake' when the wake came back, 'calm' when it was reset, 'first' when this was
-   *   the first context (a reclaimed one): then there was no wake to lose.
+   * or calm around (x, z) when there is none, and says so (a reclaimed context, the first this
+   * bundle has, had no wake to lose and says nothing).
    */
-  restore(x: number, z: number): 'wake' | 'calm' | 'first' {
+  restore(x: number, z: number): void {
     const first = this.reclaiming;
     this.reclaiming = false;
     // A restored context starts from GL's defaults: a new state owner knows nothing of the old.
@@ -148,10 +154,11 @@ export class GpuBundle {
     this.arrive = null;
     if (this.copy) {
       this.sim.restoreRaw(this.copy);
-      return 'wake';
+      this.notices.show(null);
+    } else {
+      this.sim.reset(x, z);
+      if (!first) this.notices.show('The graphics context was restored; the wake was reset.', NOTICE_FADE_MS);
     }
-    this.sim.reset(x, z);
-    return first ? 'first' : 'calm';
   }
 
   /** One fixed step of the water under the boat's pose after and before its own step. */

@@ -16,6 +16,9 @@ export class Listeners<T> {
   }
 }
 
+/** How long a notice about something past (the wake was reset) stays up. */
+export const NOTICE_FADE_MS = 6000;
+
 /**
  * Passing news for the user (the context was lost; the wake was reset). `show(null)` clears
  * it; with `clearAfterMs`, a notice about something past clears itself.
