@@ -12,7 +12,6 @@ import { canvasArg, stepCount } from './validate.ts';
 import { createScene } from './world/scene.ts';
 import { createBoatPose, World } from './world/world.ts';
 
-
 /**
  * One Wakefield on one canvas: the public API (docs/architecture.md has the contract), wiring
  * the world (boat, camera, controls), the GPU bundle (sim and renderer), the page bindings and
@@ -30,7 +29,7 @@ export class Wakefield {
   private readonly pose = createBoatPose();
   private readonly notices = new Notices();
   private readonly errors = new Listeners<unknown>();
-  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
+  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
   /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
   private wantRunning = false;
   private readonly fps = new FpsMeter();
@@ -175,6 +174,8 @@ export class Wakefield {
 
   get stats(): Stats {
     const s = this.gpu.fillStats(this.statsState);
+    s.stepsLastFrame = this.loop.clock.lastSteps;
+    s.slowed = this.loop.clock.slowed;
     return { ...s, gpuPassMs: { ...s.gpuPassMs } };
   }
 
@@ -216,8 +217,7 @@ export class Wakefield {
 
   private handleResize(): void {
     this.gpu.resized();
-    // A stopped instance (manual clock, or stop()) draws the new size at once, so a screenshot
-    // taken after a resize shows the scene, not its last frame stretched. No step is run.
+    // Stopped (manual clock, stop()): draw the new size now, not the last frame stretched.
     if (this.wantRunning || !this.gpu.hasMesh || this.failure || this.destroyed || this.gpu.lost) return;
     try {
       this.renderFrame(1);

@@ -229,6 +229,7 @@ export class GpuBundle {
   /** Writes what the GPU side knows into `s`: live objects, triangles, size, pass times. */
   fillStats(s: Stats): Stats {
     s.liveObjects = this.ctx.resources.live();
+    s.renderScale = this.options.profile.renderScale;
     s.seaTriangles = this.built ? this.renderer.sea.selection.triangles : 0;
     s.width = this.canvas.width;
     s.height = this.canvas.height;

@@ -16,24 +16,45 @@ export const MAX_STEPS_PER_CALL = 3600;
  */
 export const MAX_FRAME_SECONDS = 0.25;
 
+/**
+ * The most steps one real-time frame runs. Catching up on real time with more makes a slow
+ * frame slower still (each step costs), so the next frame owes more steps: a spiral, seen at
+ * 4 fps and 10.7 steps a frame on a busy machine. Beyond this the simulation's time runs
+ * slower than the wall clock instead, and `slowed` says so.
+ */
+export const MAX_STEPS_PER_FRAME = 3;
+
 /** The accumulator, kept free of DOM so it can be tested without a browser. */
 export class FixedStepClock {
   private accumulator = 0;
   readonly stepSeconds: number;
   readonly maxFrameSeconds: number;
+  readonly maxStepsPerFrame: number;
+  /** Steps the last advance() gave. */
+  lastSteps = 0;
+  /** Whether the last advance() dropped time it could not run (the simulation runs slow). */
+  slowed = false;
 
-  constructor(stepSeconds = STEP_SECONDS, maxFrameSeconds = MAX_FRAME_SECONDS) {
+  constructor(stepSeconds = STEP_SECONDS, maxFrameSeconds = MAX_FRAME_SECONDS, maxStepsPerFrame = MAX_STEPS_PER_FRAME) {
     this.stepSeconds = stepSeconds;
     this.maxFrameSeconds = maxFrameSeconds;
+    this.maxStepsPerFrame = maxStepsPerFrame;
   }
 
-  /** Adds one frame's elapsed time and returns how many whole steps are now due. */
+  /** Adds one frame's elapsed time and returns how many whole steps are now due (at most maxStepsPerFrame). */
   advance(frameSeconds: number): number {
     const dt = Number.isFinite(frameSeconds) ? Math.min(Math.max(frameSeconds, 0), this.maxFrameSeconds) : 0;
     this.accumulator += dt;
     // A small epsilon keeps 1/60 s frames from flip-flopping between 0 and 2 steps.
-    const steps = Math.floor(this.accumulator / this.stepSeconds + 1e-6);
+    let steps = Math.floor(this.accumulator / this.stepSeconds + 1e-6);
+    this.slowed = steps > this.maxStepsPerFrame;
+    if (this.slowed) {
+      // The time beyond the cap is let go, not owed: the next frame starts afresh.
+      steps = this.maxStepsPerFrame;
+      this.accumulator = 0;
+    }
     this.accumulator = Math.max(0, this.accumulator - steps * this.stepSeconds);
+    this.lastSteps = steps;
     return steps;
   }
 
@@ -44,6 +65,8 @@ export class FixedStepClock {
 
   reset(): void {
     this.accumulator = 0;
+    this.lastSteps = 0;
+    this.slowed = false;
   }
 }
 

@@ -95,6 +95,15 @@ export interface Stats {
   seaTriangles: number;
   /** Live GL objects this instance holds; 0 after destroy(). */
   liveObjects: number;
+  /** Fixed steps the last real-time frame ran (at most 3: see MAX_STEPS_PER_FRAME in loop.ts). */
+  stepsLastFrame: number;
+  /**
+   * Whether the last real-time frame was too slow to keep up: the simulation then runs slower
+   * than the wall clock rather than running ever more steps a frame.
+   */
+  slowed: boolean;
+  /** The drawing buffer's size relative to the canvas's CSS pixels × devicePixelRatio. */
+  renderScale: number;
   /** Drawing-buffer size in pixels. */
   width: number;
   height: number;

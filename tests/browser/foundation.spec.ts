@@ -115,6 +115,27 @@ test.describe('foundation', () => {
     expect(r.delta).toBe(7);
   });
 
+  test('slow real-time frames run at most three steps each, and stats says time runs slow', async ({ page, open }) => {
+    // 'medium' at 1280×720 takes a few hundred ms a frame in software: far below 60 Hz.
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await open({ quality: 'medium', hud: false });
+    const r = await page.evaluate(async () => {
+      const wf = window.wakefield!;
+      wf.setBoat({ throttle: 1 });
+      await new Promise((res) => setTimeout(res, 1500));
+      const a = wf.stats;
+      await new Promise((res) => setTimeout(res, 2500));
+      const b = wf.stats;
+      return { frames: b.frames - a.frames, steps: b.simSteps - a.simSteps, last: b.stepsLastFrame, slowed: b.slowed, fps: b.fps, scale: b.renderScale };
+    });
+    expect(r.frames).toBeGreaterThan(1);
+    expect(r.fps).toBeLessThan(20);
+    expect(r.last).toBeLessThanOrEqual(3);
+    expect(r.steps / r.frames, 'steps per frame').toBeLessThanOrEqual(3);
+    expect(r.slowed).toBe(true);
+    expect(r.scale).toBe(0.75);
+  });
+
   test('the canvas follows the window size, capped pixel ratio, at the quality scale', async ({ page, open }) => {
     await open({ clock: 'manual', quality: 'low', hud: false });
     await page.setViewportSize({ width: 300, height: 200 });

@@ -1,5 +1,5 @@
 import { test, expect } from '@playwright/test';
-import { FixedStepClock, MAX_FRAME_SECONDS, STEP_SECONDS } from '../../src/loop.ts';
+import { FixedStepClock, MAX_STEPS_PER_FRAME } from '../../src/loop.ts';
 
 test('60 Hz frames give one step each', () => {
   const c = new FixedStepClock();
@@ -25,7 +25,8 @@ test('144 Hz frames give 60 steps a second and alpha between them', () => {
 
 test('a long pause (background tab) is clamped, not replayed', () => {
   const c = new FixedStepClock();
-  expect(c.advance(30)).toBe(Math.floor(MAX_FRAME_SECONDS / STEP_SECONDS + 1e-6));
+  expect(c.advance(30)).toBe(MAX_STEPS_PER_FRAME);
+  expect(c.slowed).toBe(true);
   expect(c.advance(Number.NaN)).toBe(0);
   expect(c.advance(-5)).toBe(0);
 });
@@ -34,4 +35,27 @@ test('30 Hz frames give two steps each', () => {
   const c = new FixedStepClock();
   const counts = Array.from({ length: 10 }, () => c.advance(1 / 30));
   expect(counts.every((n) => n === 2)).toBe(true);
+});
+
+test('slow frames run at most MAX_STEPS_PER_FRAME steps and owe nothing: no spiral', () => {
+  const c = new FixedStepClock();
+  // 8 fps, as a busy machine gave: each frame would owe 7.5 steps, and more the next.
+  const counts = Array.from({ length: 20 }, () => c.advance(1 / 8));
+  expect(counts.every((n) => n === MAX_STEPS_PER_FRAME)).toBe(true);
+  expect(c.slowed).toBe(true);
+  expect(c.alpha).toBe(0);
+  // When the machine frees up, 60 Hz frames are one step each again at once, not a catch-up.
+  const after = Array.from({ length: 60 }, () => c.advance(1 / 60));
+  expect(after.every((n) => n === 1)).toBe(true);
+  expect(c.slowed).toBe(false);
+  expect(c.lastSteps).toBe(1);
+});
+
+test('20 Hz frames, at the cap, keep real time', () => {
+  const c = new FixedStepClock();
+  let steps = 0;
+  for (let i = 0; i < 40; i++) steps += c.advance(1 / 20);
+  expect(steps).toBeGreaterThanOrEqual(119);
+  expect(steps).toBeLessThanOrEqual(120);
+  expect(c.slowed).toBe(false);
 });
