@@ -32,8 +32,8 @@ export class FixedStepClock {
   readonly maxStepsPerFrame: number;
   /** Steps the last advance() gave. */
   lastSteps = 0;
-  /** Whether the last advance() dropped time it could not run (the simulation runs slow). */
-  slowed = false;
+  /** Seconds of frames since the clock last let time go that it could not run. */
+  private sinceDropS = Infinity;
 
   constructor(stepSeconds = STEP_SECONDS, maxFrameSeconds = MAX_FRAME_SECONDS, maxStepsPerFrame = MAX_STEPS_PER_FRAME) {
     this.stepSeconds = stepSeconds;
@@ -47,15 +47,25 @@ export class FixedStepClock {
     this.accumulator += dt;
     // A small epsilon keeps 1/60 s frames from flip-flopping between 0 and 2 steps.
     let steps = Math.floor(this.accumulator / this.stepSeconds + 1e-6);
-    this.slowed = steps > this.maxStepsPerFrame;
-    if (this.slowed) {
+    if (steps > this.maxStepsPerFrame) {
       // The time beyond the cap is let go, not owed: the next frame starts afresh.
       steps = this.maxStepsPerFrame;
       this.accumulator = 0;
+      this.sinceDropS = 0;
+    } else {
+      this.sinceDropS += dt;
     }
     this.accumulator = Math.max(0, this.accumulator - steps * this.stepSeconds);
     this.lastSteps = steps;
     return steps;
+  }
+
+  /**
+   * Whether the simulation ran slower than the wall clock within the last second (frames too
+   * slow for MAX_STEPS_PER_FRAME to keep up); a second of frames that keep up clears it.
+   */
+  get slowed(): boolean {
+    return this.sinceDropS < 1;
   }
 
   /** How far (0..1) the display time lies between the last step and the next. */
@@ -66,7 +76,7 @@ export class FixedStepClock {
   reset(): void {
     this.accumulator = 0;
     this.lastSteps = 0;
-    this.slowed = false;
+    this.sinceDropS = Infinity;
   }
 }
 

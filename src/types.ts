@@ -98,8 +98,8 @@ export interface Stats {
   /** Fixed steps the last real-time frame ran (at most 3: see MAX_STEPS_PER_FRAME in loop.ts). */
   stepsLastFrame: number;
   /**
-   * Whether the last real-time frame was too slow to keep up: the simulation then runs slower
-   * than the wall clock rather than running ever more steps a frame.
+   * Whether real-time frames were too slow to keep up within the last second: the simulation
+   * then runs slower than the wall clock rather than running ever more steps a frame.
    */
   slowed: boolean;
   /** The drawing buffer's size relative to the canvas's CSS pixels × devicePixelRatio. */

@@ -44,9 +44,12 @@ test('slow frames run at most MAX_STEPS_PER_FRAME steps and owe nothing: no spir
   expect(counts.every((n) => n === MAX_STEPS_PER_FRAME)).toBe(true);
   expect(c.slowed).toBe(true);
   expect(c.alpha).toBe(0);
-  // When the machine frees up, 60 Hz frames are one step each again at once, not a catch-up.
-  const after = Array.from({ length: 60 }, () => c.advance(1 / 60));
+  // When the machine frees up, 60 Hz frames are one step each again at once, not a catch-up;
+  // `slowed` says so for a second more, then clears.
+  const after = Array.from({ length: 30 }, () => c.advance(1 / 60));
   expect(after.every((n) => n === 1)).toBe(true);
+  expect(c.slowed).toBe(true);
+  for (let i = 0; i < 35; i++) c.advance(1 / 60);
   expect(c.slowed).toBe(false);
   expect(c.lastSteps).toBe(1);
 });
