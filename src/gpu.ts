@@ -34,16 +34,17 @@ const COPY_POLL_MS = 10;
  * drawing-buffer size. No per-object restore(): one rebuild path is simpler.
  */
 export class GpuBundle {
-  ctx: GLContext;
+  private ctx: GLContext;
   private readonly canvas: HTMLCanvasElement;
   private readonly options: ResolvedOptions;
   private readonly scene: Scene;
   /** Where the bundle says that the context was lost or restored, and whether the wake came back. */
   private readonly notices: Notices;
-  timer!: GpuTimer;
+  private timer!: GpuTimer;
   private tri!: FullscreenTriangle;
-  sim!: WaterSim;
-  renderer!: Renderer;
+  /** Private; tests reach it (through a cast) to write state the public API refuses. */
+  private sim!: WaterSim;
+  private renderer!: Renderer;
   private mesh: ObjMesh | null = null;
   private hull: HullShape | null = null;
   /** The last CPU copy of the water, for context-loss restore, as the GPU holds it. */

@@ -10,11 +10,6 @@ export const STEP_SECONDS = 1 / 60;
  * from freezing the page for minutes; loop over calls for longer runs.
  */
 export const MAX_STEPS_PER_CALL = 3600;
-/**
- * Longest frame time taken into account. A tab that was in the background hands back seconds
- * at once; running all of them would freeze the page, so the clock drops what is beyond this.
- */
-export const MAX_FRAME_SECONDS = 0.25;
 
 /**
  * The most steps one real-time frame runs. Catching up on real time with more makes a slow
@@ -28,22 +23,21 @@ export const MAX_STEPS_PER_FRAME = 3;
 export class FixedStepClock {
   private accumulator = 0;
   readonly stepSeconds: number;
-  readonly maxFrameSeconds: number;
   readonly maxStepsPerFrame: number;
   /** Steps the last advance() gave. */
   lastSteps = 0;
   /** Seconds of frames since the clock last let time go that it could not run. */
   private sinceDropS = Infinity;
 
-  constructor(stepSeconds = STEP_SECONDS, maxFrameSeconds = MAX_FRAME_SECONDS, maxStepsPerFrame = MAX_STEPS_PER_FRAME) {
+  constructor(stepSeconds = STEP_SECONDS, maxStepsPerFrame = MAX_STEPS_PER_FRAME) {
     this.stepSeconds = stepSeconds;
-    this.maxFrameSeconds = maxFrameSeconds;
     this.maxStepsPerFrame = maxStepsPerFrame;
   }
 
   /** Adds one frame's elapsed time and returns how many whole steps are now due (at most maxStepsPerFrame). */
   advance(frameSeconds: number): number {
-    const dt = Number.isFinite(frameSeconds) ? Math.min(Math.max(frameSeconds, 0), this.maxFrameSeconds) : 0;
+    // A tab back from the background hands over seconds at once: the step cap below lets them go.
+    const dt = Number.isFinite(frameSeconds) ? Math.max(frameSeconds, 0) : 0;
     this.accumulator += dt;
     // A small epsilon keeps 1/60 s frames from flip-flopping between 0 and 2 steps.
     let steps = Math.floor(this.accumulator / this.stepSeconds + 1e-6);

@@ -160,6 +160,26 @@ export async function checkGl(page: Page, { canvas = 'live' }: { canvas?: 'live'
   return problems;
 }
 
+declare global {
+  /**
+   * In the page: runs `f` and says what became of it, 'accepted' or '<error name>: <message>',
+   * so a test can check a refused call's exact words.
+   */
+  function wfAttempt(f: () => void): string;
+}
+
+/** Puts wfAttempt on the page before its scripts run (page functions cannot import). */
+function defineAttempt(): void {
+  (globalThis as { wfAttempt?: (f: () => void) => string }).wfAttempt = (f) => {
+    try {
+      f();
+      return 'accepted';
+    } catch (e) {
+      return `${(e as Error).name}: ${(e as Error).message}`;
+    }
+  };
+}
+
 export const test = base.extend<Fixtures>({
   problems: async ({ page }, use) => {
     const problems: string[] = [];
@@ -183,6 +203,7 @@ export const test = base.extend<Fixtures>({
   glCheck: [
     async ({ page, problems }, use, testInfo) => {
       await page.addInitScript(recordContexts, REGISTRY);
+      await page.addInitScript(defineAttempt);
       await use();
       const declared = testInfo.annotations.some((a) => a.type === NO_CANVAS);
       // A test whose body failed (or skipped) may have stopped anywhere: its GL errors still count.

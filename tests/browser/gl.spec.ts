@@ -8,20 +8,12 @@ test.describe('uniforms through the program reflection', () => {
       type P = { use(): P; float(n: string, v: number): P; vec3(n: string, x: number, y: number, z: number): P };
       const wf = window.wakefield as unknown as { gpu: { sim: { stepProgram: P } } };
       const p = wf.gpu.sim.stepProgram.use();
-      const attempt = (f: () => void) => {
-        try {
-          f();
-          return 'accepted';
-        } catch (e) {
-          return `${(e as Error).name}: ${(e as Error).message}`;
-        }
-      };
       return {
-        right: attempt(() => p.float('uDt', 1 / 60)),
-        misspelled: attempt(() => p.float('uDtt', 1 / 60)),
-        wrongType: attempt(() => p.vec3('uDt', 1, 2, 3)),
+        right: wfAttempt(() => p.float('uDt', 1 / 60)),
+        misspelled: wfAttempt(() => p.float('uDtt', 1 / 60)),
+        wrongType: wfAttempt(() => p.vec3('uDt', 1, 2, 3)),
         // Declared in sim-step.frag but used only by the forcing variant: inactive here.
-        dropped: attempt(() => p.float('uKernel', 0)),
+        dropped: wfAttempt(() => p.float('uKernel', 0)),
       };
     });
     expect(r.right).toBe('accepted');

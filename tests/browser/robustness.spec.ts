@@ -64,30 +64,22 @@ test.describe('values that are finite but absurd', () => {
     await expectReady(page);
     const r = await page.evaluate(() => {
       const wf = window.wakefield!;
-      const attempt = (f: () => void) => {
-        try {
-          f();
-          return 'accepted';
-        } catch (e) {
-          return `${(e as Error).name}: ${(e as Error).message}`;
-        }
-      };
       wf.setBoat({ x: 1, z: 2, headingRad: 0.5, speedMps: 3, throttle: 0.25 });
       const before = wf.boat;
       const camBefore = wf.camera;
       const out = {
-        speed: attempt(() => wf.setBoat({ speedMps: 1e6 })),
-        far: attempt(() => wf.setBoat({ x: 1e308 })),
-        partial: attempt(() => wf.setBoat({ x: 5, z: NaN })),
-        throttle: attempt(() => wf.setBoat({ throttle: 2 })),
-        unknown: attempt(() => wf.setBoat({ speed: 3 } as never)),
-        nul: attempt(() => wf.setBoat(null as never)),
-        pitch: attempt(() => wf.setCamera({ yawRad: 1, pitchRad: 3 })),
-        distance: attempt(() => wf.setCamera({ distanceM: 1000 })),
-        mode: attempt(() => wf.setCamera({ mode: 'top' as never, yawRad: 1 })),
-        camNull: attempt(() => wf.setCamera(undefined as never)),
-        stepHuge: attempt(() => wf.step(100000)),
-        stepFraction: attempt(() => wf.step(1.5)),
+        speed: wfAttempt(() => wf.setBoat({ speedMps: 1e6 })),
+        far: wfAttempt(() => wf.setBoat({ x: 1e308 })),
+        partial: wfAttempt(() => wf.setBoat({ x: 5, z: NaN })),
+        throttle: wfAttempt(() => wf.setBoat({ throttle: 2 })),
+        unknown: wfAttempt(() => wf.setBoat({ speed: 3 } as never)),
+        nul: wfAttempt(() => wf.setBoat(null as never)),
+        pitch: wfAttempt(() => wf.setCamera({ yawRad: 1, pitchRad: 3 })),
+        distance: wfAttempt(() => wf.setCamera({ distanceM: 1000 })),
+        mode: wfAttempt(() => wf.setCamera({ mode: 'top' as never, yawRad: 1 })),
+        camNull: wfAttempt(() => wf.setCamera(undefined as never)),
+        stepHuge: wfAttempt(() => wf.step(100000)),
+        stepFraction: wfAttempt(() => wf.step(1.5)),
         boatAfter: wf.boat,
         camAfter: wf.camera,
         before,
@@ -122,23 +114,15 @@ test.describe('values that are finite but absurd', () => {
     const r = await page.evaluate(() => {
       const wf = window.wakefield!;
       const w = wf.readWater();
-      const attempt = (f: () => void) => {
-        try {
-          f();
-          return 'accepted';
-        } catch (e) {
-          return `${(e as Error).name}: ${(e as Error).message}`;
-        }
-      };
       const huge = { ...w, height: w.height.slice() };
       huge.height[77] = 3e38;
       const spray = { ...w, spray: w.spray.slice() };
       spray.spray[5] = 2;
       const origin = { ...w, originX: 1e300 };
       const out = {
-        huge: attempt(() => wf.writeWater(huge)),
-        spray: attempt(() => wf.writeWater(spray)),
-        origin: attempt(() => wf.writeWater(origin)),
+        huge: wfAttempt(() => wf.writeWater(huge)),
+        spray: wfAttempt(() => wf.writeWater(spray)),
+        origin: wfAttempt(() => wf.writeWater(origin)),
       };
       // Past the checks, straight into the GPU state (as a driver fault or a future bug might):
       // the step's guard keeps every cell finite, and the rest of the sea is untouched.
@@ -169,23 +153,15 @@ test.describe('values that are finite but absurd', () => {
     await expectReady(page);
     const r = await page.evaluate(() => {
       const Ctor = window.wakefield!.constructor as new (c: unknown, o?: unknown) => { destroy(): void };
-      const attempt = (f: () => void) => {
-        try {
-          f();
-          return 'accepted';
-        } catch (e) {
-          return `${(e as Error).name}: ${(e as Error).message}`;
-        }
-      };
       const with2d = document.createElement('canvas');
       with2d.getContext('2d');
       const withGl1 = document.createElement('canvas');
       withGl1.getContext('webgl');
       return {
-        nul: attempt(() => new Ctor(null)),
-        div: attempt(() => new Ctor(document.createElement('div'))),
-        with2d: attempt(() => new Ctor(with2d, { clock: 'manual' })),
-        withGl1: attempt(() => new Ctor(withGl1, { clock: 'manual' })),
+        nul: wfAttempt(() => new Ctor(null)),
+        div: wfAttempt(() => new Ctor(document.createElement('div'))),
+        with2d: wfAttempt(() => new Ctor(with2d, { clock: 'manual' })),
+        withGl1: wfAttempt(() => new Ctor(withGl1, { clock: 'manual' })),
       };
     });
     expect(r.nul).toMatch(/^TypeError: createWakefield\(canvas\): canvas must be an HTMLCanvasElement .*\(got null\)\.$/);
