@@ -98,7 +98,7 @@ export class GpuBundle {
     try {
       this.timer = new GpuTimer(this.ctx);
       this.tri = new FullscreenTriangle(this.ctx);
-      this.sim = new WaterSim(this.ctx, this.params, this.tri);
+      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
       this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
       if (this.mesh) this.renderer.setBoatMesh(this.mesh);
       if (this.hull) this.sim.hull = this.hull;

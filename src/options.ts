@@ -13,6 +13,7 @@ export interface ResolvedOptions {
   controls: boolean;
   hud: boolean;
   debug: 'none' | 'sim';
+  waves: 'dispersive' | 'springs';
   /** What the chosen quality means, resolved once here and passed down. */
   profile: QualityProfile;
 }
@@ -73,6 +74,7 @@ const SCHEMA: Record<OptionName, Kind> = {
   controls: { type: 'bool' },
   hud: { type: 'bool' },
   debug: { type: 'enum', values: ['none', 'sim'] },
+  waves: { type: 'enum', values: ['dispersive', 'springs'] },
 };
 
 /** Option names, in the order the README lists them. */
@@ -137,6 +139,7 @@ function defaults(): Draft {
     controls: true,
     hud: true,
     debug: 'none',
+    waves: 'dispersive',
   };
 }
 

@@ -17,6 +17,10 @@ import skyColorGlsl from '../shaders/sky-color.glsl?raw';
 import skyDomeGlsl from '../shaders/sky-dome.glsl?raw';
 import tonemapGlsl from '../shaders/tonemap.glsl?raw';
 import waveSpringGlsl from '../shaders/wave-spring.glsl?raw';
+import spectralPreFrag from '../shaders/spectral-pre.frag?raw';
+import fftFrag from '../shaders/fft.frag?raw';
+import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
+import spectralPostFrag from '../shaders/spectral-post.frag?raw';
 import type { ShaderFile } from './gl/shader-source.ts';
 
 const file = (name: string, source: string): ShaderFile => ({ name, source });
@@ -33,6 +37,10 @@ export const SHADERS = {
   simStepFrag: file('sim-step.frag', simStepFrag),
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
   simDebugFrag: file('sim-debug.frag', simDebugFrag),
+  spectralPreFrag: file('spectral-pre.frag', spectralPreFrag),
+  fftFrag: file('fft.frag', fftFrag),
+  spectralRotateFrag: file('spectral-rotate.frag', spectralRotateFrag),
+  spectralPostFrag: file('spectral-post.frag', spectralPostFrag),
 } as const;
 
 export const CHUNKS: Readonly<Record<string, string>> = {

@@ -30,6 +30,12 @@ export interface WakefieldOptions {
   hud?: boolean;
   /** 'sim' draws the simulation's height and spray textures instead of the scene. */
   debug?: 'none' | 'sim';
+  /**
+   * The wave physics: 'dispersive' (the default) is deep water, ω² = g·k, so a boat leaves
+   * Kelvin's 19.5° wake; 'springs' is the report's spring-column membrane (one wave speed,
+   * 3.6 m/s, a Mach cone).
+   */
+  waves?: 'dispersive' | 'springs';
 }
 
 /**

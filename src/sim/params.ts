@@ -31,6 +31,13 @@ export interface SimParams {
   sprayDiffusion: number;
   /** Volume exchange kernel width (cells): displaced water goes to the cells around the hull. */
   displacementSigmaCells: number;
+  /** Gravity (m/s²): deep water's dispersion ω² = g·k (the dispersive mode). */
+  gravityMps2: number;
+  /**
+   * Extra amplitude damping (1/s) of the waves shorter than 4 cells, ramping in quadratically
+   * to this at 2 cells (the dispersive mode): the grid resolves them too poorly to keep.
+   */
+  shortWaveDampingPerS: number;
 }
 
 export function defaultSimParams(size: number): SimParams {
@@ -47,6 +54,8 @@ export function defaultSimParams(size: number): SimParams {
     sprayDecayPerS: 0.9,
     sprayDiffusion: 0.06,
     displacementSigmaCells: 1.2,
+    gravityMps2: 9.81,
+    shortWaveDampingPerS: 3,
   };
 }
 

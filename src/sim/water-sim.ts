@@ -5,6 +5,8 @@ import { PingPong } from '../gl/ping-pong.ts';
 import { Program } from '../gl/program.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
+import { LocalStepper, type StepFrame, type StepTarget, type WaveStepper } from './stepper.ts';
+import { SpectralStepper } from './spectral.ts';
 import { Domain, displacementKernel } from './domain.ts';
 import { DEFAULT_HULL, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
@@ -23,7 +25,7 @@ const STATE_BOUNDS = {
 };
 
 /** A state target: the texture and the framebuffer that writes it. */
-class StateTarget {
+class StateTarget implements StepTarget {
   readonly texture: Texture2D;
   readonly fb: Framebuffer;
   /** The step's passes into it (made once: nothing is allocated per step). */
@@ -50,13 +52,16 @@ class StateTarget {
   }
 }
 
+/** Which wave physics runs: deep water's dispersion (the default) or the report's springs. */
+export type WavesMode = 'dispersive' | 'springs';
+
 /**
  * The water on the GPU. State texture, one RGBA float texel per column:
  *   R height above still water (m) · G vertical velocity (m/s) · B spray (0..1) · A unused.
- * One pass per fixed step (shaders/sim-step.frag) does scrolling, the wave operator, damping,
- * the absorbing border, the hull's forcing and spray, in two draws: the whole domain without the
- * forcing, then a scissored square around the hull with it. Once per frame, `updateSurface()` writes
- * the half-float surface texture the sea renderer samples:
+ * Each fixed step a WaveStepper (src/sim/stepper.ts) writes the next state: the springs' one
+ * pass (shaders/sim-step.frag), or the dispersive FFT step (src/sim/spectral.ts). Both do
+ * scrolling, damping, the absorbing border, the hull's forcing and spray, and keep this layout.
+ * Once per frame, `updateSurface()` writes the half-float surface texture the sea renderer samples:
  *   R height (m) · G ∂h/∂x · B ∂h/∂z · A spray.
  */
 export class WaterSim {
@@ -64,23 +69,22 @@ export class WaterSim {
   /** The read-only face the renderer draws from. */
   readonly view: WaterSurface;
   readonly domain: Domain;
-  readonly operator: WaveOperator;
+  readonly waves: WavesMode;
   readonly surface: Texture2D;
   hull: HullShape = { ...DEFAULT_HULL };
   private readonly ctx: GLContext;
   private readonly state: PingPong<StateTarget>;
   private readonly surfaceFb: Framebuffer;
   private readonly surfacePass: PassState;
-  /** The step without the hull's forcing (the whole domain), and with it (a square around it). */
-  private readonly stepProgram: Program;
-  private readonly forcingProgram: Program;
+  private readonly stepper: WaveStepper;
   private readonly surfaceProgram: Program;
   private readonly tri: FullscreenTriangle;
-  private readonly kernel: Float32Array;
   private readonly now: HullPose = { x: 0, z: 0, headingRad: 0 };
   private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
   /** The forcing draw's scissor box, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
+  /** What the stepper is told each step, reused. */
+  private readonly frame: StepFrame = { shiftX: 0, shiftZ: 0, now: [0, 0, 1, 0], prev: [0, 0, 1, 0], hull: { ...DEFAULT_HULL }, box: null };
   private surfaceDirty = true;
   private readback: Float32Array | null = null;
   /** Texels packed from arrays for an upload (writeWater), reused. */
@@ -90,19 +94,18 @@ export class WaterSim {
   private copyOriginX = 0;
   private copyOriginZ = 0;
 
-  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, operator: WaveOperator = SPRING_OPERATOR) {
+  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(params);
     operator.validate(params);
     this.ctx = ctx;
     this.params = params;
-    this.operator = operator;
+    this.waves = waves;
     this.tri = tri;
     const { gl } = ctx;
     if (params.size > ctx.caps.maxTextureSize) {
       throw new RangeError(`simSize ${params.size} is larger than this GPU's largest texture (${ctx.caps.maxTextureSize}).`);
     }
     this.domain = new Domain(params.size, params.cellSizeM);
-    this.kernel = displacementKernel(params.displacementSigmaCells);
     this.state = new PingPong(new StateTarget(ctx, params.size, 'water state A', this.box), new StateTarget(ctx, params.size, 'water state B', this.box));
     this.surface = new Texture2D(ctx, {
       width: params.size,
@@ -114,12 +117,11 @@ export class WaterSim {
     });
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
     this.surfacePass = { target: this.surfaceFb, depth: false };
-    const chunk = CHUNKS[operator.chunkFile];
-    if (chunk === undefined) throw new Error(`The wave operator '${operator.name}' names ${operator.chunkFile}, which src/shaders.ts does not register.`);
-    const chunks = { ...CHUNKS, 'wave-op.glsl': chunk };
-    this.stepProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 0, ...STATE_BOUNDS } });
-    this.forcingProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simStepFrag, chunks, defines: { FORCING: 1, ...STATE_BOUNDS } });
-    this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks });
+    this.stepper =
+      waves === 'dispersive'
+        ? new SpectralStepper(ctx, params, tri, STATE_BOUNDS)
+        : new LocalStepper(ctx, params, tri, operator, displacementKernel(params.displacementSigmaCells), STATE_BOUNDS);
+    this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks: CHUNKS });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
     const { domain, surface } = this;
     this.view = {
@@ -142,20 +144,7 @@ export class WaterSim {
   }
 
   private setConstantUniforms(): void {
-    const p = this.params;
-    for (const program of [this.stepProgram, this.forcingProgram]) {
-      const prog = program.use();
-      prog
-        .float('uDt', p.dtS)
-        .float('uCellSize', p.cellSizeM)
-        .float('uDamping', p.dampingPerS)
-        .float('uSpongeCells', p.spongeCells)
-        .float('uSpongeRate', p.spongeRatePerS)
-        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
-        .floatv('uKernel', this.kernel);
-      this.operator.setUniforms(prog, p);
-    }
-    this.surfaceProgram.use().float('uCellSize', p.cellSizeM);
+    this.surfaceProgram.use().float('uCellSize', this.params.cellSizeM);
   }
 
   /** Calm water everywhere. */
@@ -176,16 +165,23 @@ export class WaterSim {
    * hull's forcing; the domain first re-centres on the new pose.
    */
   step(x: number, z: number, headingRad: number, prevX: number, prevZ: number, prevHeadingRad: number): void {
-    const { gl } = this.ctx;
     const d = this.domain;
     d.update(x, z);
     d.toLocal(this.now, x, z, headingRad);
     d.toLocal(this.prev, prevX, prevZ, prevHeadingRad);
-    this.ctx.state.apply(this.state.write.pass);
-    const read = this.state.read.texture.handle;
-    this.stepProgram.use().ivec2('uShift', d.shiftX, d.shiftZ).texture('uState', gl.TEXTURE_2D, read);
-    this.tri.draw();
-    // The hull reaches its half length from either pose, and the kernel two cells beyond.
+    const f = this.frame;
+    f.shiftX = d.shiftX;
+    f.shiftZ = d.shiftZ;
+    f.now[0] = this.now.x;
+    f.now[1] = this.now.z;
+    f.now[2] = Math.cos(headingRad);
+    f.now[3] = Math.sin(headingRad);
+    f.prev[0] = this.prev.x;
+    f.prev[1] = this.prev.z;
+    f.prev[2] = Math.cos(prevHeadingRad);
+    f.prev[3] = Math.sin(prevHeadingRad);
+    f.hull = this.hull;
+    // The hull reaches its half length from either pose, and the forcing's kernel two cells beyond.
     const n = this.params.size;
     const cell = this.params.cellSizeM;
     const reach = Math.ceil(this.hull.halfLengthM / cell) + 3;
@@ -194,20 +190,13 @@ export class WaterSim {
     const x1 = Math.min(n, Math.ceil(Math.max(this.now.x, this.prev.x) / cell) + reach + 1);
     const z1 = Math.min(n, Math.ceil(Math.max(this.now.z, this.prev.z) / cell) + reach + 1);
     if (x1 > x0 && z1 > z0) {
-      this.forcingProgram
-        .use()
-        .ivec2('uShift', d.shiftX, d.shiftZ)
-        .vec4('uPoseNow', this.now.x, this.now.z, Math.cos(headingRad), Math.sin(headingRad))
-        .vec4('uPosePrev', this.prev.x, this.prev.z, Math.cos(prevHeadingRad), Math.sin(prevHeadingRad))
-        .vec3('uHull', this.hull.halfLengthM, this.hull.halfBeamM, this.hull.draftM)
-        .texture('uState', gl.TEXTURE_2D, read);
       this.box[0] = x0;
       this.box[1] = z0;
       this.box[2] = x1 - x0;
       this.box[3] = z1 - z0;
-      this.ctx.state.apply(this.state.write.forcingPass);
-      this.tri.draw();
-    }
+      f.box = this.box;
+    } else f.box = null;
+    this.stepper.step(this.state.read, this.state.write, f);
     this.state.swap();
     this.surfaceDirty = true;
   }
@@ -307,8 +296,7 @@ export class WaterSim {
     this.state.dispose();
     this.surfaceFb.dispose();
     this.surface.dispose();
-    this.stepProgram.dispose();
-    this.forcingProgram.dispose();
+    this.stepper.dispose();
     this.surfaceProgram.dispose();
   }
 }

@@ -1,0 +1,63 @@
+#version 300 es
+// Dispersive step, 1 of 4 (src/sim/spectral.ts): real space in. Scrolls the state with the
+// domain, applies the absorbing band, adds the hull's forcing (FORCING 1, a scissored square
+// around it), and packs (height, velocity) as one complex number per cell, two rows per texel,
+// for the FFT (docs/physics.md, "The dispersive step"):
+//   texel (x, y): RG = (h, v) of cell (x, 2y), BA = (h, v) of cell (x, 2y + 1).
+// Cells beyond the real domain (when it is padded up to a power of two) are zero.
+precision highp float;
+precision highp int;
+
+uniform highp sampler2D uState;
+uniform ivec2 uShift;
+uniform int uSize;          // real cells per side (N); the FFT grid may be larger
+uniform float uDt;
+uniform float uCellSize;
+uniform float uSpongeCells;
+uniform float uSpongeRate;
+// Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
+uniform vec4 uPoseNow;
+uniform vec4 uPosePrev;
+
+vec4 fetchState(ivec2 p) {
+  ivec2 n = textureSize(uState, 0);
+  if (p.x < 0 || p.y < 0 || p.x >= n.x || p.y >= n.y) return vec4(0.0);
+  return texelFetch(uState, p, 0);
+}
+
+#include "hull.glsl"
+
+// The hull's depth averaged over the cell (four sub-samples), so the forcing moves smoothly as
+// the hull slides between cell centres instead of switching cells on and off.
+float footprint(vec4 pose, vec2 p) {
+  float q = 0.25 * uCellSize;
+  return 0.25 * (hullDepthAt(pose, p + vec2(-q, -q)) + hullDepthAt(pose, p + vec2(q, -q)) +
+                 hullDepthAt(pose, p + vec2(-q, q)) + hullDepthAt(pose, p + vec2(q, q)));
+}
+
+vec2 cellIn(ivec2 ij) {
+  if (ij.x >= uSize || ij.y >= uSize) return vec2(0.0);
+  vec4 c = fetchState(ij + uShift);
+  // The band's damping ramps up quadratically toward the edge (the same band as the springs').
+  float edge = float(min(min(ij.x, ij.y), min(uSize - 1 - ij.x, uSize - 1 - ij.y)));
+  float band = clamp(1.0 - edge / max(uSpongeCells, 1.0), 0.0, 1.0);
+  float keep = 1.0 - uSpongeRate * band * band * uDt;
+  float h = c.r * keep;
+  float v = c.g * keep;
+#if FORCING
+  // The hull as a pressure source: the water's state is kept relative to the hull's own
+  // depression, so when the hull moves the change of its depth under each cell enters the
+  // waves (docs/physics.md). At rest nothing changes; the sum over the domain is zero when
+  // the whole footprint is inside it, so the volume is kept.
+  vec2 p = vec2(ij) * uCellSize;
+  h += footprint(uPoseNow, p) - footprint(uPosePrev, p);
+#endif
+  return vec2(h, v);
+}
+
+out vec4 outPacked;
+
+void main() {
+  ivec2 t = ivec2(gl_FragCoord.xy);
+  outPacked = vec4(cellIn(ivec2(t.x, 2 * t.y)), cellIn(ivec2(t.x, 2 * t.y + 1)));
+}
