@@ -17,6 +17,8 @@ uniform float uSign;   // −1 forward, +1 inverse (unnormalised)
 
 out vec4 outPacked;
 
+#include "sincos.glsl"
+
 vec2 cmul(vec2 a, vec2 b) {
   return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x);
 }
@@ -32,7 +34,7 @@ void main() {
   vec4 a = texelFetch(uIn, pa, 0);
   vec4 b = texelFetch(uIn, pb, 0);
   float angle = uSign * 3.14159265358979 * float(jl) / float(uNs);
-  vec2 w = vec2(cos(angle), sin(angle));
+  vec2 w = cosSin(angle);
   vec4 wb = vec4(cmul(w, b.xy), cmul(w, b.zw));
   outPacked = upper ? a - wb : a + wb;
 }

@@ -11,6 +11,14 @@ uniform highp sampler2D uState;  // the state before the step (for the spray)
 uniform ivec2 uShift;
 uniform float uDt;
 uniform vec4 uSpray;        // threshold (m/s), growth (1/s per m/s), decay (1/s), diffusion (per step)
+uniform float uCellSize;
+// White water (docs/physics.md): steep slopes' foam (slope threshold, growth per unit of slope
+// beyond it, 1/s), and the hull's own: the stern's trail (growth 1/s at full strength) and the
+// bow's spray at planing speed (growth per m/s the hull's bottom rises into the water).
+uniform vec4 uWhite;
+// Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
+uniform vec4 uPoseNow;
+uniform vec4 uPosePrev;
 // MAX_HEIGHT_M and MAX_SPEED_MPS are defines from src/sim/snapshot.ts's SNAPSHOT_RANGES.
 
 vec4 fetchState(ivec2 p) {
@@ -18,6 +26,8 @@ vec4 fetchState(ivec2 p) {
   if (p.x < 0 || p.y < 0 || p.x >= n.x || p.y >= n.y) return vec4(0.0);
   return texelFetch(uState, p, 0);
 }
+
+#include "hull.glsl"
 
 out vec4 outState;
 
@@ -29,10 +39,32 @@ void main() {
   float v = hv.y;
   ivec2 src = ij + uShift;
   float s0 = fetchState(src).b;
-  float sprayMean = 0.25 * (fetchState(src + ivec2(1, 0)).b + fetchState(src - ivec2(1, 0)).b +
-                            fetchState(src + ivec2(0, 1)).b + fetchState(src - ivec2(0, 1)).b);
+  vec4 xp = fetchState(src + ivec2(1, 0));
+  vec4 xn = fetchState(src - ivec2(1, 0));
+  vec4 zp = fetchState(src + ivec2(0, 1));
+  vec4 zn = fetchState(src - ivec2(0, 1));
+  float sprayMean = 0.25 * (xp.b + xn.b + zp.b + zn.b);
   float s = s0 + uSpray.w * (sprayMean - s0);
   s += uDt * uSpray.y * max(abs(v) - uSpray.x, 0.0);
+  // Foam where the surface is steep: the crests along the wake's arms.
+  float slope = length(vec2(xp.r - xn.r, zp.r - zn.r)) / (2.0 * uCellSize);
+  s += uDt * uWhite.y * max(slope - uWhite.x, 0.0);
+#if FORCING
+  // The hull's white water, in its own frame (forward, starboard), from its motion this step.
+  vec2 p = vec2(ij) * uCellSize;
+  float speed = length(uPoseNow.xy - uPosePrev.xy) / uDt;
+  vec2 r = p - uPoseNow.xy;
+  float fwd = -r.x * uPoseNow.w - r.y * uPoseNow.z;
+  float stb = r.x * uPoseNow.z - r.y * uPoseNow.w;
+  // The stern's churned trail: water the hull and the propeller leave behind it, as wide as
+  // the transom; the spray field then carries, spreads and fades it (the trail widens behind).
+  float aft = (fwd + uHull.x) / max(0.35 * uHull.x, 1e-3);
+  float across = stb / max(0.8 * uHull.y, 1e-3);
+  s += uDt * uWhite.z * smoothstep(1.0, 4.0, speed) * exp(-aft * aft - across * across);
+  // The bow's spray at planing speed: where the bottom meets water it was not in a step ago.
+  float rise = max(hullDepthAt(uPoseNow, p) - hullDepthAt(uPosePrev, p), 0.0) / uDt;
+  s += uDt * uWhite.w * smoothstep(5.0, 9.0, speed) * rise;
+#endif
   s *= 1.0 - uSpray.z * uDt;
   h = isnan(h) || isinf(h) ? 0.0 : clamp(h, -MAX_HEIGHT_M, MAX_HEIGHT_M);
   v = isnan(v) || isinf(v) ? 0.0 : clamp(v, -MAX_SPEED_MPS, MAX_SPEED_MPS);

@@ -18,6 +18,7 @@ uniform float uSpongeRate;
 // Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
 uniform vec4 uPoseNow;
 uniform vec4 uPosePrev;
+// MAX_HEIGHT_M and MAX_SPEED_MPS are defines from src/sim/snapshot.ts's SNAPSHOT_RANGES.
 
 vec4 fetchState(ivec2 p) {
   ivec2 n = textureSize(uState, 0);
@@ -38,6 +39,10 @@ float footprint(vec4 pose, vec2 p) {
 vec2 cellIn(ivec2 ij) {
   if (ij.x >= uSize || ij.y >= uSize) return vec2(0.0);
   vec4 c = fetchState(ij + uShift);
+  // One bad cell would reach every cell through the transform: whatever got in (writeWater's
+  // checks stand before it; this is the second line), a NaN or an overflow is calm water here.
+  c.r = isnan(c.r) || isinf(c.r) ? 0.0 : clamp(c.r, -MAX_HEIGHT_M, MAX_HEIGHT_M);
+  c.g = isnan(c.g) || isinf(c.g) ? 0.0 : clamp(c.g, -MAX_SPEED_MPS, MAX_SPEED_MPS);
   // The band's damping ramps up quadratically toward the edge (the same band as the springs').
   float edge = float(min(min(ij.x, ij.y), min(uSize - 1 - ij.x, uSize - 1 - ij.y)));
   float band = clamp(1.0 - edge / max(uSpongeCells, 1.0), 0.0, 1.0);

@@ -19,16 +19,18 @@ uniform float uCellSize;
 uniform float uGravity;
 uniform float uDamping;     // energy damping rate γ (1/s): amplitudes decay at γ/2
 uniform vec2 uShortWaves;   // extra amplitude damping (1/s) between 4 and 2 cells per wavelength; k of 4 cells
+uniform float uVolume;      // Σ height over the domain's cells (m): the k = 0 mode, kept exactly
 
 out vec4 outPacked;
 
 const float PI = 3.14159265358979;
 
+#include "sincos.glsl"
+
 vec2 cmul(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
 vec2 conj2(vec2 a) { return vec2(a.x, -a.y); }
 vec2 twiddle(int k, float sign) {
-  float a = sign * 2.0 * PI * float(k) / float(uM);
-  return vec2(cos(a), sin(a));
+  return cosSin(sign * 2.0 * PI * float(k) / float(uM));
 }
 
 // Signed index of a mode (−M/2 … M/2 − 1 folded to the nearer alias) → wavenumber (rad/m).
@@ -44,20 +46,20 @@ vec2 advance(vec2 X, vec2 Xm, float kx, float kz) {
   vec2 V = vec2(Vi.y, -Vi.x);            // divide by i
   float k = length(vec2(kx, kz));
   float omega = sqrt(uGravity * k);
-  float c = cos(omega * uDt);
-  float s = sin(omega * uDt);
+  vec2 turn = cosSin(omega * uDt);
+  float c = turn.x;
+  float s = turn.y;
   // sin(ωΔ)/ω, its limit Δ at k = 0 (the mean level, which only the mean velocity moves).
   float sOverOmega = omega > 1e-6 ? s / omega : uDt;
   float over = clamp((k - uShortWaves.y) / uShortWaves.y, 0.0, 1.0);
   float decay = exp(-(0.5 * uDamping + uShortWaves.x * over * over) * uDt);
-  // The mean level (k = 0) is the water's volume, not a wave: it is never damped.
-  float decayH = k > 0.0 ? decay : 1.0;
-  vec2 H2 = decayH * (c * H + sOverOmega * V);
+  vec2 H2 = decay * (c * H + sOverOmega * V);
   vec2 V2 = decay * (-omega * s * H + c * V);
-  // Nor can the mean surface move up or down (the water is incompressible): the absorbing band,
-  // damping the far field's rise around a falling crest, would otherwise leave a mean velocity
-  // that lowers the whole sea step after step.
-  if (k == 0.0) V2 = vec2(0.0);
+  // The mean level is the water's volume, which no step changes (docs/physics.md): the k = 0
+  // mode is set to it, with no mean velocity (the water is incompressible). The absorbing band
+  // damps the far field's rise around every crest, and the hull's sampled footprint sums to a
+  // slightly different volume at each pose; without this both would move the whole sea.
+  if (k == 0.0) return vec2(uVolume, 0.0);
   return H2 + vec2(-V2.y, V2.x);         // H + i·V
 }
 

@@ -21,6 +21,7 @@ import spectralPreFrag from '../shaders/spectral-pre.frag?raw';
 import fftFrag from '../shaders/fft.frag?raw';
 import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
 import spectralPostFrag from '../shaders/spectral-post.frag?raw';
+import sincosGlsl from '../shaders/sincos.glsl?raw';
 import type { ShaderFile } from './gl/shader-source.ts';
 
 const file = (name: string, source: string): ShaderFile => ({ name, source });
@@ -49,6 +50,7 @@ export const CHUNKS: Readonly<Record<string, string>> = {
   'sky-dome.glsl': skyDomeGlsl,
   'tonemap.glsl': tonemapGlsl,
   'hull.glsl': hullGlsl,
+  'sincos.glsl': sincosGlsl,
   // Wave operators (src/sim/wave-operator.ts), each included as 'wave-op.glsl' by the sim step.
   'wave-spring.glsl': waveSpringGlsl,
 };

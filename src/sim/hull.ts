@@ -99,3 +99,21 @@ export function hullFromBounds(b: HullBounds): HullShape {
     draftM: Math.max(0.05, depth),
   };
 }
+
+/**
+ * The cells a step's hull work touches, from either pose (relative to texel (0,0)'s centre):
+ * its half length and three cells beyond (the springs' 5×5 kernel, the stern's trail), as
+ * x0, z0, width, height in cells, into `out`; false when none are inside the n × n domain.
+ */
+export function forcingBox(n: number, cell: number, hull: HullShape, now: HullPose, prev: HullPose, out: [number, number, number, number]): boolean {
+  const reach = Math.ceil(hull.halfLengthM / cell) + 3;
+  const x0 = Math.max(0, Math.floor(Math.min(now.x, prev.x) / cell) - reach);
+  const z0 = Math.max(0, Math.floor(Math.min(now.z, prev.z) / cell) - reach);
+  const x1 = Math.min(n, Math.ceil(Math.max(now.x, prev.x) / cell) + reach + 1);
+  const z1 = Math.min(n, Math.ceil(Math.max(now.z, prev.z) / cell) + reach + 1);
+  out[0] = x0;
+  out[1] = z0;
+  out[2] = x1 - x0;
+  out[3] = z1 - z0;
+  return x1 > x0 && z1 > z0;
+}

@@ -38,6 +38,14 @@ export interface SimParams {
    * to this at 2 cells (the dispersive mode): the grid resolves them too poorly to keep.
    */
   shortWaveDampingPerS: number;
+  /** White water (the dispersive mode): foam grows where the slope passes this (dimensionless)… */
+  foamSlope: number;
+  /** …at this rate per unit of slope beyond it (1/s); */
+  foamGrowthPerS: number;
+  /** the stern's trail grows at this rate at full strength (1/s, from 4 m/s); */
+  trailGrowthPerS: number;
+  /** the bow's spray at planing speed, per m/s the hull's bottom moves down into the water. */
+  bowSprayGrowth: number;
 }
 
 export function defaultSimParams(size: number): SimParams {
@@ -56,6 +64,10 @@ export function defaultSimParams(size: number): SimParams {
     displacementSigmaCells: 1.2,
     gravityMps2: 9.81,
     shortWaveDampingPerS: 3,
+    foamSlope: 0.22,
+    foamGrowthPerS: 12,
+    trailGrowthPerS: 3,
+    bowSprayGrowth: 1.5,
   };
 }
 

@@ -7,20 +7,7 @@ import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 import type { SimParams } from './params.ts';
 import type { StepFrame, StepTarget, WaveStepper } from './stepper.ts';
-
-/** The FFT grid: the smallest power of two holding the domain (the rest is zero padding). */
-export function fftSize(n: number): number {
-  let m = 1;
-  while (m < n) m *= 2;
-  return m;
-}
-
-/** Stage spans of a radix-2 Stockham transform of length `len`: 1, 2, 4, … len/2. */
-export function stockhamSpans(len: number): number[] {
-  const spans: number[] = [];
-  for (let ns = 1; ns < len; ns *= 2) spans.push(ns);
-  return spans;
-}
+import { fftSize, shortWaveK, stockhamSpans } from './spectral-grid.ts';
 
 /** A packed complex texture (M × M/2, two complex numbers a texel) and its framebuffer. */
 class Work {
@@ -74,6 +61,7 @@ export class SpectralStepper implements WaveStepper {
   private readonly fft: Program;
   private readonly rotate: Program;
   private readonly post: Program;
+  private readonly postForcing: Program;
   private readonly rowSpans: number[];
   private readonly colSpans: number[];
   /** The forcing draw's scissor box in packed texels, reused. */
@@ -86,11 +74,12 @@ export class SpectralStepper implements WaveStepper {
     this.a = new Work(ctx, m, 'spectral A', this.box);
     this.b = new Work(ctx, m, 'spectral B', this.box);
     const vert = SHADERS.fullscreenVert;
-    this.pre = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 0 } });
-    this.preForcing = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 1 } });
+    this.pre = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
+    this.preForcing = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
     this.fft = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS });
     this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS });
-    this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: bounds });
+    this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
+    this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
     this.rowSpans = stockhamSpans(m);
     this.colSpans = stockhamSpans(m / 2);
     for (const prog of [this.pre, this.preForcing]) {
@@ -110,7 +99,14 @@ export class SpectralStepper implements WaveStepper {
       .float('uGravity', p.gravityMps2)
       .float('uDamping', p.dampingPerS)
       .vec2('uShortWaves', p.shortWaveDampingPerS, shortWaveK(p));
-    this.post.use().float('uDt', p.dtS).vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion);
+    for (const prog of [this.post, this.postForcing]) {
+      prog
+        .use()
+        .float('uDt', p.dtS)
+        .float('uCellSize', p.cellSizeM)
+        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
+        .vec4('uWhite', p.foamSlope, p.foamGrowthPerS, p.trailGrowthPerS, p.bowSprayGrowth);
+    }
   }
 
   step(read: StepTarget, write: StepTarget, f: StepFrame): void {
@@ -154,7 +150,7 @@ export class SpectralStepper implements WaveStepper {
     for (const ns of this.colSpans) stage(1, m / 4, ns, -1);
     // 3. Every mode turns at its own frequency.
     state.apply(dst.pass);
-    this.rotate.use().texture('uIn', gl.TEXTURE_2D, src.texture.handle);
+    this.rotate.use().float('uVolume', f.volume).texture('uIn', gl.TEXTURE_2D, src.texture.handle);
     tri.draw();
     [src, dst] = [dst, src];
     // 4. Inverse transform, columns first, then real space out.
@@ -167,21 +163,28 @@ export class SpectralStepper implements WaveStepper {
       .texture('uPacked', gl.TEXTURE_2D, src.texture.handle)
       .texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
+    if (f.box) {
+      this.postForcing
+        .use()
+        .ivec2('uShift', f.shiftX, f.shiftZ)
+        .vec4('uPoseNow', f.now[0], f.now[1], f.now[2], f.now[3])
+        .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
+        .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM)
+        .texture('uPacked', gl.TEXTURE_2D, src.texture.handle)
+        .texture('uState', gl.TEXTURE_2D, readTex);
+      state.apply(write.forcingPass);
+      tri.draw();
+    }
   }
 
   /** Passes a step draws (for the stats and the docs' cost table). */
   get passes(): number {
-    return 3 + 2 * (this.rowSpans.length + this.colSpans.length);
+    return 5 + 2 * (this.rowSpans.length + this.colSpans.length);
   }
 
   dispose(): void {
     this.a.dispose();
     this.b.dispose();
-    for (const prog of [this.pre, this.preForcing, this.fft, this.rotate, this.post]) prog.dispose();
+    for (const prog of [this.pre, this.preForcing, this.fft, this.rotate, this.post, this.postForcing]) prog.dispose();
   }
-}
-
-/** The wavenumber of a wave 4 cells long: above it, the short-wave damping ramps in. */
-export function shortWaveK(p: SimParams): number {
-  return (2 * Math.PI) / (4 * p.cellSizeM);
 }

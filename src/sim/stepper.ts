@@ -29,6 +29,8 @@ export interface StepFrame {
   hull: HullShape;
   /** Cells the hull reaches from either pose, x0, z0, width, height; null when none are inside. */
   box: [number, number, number, number] | null;
+  /** Σ height over the cells (m), the volume a step keeps where the operator can (dispersive). */
+  volume: number;
 }
 
 /**

@@ -8,7 +8,7 @@ import { CHUNKS, SHADERS } from '../shaders.ts';
 import { LocalStepper, type StepFrame, type StepTarget, type WaveStepper } from './stepper.ts';
 import { SpectralStepper } from './spectral.ts';
 import { Domain, displacementKernel } from './domain.ts';
-import { DEFAULT_HULL, type HullPose, type HullShape } from './hull.ts';
+import { DEFAULT_HULL, forcingBox, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 import type { WaterSnapshot } from '../types.ts';
@@ -84,7 +84,7 @@ export class WaterSim {
   /** The forcing draw's scissor box, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
   /** What the stepper is told each step, reused. */
-  private readonly frame: StepFrame = { shiftX: 0, shiftZ: 0, now: [0, 0, 1, 0], prev: [0, 0, 1, 0], hull: { ...DEFAULT_HULL }, box: null };
+  private readonly frame: StepFrame = { shiftX: 0, shiftZ: 0, now: [0, 0, 1, 0], prev: [0, 0, 1, 0], hull: { ...DEFAULT_HULL }, box: null, volume: 0 };
   private surfaceDirty = true;
   private readback: Float32Array | null = null;
   /** Texels packed from arrays for an upload (writeWater), reused. */
@@ -150,6 +150,7 @@ export class WaterSim {
   /** Calm water everywhere. */
   clear(): void {
     for (const t of [this.state.read, this.state.write]) this.ctx.state.clear(t.fb, 0, 0, 0, 0, false);
+    this.frame.volume = 0;
     this.surfaceDirty = true;
     this.copy.cancel();
   }
@@ -181,21 +182,7 @@ export class WaterSim {
     f.prev[2] = Math.cos(prevHeadingRad);
     f.prev[3] = Math.sin(prevHeadingRad);
     f.hull = this.hull;
-    // The hull reaches its half length from either pose, and the forcing's kernel two cells beyond.
-    const n = this.params.size;
-    const cell = this.params.cellSizeM;
-    const reach = Math.ceil(this.hull.halfLengthM / cell) + 3;
-    const x0 = Math.max(0, Math.floor(Math.min(this.now.x, this.prev.x) / cell) - reach);
-    const z0 = Math.max(0, Math.floor(Math.min(this.now.z, this.prev.z) / cell) - reach);
-    const x1 = Math.min(n, Math.ceil(Math.max(this.now.x, this.prev.x) / cell) + reach + 1);
-    const z1 = Math.min(n, Math.ceil(Math.max(this.now.z, this.prev.z) / cell) + reach + 1);
-    if (x1 > x0 && z1 > z0) {
-      this.box[0] = x0;
-      this.box[1] = z0;
-      this.box[2] = x1 - x0;
-      this.box[3] = z1 - z0;
-      f.box = this.box;
-    } else f.box = null;
+    f.box = forcingBox(this.params.size, this.params.cellSizeM, this.hull, this.now, this.prev, this.box) ? this.box : null;
     this.stepper.step(this.state.read, this.state.write, f);
     this.state.swap();
     this.surfaceDirty = true;
@@ -286,6 +273,15 @@ export class WaterSim {
     // FLOAT data is accepted for both RGBA32F and RGBA16F textures.
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, n, gl.RGBA, gl.FLOAT, texels);
     gl.bindTexture(gl.TEXTURE_2D, null);
+    // The volume the dispersive step keeps: the water's, as written (in double precision), each
+    // cell as the step will read it (a non-finite one as calm, the rest within the bounds).
+    const max = SNAPSHOT_RANGES.height.max;
+    let volume = 0;
+    for (let k = 0; k < n * n * 4; k += 4) {
+      const h = texels[k]!;
+      if (Number.isFinite(h)) volume += Math.min(Math.max(h, -max), max);
+    }
+    this.frame.volume = volume;
     this.surfaceDirty = true;
     // A copy in flight holds the water this replaced.
     this.copy.cancel();

@@ -7,6 +7,7 @@ import { hullFromBounds } from '../../src/sim/hull.ts';
 import { parseObj } from '../../src/model/obj.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
 import { ReferenceSim } from '../../src/sim/reference.ts';
+import { SpectralReference } from '../../src/sim/spectral-reference.ts';
 
 // Tests on read-back data: the water's numbers, not only its picture.
 
@@ -55,13 +56,22 @@ function maxAbsNear(s: Snap, x: number, z: number, radius: number): number {
   return m;
 }
 
-/** Discrete wave energy per unit density: ½Σv² + ½c²Σ|∇h|² (cell area factored out). */
-function energy(s: Snap, c: number): number {
+/**
+ * Discrete wave energy per unit density (cell area factored out). Springs: ½Σv² + ½c²Σ|∇h|².
+ * Deep water: a wave carries as much kinetic energy (in the whole column below it, which the
+ * surface velocity alone does not give) as potential, ½gΣh², so the total is gΣh².
+ */
+function energy(s: Snap, mode: Mode): number {
   const n = s.size;
+  const c = defaultSimParams(n).waveSpeedMps;
   let e = 0;
   for (let j = 0; j < n - 1; j++) {
     for (let i = 0; i < n - 1; i++) {
       const k = j * n + i;
+      if (mode === 'dispersive') {
+        e += 9.81 * s.height[k] ** 2;
+        continue;
+      }
       const gx = (s.height[k + 1] - s.height[k]) / s.cellSizeM;
       const gz = (s.height[k + n] - s.height[k]) / s.cellSizeM;
       e += 0.5 * s.velocity[k] ** 2 + 0.5 * c * c * (gx * gx + gz * gz);
@@ -70,12 +80,14 @@ function energy(s: Snap, c: number): number {
   return e;
 }
 
+type Mode = 'dispersive' | 'springs';
+
 const volume = (s: Snap): number => s.height.reduce((a, h) => a + h, 0) * s.cellSizeM * s.cellSizeM;
 
-test.describe('water simulation', () => {
+for (const mode of ['dispersive', 'springs'] as const) test.describe(`water simulation (${mode})`, () => {
   test('the GPU step matches the CPU reference, scrolling and forcing included', async ({ page, open }) => {
     const size = 64;
-    await open({ clock: 'manual', quality: 'low', simSize: size, hud: false, controls: false });
+    await open({ clock: 'manual', quality: 'low', simSize: size, hud: false, controls: false, waves: mode });
     await expectReady(page);
     // Drive the same boat on both sides: the Boat and Domain classes are the page's own code.
     const schedule = [
@@ -87,7 +99,7 @@ test.describe('water simulation', () => {
     // The footprint the page takes from the boat model's outer hull.
     const mesh = parseObj(readFileSync('public/models/boat.obj', 'utf8'), 'boat.obj');
     const hull = hullFromBounds(mesh.groupBounds('outer_hull')!);
-    const ref = new ReferenceSim(params);
+    const ref = mode === 'springs' ? new ReferenceSim(params) : new SpectralReference(params);
     const boat = new Boat();
     const domain = new Domain(size, params.cellSizeM);
     domain.reset(0, 0);
@@ -123,7 +135,7 @@ test.describe('water simulation', () => {
   });
 
   test('a moving boat leaves waves behind it and calm water far ahead', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false });
+    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false, waves: mode });
     await run(page, 480, { throttle: 1 });
     const s = await snap(page);
     const { x, z } = s.boat;
@@ -133,7 +145,11 @@ test.describe('water simulation', () => {
     const ahead = maxAbsNear(s, x, z - 20, 6);
     console.log(`behind ${behind.toFixed(4)} m, ahead ${ahead.toExponential(2)} m`);
     expect(behind).toBeGreaterThan(0.02);
-    expect(ahead).toBeLessThan(1e-4);
+    // Springs: no wave runs faster than 3.6 m/s, so nothing is ahead. Deep water: no wave either
+    // (tests/browser/wake-physics.spec.ts measures the energy), but a pressure moving over deep
+    // water lifts the water ahead of it a little without a wave (the local, non-radiating part
+    // of its response, falling off with distance): millimetres at 20 m.
+    expect(ahead).toBeLessThan(mode === 'springs' ? 1e-4 : behind / 20);
     // The V: at 15 m behind, the wake's arms are near ±15·tan(asin(c/U)) and outside them it is calm.
     const outside = maxAbsNear(s, x + 12, z + 15, 2);
     expect(outside).toBeLessThan(behind / 20);
@@ -149,16 +165,15 @@ test.describe('water simulation', () => {
   });
 
   test('a boat at rest settles to calm: the energy decays', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false });
-    const c = defaultSimParams(128).waveSpeedMps;
+    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false, waves: mode });
     await run(page, 120, { throttle: 1 });
     await run(page, 1, { throttle: 0, speedMps: 0 });
     const energies: number[] = [];
     for (let i = 0; i < 8; i++) {
-      energies.push(energy(await snap(page), c));
+      energies.push(energy(await snap(page), mode));
       await run(page, 300);
     }
-    const last = energy(await snap(page), c);
+    const last = energy(await snap(page), mode);
     console.log(`energy every 5 s: ${[...energies, last].map((e) => e.toExponential(2)).join(', ')}`);
     expect(energies[0]).toBeGreaterThan(0);
     for (let i = 1; i < energies.length; i++) expect(energies[i]).toBeLessThan(energies[i - 1]);
@@ -171,7 +186,7 @@ test.describe('water simulation', () => {
 
   test('20 000 steps circling at full throttle stay finite and bounded', async ({ page, open }) => {
     test.setTimeout(300_000);
-    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false });
+    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false, waves: mode });
     await run(page, 0, { throttle: 1, rudder: 0.8 });
     const peaks: { h: number; v: number; s: number; vol: number }[] = [];
     for (let i = 0; i < 10; i++) {
@@ -206,7 +221,7 @@ test.describe('water simulation', () => {
 
   test('after three domain-widths the wake just behind the boat still follows its path', async ({ page, open }) => {
     const size = 64; // 32 m across: the boat crosses it three times in ~100 m
-    await open({ clock: 'manual', quality: 'low', simSize: size, hud: false, controls: false });
+    await open({ clock: 'manual', quality: 'low', simSize: size, hud: false, controls: false, waves: mode });
     // A diagonal course scrolls the domain along both axes.
     const trail = await page.evaluate(() => {
       const wf = window.wakefield!;
@@ -249,7 +264,7 @@ test.describe('water simulation', () => {
   });
 
   test('total water volume stays constant within the stated tolerance', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false });
+    await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false, waves: mode });
     // The hull displaces about 0.9 m³. The forcing hands every cubic metre it pushes down to the
     // cells around, and the wave step conserves the sum, so while the waves are inside the
     // domain the volume is constant to float rounding.
