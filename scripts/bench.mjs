@@ -15,7 +15,7 @@ const args = gpu
 // The heap is read after a forced collection, so what it shows is what stays, not garbage.
 args.push('--js-flags=--expose-gc');
 // WAKEFIELD_BENCH_ONLY=frame,sim,heap,size runs only those parts.
-const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,sim,heap,size').split(','));
+const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,waves,sim,heap,size').split(','));
 // WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
 const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || 'low,medium,high').split(',');
 const port = 4179;
@@ -149,9 +149,47 @@ try {
       await page.close();
     }
   }
-  for (const size of only.has('sim') ? [256, 512, 1024] : []) {
+  // The two wave modes' 'low' frame at 1280×720 (issue 14's cost bound), as peers in one run:
+  // both pages open, rounds of frames alternating between them, so the machine's drift falls
+  // on both alike.
+  if (only.has('waves')) {
+    const pages = {};
+    for (const waves of ['springs', 'dispersive']) {
+      const page = (pages[waves] = await browser.newPage({ viewport: { width: 1280, height: 720 } }));
+      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&waves=${waves}`);
+      await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
+      await page.evaluate(() => {
+        const wf = window.wakefield;
+        wf.setBoat({ throttle: 1, rudder: 0.3 });
+        wf.step(60);
+      });
+    }
+    const ms = { springs: [], dispersive: [] };
+    for (let round = 0; round < 6; round++) {
+      for (const waves of ['springs', 'dispersive']) {
+        const r = await pages[waves].evaluate(() => {
+          const wf = window.wakefield;
+          const gl = wf.canvas.getContext('webgl2');
+          const px = new Uint8Array(4);
+          const out = [];
+          for (let i = 0; i < 6; i++) {
+            const t = performance.now();
+            wf.step(1);
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+            out.push(performance.now() - t);
+          }
+          return out.slice(1);
+        });
+        ms[waves].push(...r);
+      }
+    }
+    for (const p of Object.values(pages)) await p.close();
+    const s = pct(ms.springs, 0.5), d = pct(ms.dispersive, 0.5);
+    emit({ kind: 'waves', viewport: '1280x720', quality: 'low', springsMs: +s.toFixed(1), dispersiveMs: +d.toFixed(1), ratio: +(d / s).toFixed(2) });
+  }
+  for (const [size, waves] of only.has('sim') ? [256, 512, 1024].flatMap((n) => [[n, 'springs'], [n, 'dispersive']]) : []) {
     const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
-    await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&simSize=${size}`);
+    await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&simSize=${size}&waves=${waves}`);
     await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
     const ms = await page.evaluate(() => {
       const wf = window.wakefield;
@@ -169,7 +207,7 @@ try {
       const many = Math.min(run(21), run(21));
       return (many - one) / 20;
     });
-    emit({ kind: 'sim', size, msPerStep: +ms.toFixed(2), cellUpdatesPerS: Math.round((size * size) / (ms / 1000)) });
+    emit({ kind: 'sim', size, waves, msPerStep: +ms.toFixed(2), cellUpdatesPerS: Math.round((size * size) / (ms / 1000)) });
     await page.close();
   }
   if (only.has('heap')) {
@@ -211,7 +249,8 @@ try {
       const timers = Object.keys(r.gpuPassMs).length ? `; GPU timers (ms) ${list(r.gpuPassMs)}` : '';
       console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, buffer uploads ${r.bufferUploads} (${r.bufferKB} KB), texture uploads ${r.textureUploads} (${r.textureKB} KB)${passes}${timers}; start-up ${r.startupMs} ms |`);
     }
-    if (r.kind === 'sim') console.log(`| sim step ${r.size}² | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
+    if (r.kind === 'sim') console.log(`| sim step ${r.size}², ${r.waves} | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
+    if (r.kind === 'waves') console.log(`| frame ${r.quality} ${r.viewport}, springs vs dispersive (alternating) | ${r.springsMs} ms vs ${r.dispersiveMs} ms: ×${r.ratio} |`);
     if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
     if (r.kind === 'size') console.log(`| JS | page ${r.jsKB} KB raw, ${r.jsGzipKB} KB gzipped; library ${r.libKB} KB, ${r.libGzipKB} KB gzipped |`);
   }

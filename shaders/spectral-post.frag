@@ -6,7 +6,10 @@
 precision highp float;
 precision highp int;
 
-uniform highp sampler2D uPacked; // M × M/2: RG = cell (x, 2y), BA = cell (x, 2y + 1)
+// The inverse transform, an R texture (shaders/fft.frag): cell (i, j) is at layer i ≥ M/2,
+// texel (i mod M/2, j / 2), RG for even j and BA for odd.
+uniform highp sampler2DArray uPacked;
+uniform int uM;
 uniform highp sampler2D uState;  // the state before the step (for the spray)
 uniform ivec2 uShift;
 uniform float uDt;
@@ -33,7 +36,8 @@ out vec4 outState;
 
 void main() {
   ivec2 ij = ivec2(gl_FragCoord.xy);
-  vec4 z = texelFetch(uPacked, ivec2(ij.x, ij.y / 2), 0);
+  int l = ij.x >= uM / 2 ? 1 : 0;
+  vec4 z = texelFetch(uPacked, ivec3(ij.x - l * (uM / 2), ij.y / 2, l), 0);
   vec2 hv = (ij.y & 1) == 0 ? z.xy : z.zw;
   float h = hv.x;
   float v = hv.y;
@@ -60,7 +64,7 @@ void main() {
   // the transom; the spray field then carries, spreads and fades it (the trail widens behind).
   float aft = (fwd + uHull.x) / max(0.35 * uHull.x, 1e-3);
   float across = stb / max(0.8 * uHull.y, 1e-3);
-  s += uDt * uWhite.z * smoothstep(1.0, 4.0, speed) * exp(-aft * aft - across * across);
+  s += uDt * uWhite.z * smoothstep(2.0, 7.0, speed) * exp(-aft * aft - across * across);
   // The bow's spray at planing speed: where the bottom meets water it was not in a step ago.
   float rise = max(hullDepthAt(uPoseNow, p) - hullDepthAt(uPosePrev, p), 0.0) / uDt;
   s += uDt * uWhite.w * smoothstep(5.0, 9.0, speed) * rise;

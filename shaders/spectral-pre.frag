@@ -2,8 +2,8 @@
 // Dispersive step, 1 of 4 (src/sim/spectral.ts): real space in. Scrolls the state with the
 // domain, applies the absorbing band, adds the hull's forcing (FORCING 1, a scissored square
 // around it), and packs (height, velocity) as one complex number per cell, two rows per texel,
-// for the FFT (docs/physics.md, "The dispersive step"):
-//   texel (x, y): RG = (h, v) of cell (x, 2y), BA = (h, v) of cell (x, 2y + 1).
+// for the FFT (docs/physics.md, "The dispersive step"), into the two layers of an R texture:
+//   layer l, texel (p, r): RG = (h, v) of cell (p + l·M/2, 2r), BA = the same of cell (p + l·M/2, 2r + 1).
 // Cells beyond the real domain (when it is padded up to a power of two) are zero.
 precision highp float;
 precision highp int;
@@ -11,6 +11,7 @@ precision highp int;
 uniform highp sampler2D uState;
 uniform ivec2 uShift;
 uniform int uSize;          // real cells per side (N); the FFT grid may be larger
+uniform int uM;             // FFT grid cells per side
 uniform float uDt;
 uniform float uCellSize;
 uniform float uSpongeCells;
@@ -60,9 +61,12 @@ vec2 cellIn(ivec2 ij) {
   return vec2(h, v);
 }
 
-out vec4 outPacked;
+layout(location = 0) out vec4 out0;
+layout(location = 1) out vec4 out1;
 
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
-  outPacked = vec4(cellIn(ivec2(t.x, 2 * t.y)), cellIn(ivec2(t.x, 2 * t.y + 1)));
+  int x1 = t.x + uM / 2;
+  out0 = vec4(cellIn(ivec2(t.x, 2 * t.y)), cellIn(ivec2(t.x, 2 * t.y + 1)));
+  out1 = vec4(cellIn(ivec2(x1, 2 * t.y)), cellIn(ivec2(x1, 2 * t.y + 1)));
 }

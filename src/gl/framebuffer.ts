@@ -2,6 +2,7 @@ import { FramebufferError } from '../errors.ts';
 import type { GLContext } from './context.ts';
 import { formatName, type Texture2D } from './texture.ts';
 import type { TextureCube } from './texture-cube.ts';
+import type { TextureArray } from './texture-array.ts';
 
 /**
  * A framebuffer over textures. It checks its own completeness and names the formats when the
@@ -38,6 +39,21 @@ export class Framebuffer {
     this.height = first ? first.height : 0;
     const formats = [...colors.map((t) => formatName(gl, t.desc.internalFormat)), ...(depth ? [formatName(gl, depth.desc.internalFormat)] : [])];
     this.check(formats.join(' + '));
+  }
+
+  /** Attaches every layer of a texture array, layer i as colour attachment i (one pass writes all). */
+  attachLayers(array: TextureArray): void {
+    const { gl } = this.ctx;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
+    const buffers: number[] = [];
+    for (let i = 0; i < array.desc.layers; i++) {
+      gl.framebufferTextureLayer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, array.handle, 0, i);
+      buffers.push(gl.COLOR_ATTACHMENT0 + i);
+    }
+    gl.drawBuffers(buffers);
+    this.width = array.desc.width;
+    this.height = array.desc.height;
+    this.check(`${formatName(gl, array.desc.internalFormat)} × ${array.desc.layers} layers`);
   }
 
   /** Attaches one face of a cube map as colour attachment 0 (for rendering the sky into it). */

@@ -154,7 +154,7 @@ export class Program {
   /** Binds a texture to a sampler uniform; each sampler gets a fixed unit, assigned on first use. */
   texture(name: string, target: number, texture: WebGLTexture | null): this {
     const { gl } = this.ctx;
-    const l = this.location(name, target === gl.TEXTURE_CUBE_MAP ? gl.SAMPLER_CUBE : gl.SAMPLER_2D);
+    const l = this.location(name, target === gl.TEXTURE_CUBE_MAP ? gl.SAMPLER_CUBE : target === gl.TEXTURE_2D_ARRAY ? gl.SAMPLER_2D_ARRAY : gl.SAMPLER_2D);
     if (!l) return this;
     let unit = this.samplerUnits.get(name);
     if (unit === undefined) {

@@ -42,7 +42,7 @@ export interface SimParams {
   foamSlope: number;
   /** …at this rate per unit of slope beyond it (1/s); */
   foamGrowthPerS: number;
-  /** the stern's trail grows at this rate at full strength (1/s, from 4 m/s); */
+  /** the stern's trail grows at this rate at full strength (1/s, from 7 m/s); */
   trailGrowthPerS: number;
   /** the bow's spray at planing speed, per m/s the hull's bottom moves down into the water. */
   bowSprayGrowth: number;

@@ -10,13 +10,6 @@ export function fftSize(n: number): number {
   return m;
 }
 
-/** Stage spans of a radix-2 Stockham transform of length `len`: 1, 2, 4, … len/2. */
-export function stockhamSpans(len: number): number[] {
-  const spans: number[] = [];
-  for (let ns = 1; ns < len; ns *= 2) spans.push(ns);
-  return spans;
-}
-
 /** The wavenumber of a wave 4 cells long: above it, the short-wave damping ramps in. */
 export function shortWaveK(p: SimParams): number {
   return (2 * Math.PI) / (4 * p.cellSizeM);

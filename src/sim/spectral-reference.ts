@@ -97,7 +97,7 @@ export class SpectralReference {
     const stb = rx * cs - rz * sn;
     const aft = (fwd + hull.halfLengthM) / Math.max(0.35 * hull.halfLengthM, 1e-3);
     const across = stb / Math.max(0.8 * hull.halfBeamM, 1e-3);
-    const trail = this.p.trailGrowthPerS * smoothstep(1, 4, speed) * Math.exp(-aft * aft - across * across);
+    const trail = this.p.trailGrowthPerS * smoothstep(2, 7, speed) * Math.exp(-aft * aft - across * across);
     const rise = Math.max(hullDepthAt(hull, now, x, z) - hullDepthAt(hull, prev, x, z), 0) / dt;
     return trail + this.p.bowSprayGrowth * smoothstep(5, 9, speed) * rise;
   }

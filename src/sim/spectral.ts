@@ -3,30 +3,31 @@ import { Framebuffer } from '../gl/framebuffer.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
 import type { PassState } from '../gl/state.ts';
-import { Texture2D } from '../gl/texture.ts';
+import { TextureArray } from '../gl/texture-array.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 import type { SimParams } from './params.ts';
 import type { StepFrame, StepTarget, WaveStepper } from './stepper.ts';
-import { fftSize, shortWaveK, stockhamSpans } from './spectral-grid.ts';
+import { fftSize, shortWaveK } from './spectral-grid.ts';
 
-/** A packed complex texture (M × M/2, two complex numbers a texel) and its framebuffer. */
+/** A two-layer complex texture array and the framebuffer that writes both layers at once. */
 class Work {
-  readonly texture: Texture2D;
+  readonly texture: TextureArray;
   readonly fb: Framebuffer;
   readonly pass: PassState;
   readonly forcingPass: PassState;
-  constructor(ctx: GLContext, m: number, label: string, box: readonly [number, number, number, number]) {
+  constructor(ctx: GLContext, width: number, height: number, label: string, box: readonly [number, number, number, number]) {
     const { gl } = ctx;
     const f32 = ctx.caps.simFormat === 'rgba32f';
-    this.texture = new Texture2D(ctx, {
-      width: m,
-      height: m / 2,
+    this.texture = new TextureArray(ctx, {
+      width,
+      height,
+      layers: 2,
       internalFormat: f32 ? gl.RGBA32F : gl.RGBA16F,
       format: gl.RGBA,
       type: f32 ? gl.FLOAT : gl.HALF_FLOAT,
-      filter: gl.NEAREST,
     });
-    this.fb = new Framebuffer(ctx, label, [this.texture]);
+    this.fb = new Framebuffer(ctx, label);
+    this.fb.attachLayers(this.texture);
     this.pass = { target: this.fb, depth: false };
     this.forcingPass = { target: this.fb, depth: false, scissor: box };
   }
@@ -36,56 +37,73 @@ class Work {
   }
 }
 
+/** shaders/fft.frag's STAGE_KIND. */
+const enum Kind {
+  ForwardRow = 0,
+  ForwardColumn = 1,
+  InverseColumn = 2,
+  InverseRow = 3,
+}
+
 /**
  * Deep water, ω² = g·k, integrated exactly per Fourier mode (docs/physics.md, "The dispersive
  * step"; the choice against iWave and eWave is in docs/architecture.md). Each step:
  *   1. real space in (shaders/spectral-pre.frag): scroll, absorbing band, the hull's forcing,
  *      (height, velocity) packed as one complex number per cell, two rows per texel;
- *   2. forward FFT: log2 M row stages, then log2(M/2) column stages over the even and the odd
- *      rows at once (shaders/fft.frag);
+ *   2. forward FFT, constant geometry (shaders/fft.frag): log2 M row stages on the R textures,
+ *      then log2(M/2) column stages over the even and the odd rows at once on the C textures;
  *   3. every mode turns at its own ω for one step (shaders/spectral-rotate.frag), which also
  *      finishes the column transform and starts the inverse one;
- *   4. inverse FFT, the same stages with the opposite sign, and real space out with the spray
- *      (shaders/spectral-post.frag).
- * Everything outside the FFT (forcing, band, spray, the state's layout) is what the springs'
- * step has, so readWater/writeWater, the copies and the renderer do not know which one runs.
+ *   4. the inverse FFT, the same stages undone in reverse order, and real space out with the
+ *      spray (shaders/spectral-post.frag).
+ * Every FFT stage reads two texels a fragment and writes two (one into each layer), so each
+ * texel is read once a stage. Everything outside the FFT (forcing, band, spray, the state's
+ * layout) is what the springs' step has, so readWater/writeWater, the copies and the renderer
+ * do not know which one runs.
  */
 export class SpectralStepper implements WaveStepper {
   readonly fftSize: number;
   private readonly ctx: GLContext;
   private readonly tri: FullscreenTriangle;
-  private readonly a: Work;
-  private readonly b: Work;
+  /** Rows: M/2 × M/2 (row pairs) × 2 layers. Columns: M × M/4 × 2. Two of each, ping-pong. */
+  private readonly rows: [Work, Work];
+  private readonly cols: [Work, Work];
   private readonly pre: Program;
   private readonly preForcing: Program;
-  private readonly fft: Program;
+  /** shaders/fft.frag's variants, by STAGE_KIND and FIRST. */
+  private readonly stages: Map<string, Program> = new Map();
   private readonly rotate: Program;
   private readonly post: Program;
   private readonly postForcing: Program;
-  private readonly rowSpans: number[];
-  private readonly colSpans: number[];
-  /** The forcing draw's scissor box in packed texels, reused. */
+  private readonly bits: number;
+  /** The forcing draw's scissor box in R texels, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
 
   constructor(ctx: GLContext, p: SimParams, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>) {
     this.ctx = ctx;
     this.tri = tri;
     const m = (this.fftSize = fftSize(p.size));
-    this.a = new Work(ctx, m, 'spectral A', this.box);
-    this.b = new Work(ctx, m, 'spectral B', this.box);
+    this.bits = Math.round(Math.log2(m));
+    this.rows = [new Work(ctx, m / 2, m / 2, 'spectral rows A', this.box), new Work(ctx, m / 2, m / 2, 'spectral rows B', this.box)];
+    this.cols = [new Work(ctx, m, m / 4, 'spectral columns A', this.box), new Work(ctx, m, m / 4, 'spectral columns B', this.box)];
     const vert = SHADERS.fullscreenVert;
     this.pre = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
     this.preForcing = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
-    this.fft = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS });
+    for (const kind of [Kind.ForwardRow, Kind.ForwardColumn, Kind.InverseColumn, Kind.InverseRow]) {
+      for (const first of kind === Kind.InverseColumn ? [0] : [0, 1]) {
+        const prog = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS, defines: { STAGE_KIND: kind, FIRST: first } });
+        prog.use().int('uM', m);
+        this.stages.set(`${kind}${first}`, prog);
+      }
+    }
     this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS });
     this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
     this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
-    this.rowSpans = stockhamSpans(m);
-    this.colSpans = stockhamSpans(m / 2);
     for (const prog of [this.pre, this.preForcing]) {
       prog
         .use()
         .int('uSize', p.size)
+        .int('uM', m)
         .float('uDt', p.dtS)
         .float('uCellSize', p.cellSizeM)
         .float('uSpongeCells', p.spongeCells)
@@ -94,6 +112,7 @@ export class SpectralStepper implements WaveStepper {
     this.rotate
       .use()
       .int('uM', m)
+      .int('uBits', this.bits)
       .float('uDt', p.dtS)
       .float('uCellSize', p.cellSizeM)
       .float('uGravity', p.gravityMps2)
@@ -102,6 +121,7 @@ export class SpectralStepper implements WaveStepper {
     for (const prog of [this.post, this.postForcing]) {
       prog
         .use()
+        .int('uM', m)
         .float('uDt', p.dtS)
         .float('uCellSize', p.cellSizeM)
         .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
@@ -111,18 +131,21 @@ export class SpectralStepper implements WaveStepper {
 
   step(read: StepTarget, write: StepTarget, f: StepFrame): void {
     const { gl } = this.ctx;
+    const A2 = gl.TEXTURE_2D_ARRAY;
     const state = this.ctx.state;
     const tri = this.tri;
     const readTex = read.texture.handle;
-    // 1. Real space in.
-    state.apply(this.a.pass);
+    const m = this.fftSize;
+    // 1. Real space in, into rows[0].
+    state.apply(this.rows[0].pass);
     this.pre.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
     if (f.box) {
-      const [x0, z0, w, h] = f.box;
-      this.box[0] = x0;
+      // Row pairs z0/2 … z1/2; every column, as the hull straddles the two layers' halves.
+      const [, z0, , h] = f.box;
+      this.box[0] = 0;
       this.box[1] = Math.floor(z0 / 2);
-      this.box[2] = w;
+      this.box[2] = m / 2;
       this.box[3] = Math.ceil((z0 + h) / 2) - this.box[1];
       this.preForcing
         .use()
@@ -131,37 +154,33 @@ export class SpectralStepper implements WaveStepper {
         .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
         .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM)
         .texture('uState', gl.TEXTURE_2D, readTex);
-      state.apply(this.a.forcingPass);
+      state.apply(this.rows[0].forcingPass);
       tri.draw();
     }
-    // 2. Forward transform: rows, then the even and odd rows' columns.
-    let src = this.a;
-    let dst = this.b;
-    const stage = (axis: number, half: number, ns: number, sign: number): void => {
-      state.apply(dst.pass);
-      this.fft.use().int('uAxis', axis).int('uHalf', half).int('uNs', ns).float('uSign', sign).texture('uIn', gl.TEXTURE_2D, src.texture.handle);
+    let rowIn = 0;
+    let colIn = 0;
+    const stage = (kind: Kind, s: number, first: boolean, from: Work, to: Work): void => {
+      state.apply(to.pass);
+      this.stages.get(`${kind}${first ? 1 : 0}`)!.use().int('uStage', s).texture('uIn', A2, from.texture.handle);
       tri.draw();
-      const t = src;
-      src = dst;
-      dst = t;
     };
-    const m = this.fftSize;
-    for (const ns of this.rowSpans) stage(0, m / 2, ns, -1);
-    for (const ns of this.colSpans) stage(1, m / 4, ns, -1);
+    // 2. Forward: rows, then columns (the first reads the rows' last output).
+    for (let s = 0; s < this.bits; s++, rowIn ^= 1) stage(Kind.ForwardRow, s, s === 0, this.rows[rowIn], this.rows[rowIn ^ 1]);
+    stage(Kind.ForwardColumn, 0, true, this.rows[rowIn], this.cols[0]);
+    for (let s = 1; s < this.bits - 1; s++, colIn ^= 1) stage(Kind.ForwardColumn, s, false, this.cols[colIn], this.cols[colIn ^ 1]);
     // 3. Every mode turns at its own frequency.
-    state.apply(dst.pass);
-    this.rotate.use().float('uVolume', f.volume).texture('uIn', gl.TEXTURE_2D, src.texture.handle);
+    state.apply(this.cols[colIn ^ 1].pass);
+    this.rotate.use().float('uVolume', f.volume).texture('uIn', A2, this.cols[colIn].texture.handle);
     tri.draw();
-    [src, dst] = [dst, src];
-    // 4. Inverse transform, columns first, then real space out.
-    for (const ns of this.colSpans) stage(1, m / 4, ns, 1);
-    for (const ns of this.rowSpans) stage(0, m / 2, ns, 1);
+    colIn ^= 1;
+    // 4. Inverse: columns, then rows (the first reads the columns' last output), real space out.
+    for (let s = this.bits - 2; s >= 0; s--, colIn ^= 1) stage(Kind.InverseColumn, s, false, this.cols[colIn], this.cols[colIn ^ 1]);
+    stage(Kind.InverseRow, this.bits - 1, true, this.cols[colIn], this.rows[rowIn ^ 1]);
+    rowIn ^= 1;
+    for (let s = this.bits - 2; s >= 0; s--, rowIn ^= 1) stage(Kind.InverseRow, s, false, this.rows[rowIn], this.rows[rowIn ^ 1]);
+    const out = this.rows[rowIn].texture.handle;
     state.apply(write.pass);
-    this.post
-      .use()
-      .ivec2('uShift', f.shiftX, f.shiftZ)
-      .texture('uPacked', gl.TEXTURE_2D, src.texture.handle)
-      .texture('uState', gl.TEXTURE_2D, readTex);
+    this.post.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uPacked', A2, out).texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
     if (f.box) {
       this.postForcing
@@ -170,21 +189,15 @@ export class SpectralStepper implements WaveStepper {
         .vec4('uPoseNow', f.now[0], f.now[1], f.now[2], f.now[3])
         .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
         .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM)
-        .texture('uPacked', gl.TEXTURE_2D, src.texture.handle)
+        .texture('uPacked', A2, out)
         .texture('uState', gl.TEXTURE_2D, readTex);
       state.apply(write.forcingPass);
       tri.draw();
     }
   }
 
-  /** Passes a step draws (for the stats and the docs' cost table). */
-  get passes(): number {
-    return 5 + 2 * (this.rowSpans.length + this.colSpans.length);
-  }
-
   dispose(): void {
-    this.a.dispose();
-    this.b.dispose();
-    for (const prog of [this.pre, this.preForcing, this.fft, this.rotate, this.post, this.postForcing]) prog.dispose();
+    for (const w of [...this.rows, ...this.cols]) w.dispose();
+    for (const prog of [this.pre, this.preForcing, this.rotate, this.post, this.postForcing, ...this.stages.values()]) prog.dispose();
   }
 }

@@ -116,9 +116,11 @@ test.describe('foundation', () => {
   });
 
   test('slow real-time frames run at most three steps each, and stats says time runs slow', async ({ page, open }) => {
-    // 'medium' at 1280×720 takes a few hundred ms a frame in software: far below 60 Hz.
+    // 'medium' at 1280×720 takes a few hundred ms a frame in software: far below 60 Hz. The
+    // springs' 512² step (the dispersive one is several times dearer here) keeps a few frames
+    // within the window on a loaded machine; the loop's policy is the same for both.
     await page.setViewportSize({ width: 1280, height: 720 });
-    await open({ quality: 'medium', hud: false });
+    await open({ quality: 'medium', hud: false, waves: 'springs' });
     const r = await page.evaluate(async () => {
       const wf = window.wakefield!;
       wf.setBoat({ throttle: 1 });

@@ -2,12 +2,13 @@ import { test, expect, expectReady } from './fixtures.ts';
 
 test.describe('uniforms through the program reflection', () => {
   test('a misspelled uniform name or a wrong type is an error naming it; one the compiler dropped is ignored', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', hud: false });
+    // The springs' step program: one program whose uniforms the test knows.
+    await open({ clock: 'manual', quality: 'low', hud: false, waves: 'springs' });
     await expectReady(page);
     const r = await page.evaluate(() => {
       type P = { use(): P; float(n: string, v: number): P; vec3(n: string, x: number, y: number, z: number): P };
-      const wf = window.wakefield as unknown as { gpu: { sim: { stepProgram: P } } };
-      const p = wf.gpu.sim.stepProgram.use();
+      const wf = window.wakefield as unknown as { gpu: { sim: { stepper: { stepProgram: P } } } };
+      const p = wf.gpu.sim.stepper.stepProgram.use();
       return {
         right: wfAttempt(() => p.float('uDt', 1 / 60)),
         misspelled: wfAttempt(() => p.float('uDtt', 1 / 60)),
