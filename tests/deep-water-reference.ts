@@ -1,0 +1,177 @@
+/**
+ * Exact linear deep-water solutions on a periodic grid, computed by FFT: what a perfect
+ * dispersive solver (ω² = g·k for every wavenumber the grid holds) would show. The unit tests
+ * run tests/wake-analysis.ts on them to check that the physics tests' thresholds are met by the
+ * right physics at the sim's resolution (0.5 m cells), not only by idealised formulas.
+ *
+ * Fields come in readWater()'s layout (row-major, i along +x, j along +z).
+ */
+import { G, type Pose, type WaterField } from './wake-analysis.ts';
+import { hullDepth, type HullShape } from '../src/sim/hull.ts';
+import { displacementKernel } from '../src/sim/domain.ts';
+
+/** In-place radix-2 FFT of (re, im), length a power of two; `inverse` includes the 1/n. */
+export function fft(re: Float64Array, im: Float64Array, inverse = false): void {
+  const n = re.length;
+  if (n & (n - 1)) throw new RangeError(`fft: length ${n} is not a power of two`);
+  for (let i = 1, j = 0; i < n; i++) {
+    let bit = n >> 1;
+    for (; j & bit; bit >>= 1) j ^= bit;
+    j ^= bit;
+    if (i < j) {
+      [re[i], re[j]] = [re[j], re[i]];
+      [im[i], im[j]] = [im[j], im[i]];
+    }
+  }
+  for (let len = 2; len <= n; len <<= 1) {
+    const ang = ((inverse ? 2 : -2) * Math.PI) / len;
+    const wr = Math.cos(ang), wi = Math.sin(ang);
+    for (let s = 0; s < n; s += len) {
+      let cr = 1, ci = 0;
+      for (let k = 0; k < len >> 1; k++) {
+        const a = s + k, b = a + (len >> 1);
+        const xr = re[b] * cr - im[b] * ci, xi = re[b] * ci + im[b] * cr;
+        re[b] = re[a] - xr;
+        im[b] = im[a] - xi;
+        re[a] += xr;
+        im[a] += xi;
+        const t = cr * wr - ci * wi;
+        ci = cr * wi + ci * wr;
+        cr = t;
+      }
+    }
+  }
+  if (inverse) for (let i = 0; i < n; i++) (re[i] /= n), (im[i] /= n);
+}
+
+/** 2-D FFT of an n × n row-major array, in place. */
+export function fft2(re: Float64Array, im: Float64Array, n: number, inverse = false): void {
+  const r = new Float64Array(n), q = new Float64Array(n);
+  for (let j = 0; j < n; j++) {
+    const row = j * n;
+    r.set(re.subarray(row, row + n));
+    q.set(im.subarray(row, row + n));
+    fft(r, q, inverse);
+    re.set(r, row);
+    im.set(q, row);
+  }
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < n; j++) (r[j] = re[j * n + i]), (q[j] = im[j * n + i]);
+    fft(r, q, inverse);
+    for (let j = 0; j < n; j++) (re[j * n + i] = r[j]), (im[j * n + i] = q[j]);
+  }
+}
+
+/** The wavenumber (rad/m) of FFT bin m of n at spacing dx. */
+const waveNumber = (m: number, n: number, dx: number): number => ((m < n / 2 ? m : m - n) * 2 * Math.PI) / (n * dx);
+
+export interface ReferenceField extends WaterField {
+  height: Float32Array;
+  velocity: Float32Array;
+}
+
+/**
+ * Cauchy–Poisson: a Gaussian hump h₀ = A·exp(−r²/2σ²) let go from rest at cell (ci, cj), t
+ * seconds later: every Fourier mode is ĥ₀(k)·cos(√(g|k|)·t). The domain is periodic, so keep t
+ * short enough that what matters has not come round (the long waves, faint, go first).
+ */
+export function cauchyPoissonField(o: { size: number; cellSizeM: number; amplitudeM: number; sigmaM: number; tS: number; ci: number; cj: number }): ReferenceField {
+  const { size: n, cellSizeM: dx } = o;
+  const re = new Float64Array(n * n), im = new Float64Array(n * n);
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i < n; i++) {
+      const r2 = ((i - o.ci) ** 2 + (j - o.cj) ** 2) * dx * dx;
+      re[j * n + i] = o.amplitudeM * Math.exp(-r2 / (2 * o.sigmaM * o.sigmaM));
+    }
+  }
+  fft2(re, im, n);
+  const vr = new Float64Array(n * n), vi = new Float64Array(n * n);
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i < n; i++) {
+      const k = j * n + i;
+      const w = Math.sqrt(G * Math.hypot(waveNumber(i, n, dx), waveNumber(j, n, dx)));
+      const c = Math.cos(w * o.tS), s = Math.sin(w * o.tS);
+      vr[k] = -w * s * re[k];
+      vi[k] = -w * s * im[k];
+      re[k] *= c;
+      im[k] *= c;
+    }
+  }
+  fft2(re, im, n, true);
+  fft2(vr, vi, n, true);
+  return { size: n, cellSizeM: dx, originX: -o.ci * dx, originZ: -o.cj * dx, height: Float32Array.from(re), velocity: Float32Array.from(vr) };
+}
+
+/**
+ * The steady wake of a hull-shaped pressure patch moving at U on deep water, in the frame that
+ * moves with it: the boat at world (0, 0), heading 0 (moving along −z), at cell (size/2, boatJ).
+ * The pressure (over density) is g × the hull's depth, which alone would press a hull-shaped
+ * dent; Fourier mode k then answers as a damped oscillator forced at the frequency U·k_z at
+ * which the moving patch passes it:
+ *   ĥ = −|k|·P̂ / (g|k| − U²k_z² + 2iμU·k_z),   v̂ = iU·k_z·ĥ,
+ * μ a small damping rate (1/s) that stands for the radiation condition (waves trail the source)
+ * and keeps what leaves the periodic domain behind from coming back in ahead.
+ *
+ * `forcing: 'displacement'` forces the water as the sim's step does instead (shaders/sim-step.frag):
+ * the hull's depth d pushes the surface down and hands the volume to the cells around through
+ * the 5×5 kernel K, an imposed displacement q = K∗d − d carried along with the hull. With
+ * h' = v + q', v' = −g|k|·h − 2μv, a mode answers as
+ *   ĥ = q̂·s(s + 2μ) / (s² + 2μs + g|k|),   s = iU·k_z,
+ * the same waves as the pressure's on the resonance curve (g|k| = U²k_z²) but weighted by
+ * K̂ − 1, which takes out the long waves and favours those of a few cells.
+ */
+export function steadyWakeField(o: {
+  size: number;
+  cellSizeM: number;
+  speedMps: number;
+  hull: HullShape;
+  dampingPerS: number;
+  boatJ: number;
+  forcing?: 'pressure' | 'displacement';
+}): { field: ReferenceField; boat: Pose } {
+  const { size: n, cellSizeM: dx, speedMps: U, dampingPerS: mu } = o;
+  const displacement = o.forcing === 'displacement';
+  const bi = n / 2, bj = o.boatJ;
+  const depth = new Float64Array(n * n);
+  // Heading 0: forward is −z, starboard +x.
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) depth[j * n + i] = hullDepth(o.hull, -(j - bj) * dx, (i - bi) * dx);
+  // The forcing's field: g·d (pressure over density) or q = K∗d − d (displacement).
+  const pr = new Float64Array(n * n), pi = new Float64Array(n * n);
+  if (displacement) {
+    const kern = displacementKernel(1.2);
+    for (let j = 0; j < n; j++) {
+      for (let i = 0; i < n; i++) {
+        let s = 0;
+        for (let q = 0; q < 25; q++) s += kern[q] * depth[((j + Math.floor(q / 5) - 2 + n) % n) * n + ((i + (q % 5) - 2 + n) % n)];
+        pr[j * n + i] = s - depth[j * n + i];
+      }
+    }
+  } else {
+    for (let k = 0; k < n * n; k++) pr[k] = G * depth[k];
+  }
+  fft2(pr, pi, n);
+  const hr = new Float64Array(n * n), hi = new Float64Array(n * n);
+  const vr = new Float64Array(n * n), vi = new Float64Array(n * n);
+  for (let j = 0; j < n; j++) {
+    const kz = waveNumber(j, n, dx);
+    for (let i = 0; i < n; i++) {
+      const k = j * n + i;
+      const kk = Math.hypot(waveNumber(i, n, dx), kz);
+      if (kk === 0) continue;
+      // numerator / (a + ib): −kk·P̂, or q̂·s(s + 2μ) = q̂·(−U²kz² + 2iμU·kz)
+      const a = G * kk - U * U * kz * kz, b = 2 * mu * U * kz;
+      const den = a * a + b * b;
+      const nr = displacement ? -U * U * kz * kz * pr[k] - b * pi[k] : -kk * pr[k];
+      const ni = displacement ? -U * U * kz * kz * pi[k] + b * pr[k] : -kk * pi[k];
+      hr[k] = (nr * a + ni * b) / den;
+      hi[k] = (ni * a - nr * b) / den;
+      // v̂ = iU·kz·ĥ
+      vr[k] = -U * kz * hi[k];
+      vi[k] = U * kz * hr[k];
+    }
+  }
+  fft2(hr, hi, n, true);
+  fft2(vr, vi, n, true);
+  const field: ReferenceField = { size: n, cellSizeM: dx, originX: -bi * dx, originZ: -bj * dx, height: Float32Array.from(hr), velocity: Float32Array.from(vr) };
+  return { field, boat: { x: 0, z: 0, headingRad: 0 } };
+}

@@ -1,0 +1,155 @@
+/**
+ * What the physics tests measure, where, and what they expect: one place, read both by the
+ * browser tests (tests/browser/wake-physics.spec.ts, on the sim's water) and by the unit tests
+ * (tests/unit/wake-analysis.spec.ts, on exact deep-water solutions), so the thresholds are
+ * checked against the right physics with the very regions and settings the sim is held to.
+ *
+ * Boat-frame conventions are tests/wake-analysis.ts's. Distances "behind the stern" and "behind
+ * the bow" are along the track from the hull's stern or bow (its half length behind or ahead of
+ * the boat's position).
+ */
+import {
+  KELVIN_DEG,
+  crestSpacingAlongTrack,
+  energyIn,
+  largestAmplitudeAngle,
+  ringDispersion,
+  transverseWavelength,
+  wedgeEdgeAngle,
+  type Pose,
+  type WaterField,
+} from './wake-analysis.ts';
+
+export const PLAN = {
+  /** The sim's size for the wakes and rings: 512 cells of 0.5 m, 256 m across (128 m behind the boat). */
+  simSize: 512,
+  /** Seconds over which the boat is brought up to speed (a cosine ramp): a jump start rings. */
+  rampS: 4,
+  kelvin: {
+    /** d behind the stern (m). */
+    fromM: 10,
+    toM: 60,
+    maxAngleDeg: 60,
+    expectDeg: KELVIN_DEG,
+    toleranceDeg: 2,
+    /** The angle at 3 m/s is Kelvin's; at 9 it is smaller, and smaller again at 12. */
+    speeds: [3, 9, 12],
+  },
+  wedge: {
+    /** d behind the bow (m): the V's apex. */
+    fromM: 20,
+    toM: 60,
+    threshold: 0.05,
+    maxDeg: 22,
+    maxAngleDeg: 80,
+    /** The Kelvin test's speeds are checked too. */
+    speeds: [2, 6],
+  },
+  transverse: {
+    /** From fromM behind the stern over this many expected wavelengths. */
+    fromM: 10,
+    wavelengths: 4,
+    tolerance: 0.1,
+    speeds: [3, 4, 5],
+  },
+  calmAhead: {
+    ahead: { alongFromM: 20, alongToM: 60, halfWidthM: 20 },
+    behind: { alongFromM: -40, alongToM: -10, halfWidthM: 20 },
+    maxRatio: 0.01,
+    speeds: [1, 2, 4, 8, 12],
+  },
+  dispersion: {
+    amplitudeM: 0.05,
+    /** One cell: a wider hump cannot make the 2 m waves early on (see the unit tests). */
+    sigmaM: 0.5,
+    /** The hump is let go this far to the boat's port (−x at heading 0), clear of the hull. */
+    offsetM: 40,
+    times: [6, 9, 12],
+    minLambdaM: 2,
+    maxLambdaM: 20,
+    tolerance: 0.15,
+    /** The profile is read out to this radius (m): the 20 m waves' far crossing at 12 s is inside. */
+    maxRM: 50,
+  },
+  volume: {
+    simSize: 256,
+    amplitudeM: 0.3,
+    sigmaM: 2,
+    /** Read every 0.5 s for 4 s: the fastest wave that matters (λ ≈ 64 m, 5 m/s) is still 30 m inside the absorbing band. */
+    readEveryS: 0.5,
+    seconds: 4,
+    maxDriftM: 1e-4,
+  },
+} as const;
+
+/** The envelope's window along the track: about a transverse wavelength, 2 to 10 m. */
+export const kelvinWindowM = (speedMps: number): number => Math.min(10, Math.max(2, transverseWavelength(speedMps)));
+
+/**
+ * How long to hold speed U (after the ramp) for the wake to reach `toM` behind the boat and
+ * 10 m more: on Kelvin's cusp line the energy falls back at 2U/3, so 1.5·(toM + 10)/U; the
+ * transverse waves' at U/2, so 2·(toM + 10)/U.
+ */
+export function holdSeconds(speedMps: number, toM: number, waves: 'cusp' | 'transverse'): number {
+  return ((waves === 'cusp' ? 1.5 : 2) * (toM + 10)) / speedMps;
+}
+
+/** The throttle that holds speed U against the boat's drag (src/world/boat.ts: thrust = drag). */
+export function holdThrottle(speedMps: number, tuning: { thrustAccel: number; dragLinear: number; dragQuadratic: number }): number {
+  return (tuning.dragLinear * speedMps + tuning.dragQuadratic * speedMps * speedMps) / tuning.thrustAccel;
+}
+
+/** The Kelvin test's and the wedge test's figures for a wake behind `boat` at U. */
+export function measureKelvin(f: WaterField, boat: Pose, speedMps: number, hullHalfLengthM: number, marginM: number) {
+  const k = PLAN.kelvin, w = PLAN.wedge;
+  const angle = largestAmplitudeAngle(f, boat, {
+    fromM: k.fromM,
+    toM: k.toM,
+    apexAheadM: -hullHalfLengthM,
+    windowM: kelvinWindowM(speedMps),
+    maxAngleDeg: k.maxAngleDeg,
+    marginM,
+  });
+  const wedge = wedgeEdgeAngle(f, boat, { fromM: w.fromM, toM: w.toM, apexAheadM: hullHalfLengthM, threshold: w.threshold, maxAngleDeg: w.maxAngleDeg, marginM });
+  return { angle, wedge };
+}
+
+/**
+ * The transverse test's figures: the line behind the stern, averaged over ±λ/8 across it and
+ * band-passed along it (a Gaussian of σ = λ/6 keeps out the short divergent waves that cross
+ * the track; taking out what one of σ = λ/2 leaves keeps out the near field's slow swell; λ =
+ * 2πU²/g the expected wavelength). The band is wide: the filter keeps 57 % of a wave of λ,
+ * 68 % of one of 1.3λ, 62 % of 2λ, 40 % of λ/1.3 and 11 % of λ/2, so a wavelength 30 % off
+ * would still show as such: this picks the band, not the answer.
+ */
+export function measureTransverse(f: WaterField, boat: Pose, speedMps: number, hullHalfLengthM: number, marginM: number) {
+  const t = PLAN.transverse;
+  const lam = transverseWavelength(speedMps);
+  const r = crestSpacingAlongTrack(f, boat, {
+    fromM: t.fromM,
+    toM: t.fromM + t.wavelengths * lam,
+    apexAheadM: -hullHalfLengthM,
+    halfWidthM: lam / 8,
+    lowPassM: lam / 6,
+    highPassM: lam / 2,
+    marginM,
+  });
+  return { ...r, expectedM: lam, ratio: r.spacingM / lam };
+}
+
+/** The calm-ahead test's figures: energy 20–60 m ahead over energy 10–40 m behind. */
+export function measureCalmAhead(f: WaterField, boat: Pose) {
+  const ahead = energyIn(f, boat, PLAN.calmAhead.ahead);
+  const behind = energyIn(f, boat, PLAN.calmAhead.behind);
+  return { ahead, behind, ratio: behind.energy > 0 ? ahead.energy / behind.energy : Number.POSITIVE_INFINITY };
+}
+
+/** The dispersion test's figures at t seconds for a hump let go at `centre`. */
+export function measureDispersion(f: WaterField, centre: { x: number; z: number }, tS: number) {
+  const d = PLAN.dispersion;
+  return ringDispersion(f, centre, tS, { minLambdaM: d.minLambdaM, maxLambdaM: d.maxLambdaM, maxRM: d.maxRM });
+}
+
+/** A Gaussian hump's volume (m³): A·2πσ². */
+export const humpVolume = (amplitudeM: number, sigmaM: number): number => amplitudeM * 2 * Math.PI * sigmaM * sigmaM;
+
