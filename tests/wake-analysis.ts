@@ -254,6 +254,12 @@ export interface WedgeResult {
   searchedDeg: number;
   /** The distance at which the widest angle was found. */
   atM: number;
+  /**
+   * The edge's slope: the Theil–Sen fit of the widest offset against d, both sides averaged
+   * (degrees). Like largestAmplitudeAngle's, it does not depend on where the apex is: for a sharp
+   * front (a Mach cone) it is the front's angle, where edgeDeg also carries the blur near the hull.
+   */
+  fitDeg: number;
 }
 
 /**
@@ -272,6 +278,7 @@ export function wedgeEdgeAngle(f: WaterField, boat: Pose, o: WedgeOptions): Wedg
   const thr = (o.threshold ?? 0.05) * peak;
   let edge = 0, edgeS = 0, edgeP = 0, at = Number.NaN, searched = maxAngle;
   const perRow: number[] = [];
+  const rowD: number[] = [], rowS: number[] = [], rowP: number[] = [];
   for (let r = 0; r < g.ds.length; r++) {
     const d = g.ds[r];
     if (d <= 0) continue;
@@ -288,6 +295,9 @@ export function wedgeEdgeAngle(f: WaterField, boat: Pose, o: WedgeOptions): Wedg
       }
     }
     searched = Math.min(searched, Math.atan2(Math.min(seenS, seenP), d) * DEG);
+    rowD.push(d);
+    rowS.push(wideS);
+    rowP.push(wideP);
     const aS = Math.atan2(wideS, d) * DEG, aP = Math.atan2(wideP, d) * DEG;
     edgeS = Math.max(edgeS, aS);
     edgeP = Math.max(edgeP, aP);
@@ -296,7 +306,9 @@ export function wedgeEdgeAngle(f: WaterField, boat: Pose, o: WedgeOptions): Wedg
   }
   perRow.sort((p, q) => p - q);
   const p90 = perRow.length ? perRow[Math.min(perRow.length - 1, Math.floor(0.9 * perRow.length))] : Number.NaN;
-  return { edgeDeg: edge, starboardDeg: edgeS, portDeg: edgeP, p90Deg: p90, peakM: peak, thresholdM: thr, searchedDeg: searched, atM: at };
+  const minDx = (o.toM - o.fromM) / 3;
+  const fitDeg = 0.5 * (Math.atan(theilSenSlope(rowD, rowS, minDx)) + Math.atan(theilSenSlope(rowD, rowP, minDx))) * DEG;
+  return { edgeDeg: edge, starboardDeg: edgeS, portDeg: edgeP, p90Deg: p90, peakM: peak, thresholdM: thr, searchedDeg: searched, atM: at, fitDeg };
 }
 
 /**
@@ -601,6 +613,10 @@ export interface DispersionCheck {
   crossings: number[];
   /** The profile's largest |h| beyond minRM, and where. */
   peak: { rM: number; heightM: number };
+  /** Its highest crest (largest positive h) beyond minRM, and where. */
+  crest: { rM: number; heightM: number };
+  /** The outermost radius where |h| is still 5 % of the peak's (m): where the rings end. */
+  frontM: number;
 }
 
 /**
@@ -623,7 +639,15 @@ export function ringDispersion(
     .map((s) => ({ ...s, expectedM: cauchyPoissonWavelength(s.rM, tS) }))
     .filter((s) => s.expectedM >= o.minLambdaM && s.expectedM <= o.maxLambdaM)
     .map((s) => ({ ...s, ratio: s.wavelengthM / s.expectedM }));
-  return { spans, crossings: ring.crossings, peak: ringPeak(profile, o.minRM ?? 1) };
+  const minR = o.minRM ?? 1;
+  const peak = ringPeak(profile, minR);
+  let crest = { rM: Number.NaN, heightM: 0 }, frontM = Number.NaN;
+  for (let k = 0; k < profile.r.length; k++) {
+    if (profile.r[k] < minR) continue;
+    if (profile.h[k] > crest.heightM) crest = { rM: profile.r[k], heightM: profile.h[k] };
+    if (Math.abs(profile.h[k]) >= 0.05 * Math.abs(peak.heightM)) frontM = profile.r[k];
+  }
+  return { spans, crossings: ring.crossings, peak, crest, frontM };
 }
 
 /** The radius (m) of the largest |h| of a radial profile beyond minRM, and that height (m, signed). */

@@ -130,6 +130,7 @@ test.describe('wedgeEdgeAngle', () => {
     expect(r.edgeDeg).toBeGreaterThan(20.5);
     expect(r.edgeDeg).toBeLessThan(Math.atan(tan(21 * RAD) + 0.5 / 20) / RAD);
     expect(r.peakM).toBeGreaterThan(0.19);
+    expect(Math.abs(r.fitDeg - 21)).toBeLessThan(0.7);
     // A 10 % blob at 30°, 40 m behind, is disturbed water outside the wedge.
     const g = boatField(boat, 0, (d, y) => {
       const inside = d > 0 && Math.abs(y) <= tan(21 * RAD) * d ? 0.2 * cos(d) : 0;
@@ -223,6 +224,13 @@ test.describe('rings', () => {
     const p = W.ringPeak(W.radialProfile(f, 0, 0, 50));
     expect(p.rM).toBeCloseTo(21.6, 0);
     expect(p.heightM).toBeCloseTo(-0.03, 3);
+    // A crest at 21.6 m with a trough behind it: ringDispersion's crest, and its front where the
+    // crest has fallen to 5 % of the peak, √(2 ln 20) ≈ 2.45 m further out.
+    const g = field(256, 0.5, -64, -64, (x, z) => 0.03 * exp(-((hypot(x, z) - 21.6) ** 2) / 2) - 0.04 * exp(-((hypot(x, z) - 18) ** 2) / 2));
+    const d = W.ringDispersion(g, { x: 0, z: 0 }, 6, { minLambdaM: 2, maxLambdaM: 20, maxRM: 50 });
+    expect(d.peak.heightM).toBeCloseTo(-0.04, 3);
+    expect(d.crest.rM).toBeCloseTo(21.6, 0);
+    expect(Math.abs(d.frontM - (21.6 + Math.sqrt(2 * Math.log(0.03 / (0.05 * 0.04)))))).toBeLessThan(0.3);
   });
 });
 
