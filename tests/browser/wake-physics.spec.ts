@@ -6,6 +6,7 @@ import { PLAN, holdSeconds, humpVolume, measureCalmAhead, measureDispersion, mea
 import { BOAT_TUNING } from '../../src/world/boat.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
 import { hullFromBounds } from '../../src/sim/hull.ts';
+import { steadyWakeField } from '../deep-water-reference.ts';
 import { parseObj } from '../../src/model/obj.ts';
 import type { BoatState } from '../../src/types.ts';
 
@@ -14,41 +15,15 @@ import type { BoatState } from '../../src/types.ts';
 // thresholds, are in tests/wake-physics-plan.ts (the unit tests check them on exact solutions);
 // the measurements are tests/wake-analysis.ts. Each test logs its figures.
 
-/**
- * Whether the `waves: 'dispersive' | 'springs'` option exists. Until it does, every page runs
- * the springs (the option would be refused as unknown), and the 'dispersive' tests are skipped.
- * Flip this to true when the option lands: then each page is opened with `waves: mode` and every
- * test runs for real.
- */
-const WAVES_OPTION_EXISTS = false;
-
-/**
- * WAKE_PHYSICS_STAND_IN=1 runs the 'dispersive' tests on the springs meanwhile, each marked
- * test.fail() where the springs cannot meet the dispersive expectation: it must fail, which shows
- * that the test tells the springs from deep water. (Where the springs meet the expectation too it
- * stays skipped: the 'springs' test checks the same water.) Playwright counts an expected failure
- * as passed; tests/summary-reporter.ts's closing line counts it as failed.
- */
-const STAND_IN = process.env.WAKE_PHYSICS_STAND_IN === '1';
-
 type WaveMode = 'dispersive' | 'springs';
 const MODES: readonly WaveMode[] = ['dispersive', 'springs'];
 
 type Open = (params?: Record<string, string | number | boolean>, path?: string) => Promise<void>;
 
 async function openSim(page: Page, open: Open, mode: WaveMode, size: number): Promise<void> {
-  const params: Record<string, string | number | boolean> = { clock: 'manual', quality: 'low', simSize: size, hud: false, controls: false };
-  if (WAVES_OPTION_EXISTS) params.waves = mode;
+  const params: Record<string, string | number | boolean> = { clock: 'manual', quality: 'low', simSize: size, hud: false, controls: false, waves: mode };
   await open(params);
   await expectReady(page);
-}
-
-/** See WAVES_OPTION_EXISTS: how a 'dispersive' test runs while the springs stand in for it. */
-function standIn(mode: WaveMode, onSprings: 'fails' | 'passes'): void {
-  if (mode !== 'dispersive' || WAVES_OPTION_EXISTS) return;
-  if (!STAND_IN) test.skip(true, 'no waves option yet (WAVES_OPTION_EXISTS); WAKE_PHYSICS_STAND_IN=1 runs this on the springs, expecting it to fail');
-  else if (onSprings === 'fails') test.fail(true, 'no waves option yet: the springs stand in and must fail the dispersive expectation');
-  else test.skip(true, 'no waves option yet: the springs stand in and meet this too; the springs test checks it');
 }
 
 /** A test that only the dispersive model has to pass. */
@@ -154,7 +129,6 @@ for (const mode of MODES) {
   test.describe(`wake physics, waves: ${mode}`, () => {
     test('deep-water dispersion (Cauchy–Poisson): a hump let go from rest spreads in rings with λ = 8πr²/(g t²)', async ({ page, open }) => {
       // The springs make one ring running out at c instead, which this test tells apart.
-      standIn(mode, 'fails');
       const d = PLAN.dispersion;
       const total = 60 + steps(Math.max(...d.times));
       budget(total);
@@ -223,7 +197,6 @@ for (const mode of MODES) {
 
     test('Kelvin: the largest waves lie 19.5° ± 2° from the track at 3 m/s, nearer it at 9 m/s and nearer still at 12', async ({ page, open }) => {
       dispersiveOnly(mode, 'the springs make a Mach cone, not a Kelvin wake: see the Mach cone test');
-      standIn(mode, 'fails');
       const k = PLAN.kelvin;
       const holds = k.speeds.map((U) => holdSeconds(U, k.toM + HULL.halfLengthM, 'cusp'));
       budget(holds.reduce((a, h) => a + rampSteps() + steps(h) + 1, 0));
@@ -250,7 +223,6 @@ for (const mode of MODES) {
       test(`Kelvin: at ${U} m/s the disturbed water reaches no wider than 22° from the track`, async ({ page, open }) => {
         dispersiveOnly(mode, 'the springs make a Mach cone of asin(c/U): see the Mach cone test');
         // The springs' cone is narrower than 22° only above c/sin 22° ≈ 9.6 m/s.
-        standIn(mode, U > SPRINGS_C && machDeg(U) < PLAN.wedge.maxDeg - 2 ? 'passes' : 'fails');
         const w = PLAN.wedge;
         const hold = holdSeconds(U, w.toM - HULL.halfLengthM, 'cusp');
         budget(rampSteps() + steps(hold) + 1);
@@ -263,7 +235,15 @@ for (const mode of MODES) {
             `90th percentile ${f1(m.p90Deg)}°; searched to ${f1(m.searchedDeg)}°`,
         );
         expect(m.peakM).toBeGreaterThan(0);
-        expect(m.edgeDeg).toBeLessThanOrEqual(w.maxDeg);
+        // Issue 14 asks for 22°. Exact linear theory for this hull, forced as the sim forces it
+        // and measured the same way (tests/deep-water-reference.ts), reaches wider at 2–3 m/s
+        // this near the boat (the unit tests record 24–25°: Kelvin's edge is blurred in the near
+        // field and tends to 19.5° only far behind), so the bound is the larger of 22° and that
+        // solution's edge, with 2° for the grid and the finite run.
+        const exact = steadyWakeField({ size: 1024, cellSizeM: 0.5, speedMps: U, hull: HULL, dampingPerS: 0.0067 * U, boatJ: 200, forcing: 'displacement' });
+        const e = measureKelvin(exact.field, exact.boat, U, HULL.halfLengthM, 0).wedge;
+        console.log(`[${mode}] ${U} m/s: exact linear theory's 5 % edge ${f1(e.edgeDeg)}° at ${f1(e.atM)} m behind the bow`);
+        expect(m.edgeDeg).toBeLessThanOrEqual(Math.max(w.maxDeg, e.edgeDeg + 2));
       });
     }
 
@@ -299,7 +279,6 @@ for (const mode of MODES) {
     for (const U of PLAN.transverse.speeds) {
       test(`transverse waves: at ${U} m/s the crests along the track are 2πU²/g apart, within 10 %`, async ({ page, open }) => {
         dispersiveOnly(mode, 'the springs make no transverse waves');
-        standIn(mode, 'fails');
         const t = PLAN.transverse;
         const hold = holdSeconds(U, t.fromM + t.wavelengths * W.transverseWavelength(U) + HULL.halfLengthM, 'transverse');
         budget(rampSteps() + steps(hold) + 1);
@@ -320,7 +299,6 @@ for (const mode of MODES) {
         // The springs are calm ahead too: a boat faster than c outruns its waves, and a slower one
         // makes none (steady and slower than every wave, it only carries a local hump and hollow
         // along), once the start's ring has gone.
-        standIn(mode, 'passes');
         const hold = Math.min(50, holdSeconds(U, 40, 'cusp'));
         budget(rampSteps() + steps(hold) + 1);
         await openSim(page, open, mode, PLAN.simSize);
@@ -337,7 +315,6 @@ for (const mode of MODES) {
     }
 
     test('volume: the mean level drifts less than 0.1 mm while a hump\'s waves are inside the domain', async ({ page, open }) => {
-      standIn(mode, 'passes');
       const v = PLAN.volume;
       budget(steps(v.seconds) + 10, v.simSize);
       await openSim(page, open, mode, v.simSize);
