@@ -6,7 +6,7 @@ import type { PassState } from '../gl/state.ts';
 import { TextureArray } from '../gl/texture-array.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 import type { SimParams } from './params.ts';
-import type { StepFrame, StepTarget, WaveStepper } from './stepper.ts';
+import { hullUniforms, type StepFrame, type StepTarget, type WaveStepper } from './stepper.ts';
 import { fftSize, shortWaveK } from './spectral-grid.ts';
 
 /** A two-layer complex texture array and the framebuffer that writes both layers at once. */
@@ -147,13 +147,7 @@ export class SpectralStepper implements WaveStepper {
       this.box[1] = Math.floor(z0 / 2);
       this.box[2] = m / 2;
       this.box[3] = Math.ceil((z0 + h) / 2) - this.box[1];
-      this.preForcing
-        .use()
-        .ivec2('uShift', f.shiftX, f.shiftZ)
-        .vec4('uPoseNow', f.now[0], f.now[1], f.now[2], f.now[3])
-        .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
-        .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM)
-        .texture('uState', gl.TEXTURE_2D, readTex);
+      hullUniforms(this.preForcing.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
       state.apply(this.rows[0].forcingPass);
       tri.draw();
     }
@@ -183,14 +177,7 @@ export class SpectralStepper implements WaveStepper {
     this.post.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uPacked', A2, out).texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
     if (f.box) {
-      this.postForcing
-        .use()
-        .ivec2('uShift', f.shiftX, f.shiftZ)
-        .vec4('uPoseNow', f.now[0], f.now[1], f.now[2], f.now[3])
-        .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
-        .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM)
-        .texture('uPacked', A2, out)
-        .texture('uState', gl.TEXTURE_2D, readTex);
+      hullUniforms(this.postForcing.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uPacked', A2, out).texture('uState', gl.TEXTURE_2D, readTex);
       state.apply(write.forcingPass);
       tri.draw();
     }

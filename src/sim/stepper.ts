@@ -33,6 +33,14 @@ export interface StepFrame {
   volume: number;
 }
 
+/** Sets the hull's uniforms (shaders/hull.glsl's uHull and the two poses) on a bound program. */
+export function hullUniforms(program: Program, f: StepFrame): Program {
+  return program
+    .vec4('uPoseNow', f.now[0], f.now[1], f.now[2], f.now[3])
+    .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
+    .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM);
+}
+
 /**
  * The seam for the wave physics (docs/architecture.md): a stepper takes the state in `read`
  * and writes the state one step later into `write`, in the same layout, so everything around it
@@ -82,13 +90,7 @@ export class LocalStepper implements WaveStepper {
     this.stepProgram.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, tex);
     this.tri.draw();
     if (!f.box) return;
-    this.forcingProgram
-      .use()
-      .ivec2('uShift', f.shiftX, f.shiftZ)
-      .vec4('uPoseNow', f.now[0], f.now[1], f.now[2], f.now[3])
-      .vec4('uPosePrev', f.prev[0], f.prev[1], f.prev[2], f.prev[3])
-      .vec3('uHull', f.hull.halfLengthM, f.hull.halfBeamM, f.hull.draftM)
-      .texture('uState', gl.TEXTURE_2D, tex);
+    hullUniforms(this.forcingProgram.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, tex);
     this.ctx.state.apply(write.forcingPass);
     this.tri.draw();
   }
