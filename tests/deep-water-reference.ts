@@ -9,56 +9,16 @@
 import { G, type Pose, type WaterField } from './wake-analysis.ts';
 import { hullDepth, type HullShape } from '../src/sim/hull.ts';
 import { displacementKernel } from '../src/sim/domain.ts';
+import { fft2 as fft2Raw } from '../src/sim/spectral-reference.ts';
 
-/** In-place radix-2 FFT of (re, im), length a power of two; `inverse` includes the 1/n. */
-export function fft(re: Float64Array, im: Float64Array, inverse = false): void {
-  const n = re.length;
-  if (n & (n - 1)) throw new RangeError(`fft: length ${n} is not a power of two`);
-  for (let i = 1, j = 0; i < n; i++) {
-    let bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) {
-      [re[i], re[j]] = [re[j], re[i]];
-      [im[i], im[j]] = [im[j], im[i]];
-    }
-  }
-  for (let len = 2; len <= n; len <<= 1) {
-    const ang = ((inverse ? 2 : -2) * Math.PI) / len;
-    const wr = Math.cos(ang), wi = Math.sin(ang);
-    for (let s = 0; s < n; s += len) {
-      let cr = 1, ci = 0;
-      for (let k = 0; k < len >> 1; k++) {
-        const a = s + k, b = a + (len >> 1);
-        const xr = re[b] * cr - im[b] * ci, xi = re[b] * ci + im[b] * cr;
-        re[b] = re[a] - xr;
-        im[b] = im[a] - xi;
-        re[a] += xr;
-        im[a] += xi;
-        const t = cr * wr - ci * wi;
-        ci = cr * wi + ci * wr;
-        cr = t;
-      }
-    }
-  }
-  if (inverse) for (let i = 0; i < n; i++) (re[i] /= n), (im[i] /= n);
-}
-
-/** 2-D FFT of an n × n row-major array, in place. */
+/** 2-D FFT of an n × n row-major array, in place (the CPU reference's); `inverse` includes the 1/n². */
 export function fft2(re: Float64Array, im: Float64Array, n: number, inverse = false): void {
-  const r = new Float64Array(n), q = new Float64Array(n);
-  for (let j = 0; j < n; j++) {
-    const row = j * n;
-    r.set(re.subarray(row, row + n));
-    q.set(im.subarray(row, row + n));
-    fft(r, q, inverse);
-    re.set(r, row);
-    im.set(q, row);
-  }
-  for (let i = 0; i < n; i++) {
-    for (let j = 0; j < n; j++) (r[j] = re[j * n + i]), (q[j] = im[j * n + i]);
-    fft(r, q, inverse);
-    for (let j = 0; j < n; j++) (re[j * n + i] = r[j]), (im[j * n + i] = q[j]);
+  fft2Raw(re, im, n, inverse ? 1 : -1);
+  if (!inverse) return;
+  const s = 1 / (n * n);
+  for (let i = 0; i < re.length; i++) {
+    re[i] *= s;
+    im[i] *= s;
   }
 }
 
