@@ -43,12 +43,17 @@ export interface QualityProfile {
   readonly seaPatch: number;
   /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
   readonly seaTriangleBudget: number;
+  /**
+   * Fixed steps per dispersive water update: 2 at 'low', where software rendering cannot afford
+   * the transform every step (BENCHMARKS.md); the integrator is exact for any step length.
+   */
+  readonly waveUpdateSteps: 1 | 2;
 }
 
 export const QUALITY_PROFILES: Readonly<Record<QualityProfile['name'], QualityProfile>> = {
-  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaTriangleBudget: 6000 },
-  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
-  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
+  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaTriangleBudget: 6000, waveUpdateSteps: 2 },
+  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000, waveUpdateSteps: 1 },
+  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000, waveUpdateSteps: 1 },
 };
 /** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
 export const MAX_PIXEL_RATIO = 2;

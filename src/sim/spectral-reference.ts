@@ -31,15 +31,46 @@ export class SpectralReference {
     this.im = new Float64Array(this.m * this.m);
   }
 
+  /** Half rate (waveUpdateSteps 2): which half the next step does, and the hull's last forced pose. */
+  private phase = 0;
+  private forced: HullPose | null = null;
+
   /** One step. Poses are relative to the new domain's texel (0,0) centre; shift as in Domain. */
   step(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
-    const { size: n, dtS: dt, cellSizeM: dx } = this.p;
+    if (this.p.waveUpdateSteps === 1) {
+      this.forward(shiftX, shiftZ, hull, now, prev);
+      this.back(shiftX, shiftZ, 0, 0, hull, now, prev);
+      return;
+    }
+    if (this.phase === 0) {
+      // shaders/spectral-pre.frag over two steps' motion, the forward transform kept; the state
+      // follows the domain (shaders/spectral-shift.frag).
+      this.forward(shiftX, shiftZ, hull, now, this.forced ?? prev);
+      this.forced = { ...now };
+      const n = this.p.size;
+      const shifted = (a: Float32Array): Float32Array => {
+        const out = new Float32Array(n * n);
+        for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) out[j * n + i] = i + shiftX < 0 || j + shiftZ < 0 || i + shiftX >= n || j + shiftZ >= n ? 0 : a[(j + shiftZ) * n + i + shiftX]!;
+        return out;
+      };
+      this.height = shifted(this.height);
+      this.velocity = shifted(this.velocity);
+      this.spray = shifted(this.spray);
+      this.phase = 1;
+    } else {
+      this.back(shiftX, shiftZ, shiftX, shiftZ, hull, now, prev);
+      this.phase = 0;
+    }
+  }
+
+  /** Real space in (scroll, band, the forcing from `from` to `now`) and the forward transform. */
+  private forward(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, from: HullPose): void {
+    const { size: n, cellSizeM: dx } = this.p;
+    const dt = this.p.dtS * this.p.waveUpdateSteps;
     const m = this.m;
-    const H = this.height, V = this.velocity, S = this.spray;
-    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]);
-    const clampTo = (x: number, r: number): number => (Number.isFinite(x) ? Math.min(Math.max(x, -r), r) : 0);
+    const H = this.height, V = this.velocity;
+    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!);
     const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
-    // 1. Real space in: scroll, band, forcing.
     this.re.fill(0);
     this.im.fill(0);
     const q = 0.25 * dx;
@@ -53,13 +84,28 @@ export class SpectralReference {
         const band = Math.min(Math.max(1 - edge / Math.max(this.p.spongeCells, 1), 0), 1);
         const keep = 1 - this.p.spongeRatePerS * band * band * dt;
         const x = i * dx, z = j * dx;
-        this.re[j * m + i] = h0 * keep + footprint(now, x, z) - footprint(prev, x, z);
+        this.re[j * m + i] = h0 * keep + footprint(now, x, z) - footprint(from, x, z);
         this.im[j * m + i] = v0 * keep;
       }
     }
-    // 2–4. Transform, turn every mode, transform back.
     fft2(this.re, this.im, m, -1);
-    this.rotate();
+  }
+
+  /**
+   * Every mode's turn, the inverse transform and real space out: the transform's cell (i, j)
+   * is now at (i, j) − packedShift (the domain moved since it was made, at half rate), the old
+   * state's at (i, j) + shift.
+   */
+  private back(shiftX: number, shiftZ: number, packedShiftX: number, packedShiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
+    const { size: n, cellSizeM: dx } = this.p;
+    const rate = this.p.waveUpdateSteps;
+    const dt = this.p.dtS * rate;
+    const m = this.m;
+    const H = this.height, S = this.spray;
+    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!);
+    const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
+    const diffusion = 1 - (1 - this.p.sprayDiffusion) ** rate;
+    this.rotate(dt);
     fft2(this.re, this.im, m, 1);
     const box: [number, number, number, number] = [0, 0, 0, 0];
     const inBox = forcingBox(n, dx, hull, now, prev, box);
@@ -67,17 +113,20 @@ export class SpectralReference {
     for (let j = 0; j < n; j++) {
       for (let i = 0; i < n; i++) {
         const si = i + shiftX, sj = j + shiftZ;
+        const pi = i + packedShiftX, pj = j + packedShiftZ;
+        const inside = pi >= 0 && pj >= 0 && pi < n && pj < n;
+        const h = inside ? this.re[pj * m + pi]! / (m * m) : 0;
+        const v = inside ? this.im[pj * m + pi]! / (m * m) : 0;
         const s0 = at(S, si, sj);
         const mean = 0.25 * (at(S, si + 1, sj) + at(S, si - 1, sj) + at(S, si, sj + 1) + at(S, si, sj - 1));
-        const v = this.im[j * m + i] / (m * m);
-        let s = s0 + this.p.sprayDiffusion * (mean - s0);
+        let s = s0 + diffusion * (mean - s0);
         s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
         const slope = Math.hypot(at(H, si + 1, sj) - at(H, si - 1, sj), at(H, si, sj + 1) - at(H, si, sj - 1)) / (2 * dx);
         s += dt * this.p.foamGrowthPerS * Math.max(slope - this.p.foamSlope, 0);
         if (inBox && i >= box[0] && j >= box[1] && i < box[0] + box[2] && j < box[1] + box[3]) s += dt * this.hullWhiteWater(i * dx, j * dx, hull, now, prev);
         s *= 1 - this.p.sprayDecayPerS * dt;
         const k = j * n + i;
-        nh[k] = clampTo(this.re[j * m + i] / (m * m), maxH);
+        nh[k] = clampTo(h, maxH);
         nv[k] = clampTo(v, maxV);
         ns[k] = Number.isNaN(s) ? 0 : Math.min(Math.max(s, 0), 1);
       }
@@ -102,10 +151,10 @@ export class SpectralReference {
     return trail + this.p.bowSprayGrowth * smoothstep(5, 9, speed) * rise;
   }
 
-  /** shaders/spectral-rotate.frag, mode by mode (without its packing). */
-  private rotate(): void {
+  /** shaders/spectral-rotate.frag, mode by mode (without its packing), over dt. */
+  private rotate(dt: number): void {
     const m = this.m;
-    const { dtS: dt, cellSizeM: dx, gravityMps2: g, dampingPerS: gamma, shortWaveDampingPerS: extra } = this.p;
+    const { cellSizeM: dx, gravityMps2: g, dampingPerS: gamma, shortWaveDampingPerS: extra } = this.p;
     const k4 = shortWaveK(this.p);
     const re = this.re, im = this.im;
     const outRe = new Float64Array(m * m), outIm = new Float64Array(m * m);
@@ -186,6 +235,10 @@ export function fft1(re: Float64Array, im: Float64Array, sign: number): void {
       }
     }
   }
+}
+
+function clampTo(x: number, r: number): number {
+  return Number.isFinite(x) ? Math.min(Math.max(x, -r), r) : 0;
 }
 
 function smoothstep(a: number, b: number, x: number): number {
