@@ -12,12 +12,7 @@ uniform highp sampler2DArray uPacked;
 uniform int uM;
 uniform highp sampler2D uState;  // the state before the step (for the spray)
 uniform ivec2 uShift;
-// Where the transform's cell (i, j) now is: (i, j) + uPackedShift (the domain can have moved
-// since the transform was made: at half rate, in the step between its two halves).
-uniform ivec2 uPackedShift;
-uniform int uSize;
-uniform float uDt;          // the time this update covers (s): one step, or two at half rate
-uniform float uStepDt;      // one fixed step (s), over which the poses moved
+uniform float uDt;
 uniform vec4 uSpray;        // threshold (m/s), growth (1/s per m/s), decay (1/s), diffusion (per step)
 uniform float uCellSize;
 // White water (docs/physics.md): steep slopes' foam (slope threshold, growth per unit of slope
@@ -41,12 +36,9 @@ out vec4 outState;
 
 void main() {
   ivec2 ij = ivec2(gl_FragCoord.xy);
-  ivec2 q = ij + uPackedShift;
-  int l = q.x >= uM / 2 ? 1 : 0;
-  vec4 z = texelFetch(uPacked, ivec3(q.x - l * (uM / 2), q.y / 2, l), 0);
-  vec2 hv = (q.y & 1) == 0 ? z.xy : z.zw;
-  // What comes in from outside the transform's domain starts calm.
-  if (q.x < 0 || q.y < 0 || q.x >= uSize || q.y >= uSize) hv = vec2(0.0);
+  int l = ij.x >= uM / 2 ? 1 : 0;
+  vec4 z = texelFetch(uPacked, ivec3(ij.x - l * (uM / 2), ij.y / 2, l), 0);
+  vec2 hv = (ij.y & 1) == 0 ? z.xy : z.zw;
   float h = hv.x;
   float v = hv.y;
   ivec2 src = ij + uShift;
@@ -64,7 +56,7 @@ void main() {
 #if FORCING
   // The hull's white water, in its own frame (forward, starboard), from its motion this step.
   vec2 p = vec2(ij) * uCellSize;
-  float speed = length(uPoseNow.xy - uPosePrev.xy) / uStepDt;
+  float speed = length(uPoseNow.xy - uPosePrev.xy) / uDt;
   vec2 r = p - uPoseNow.xy;
   float fwd = -r.x * uPoseNow.w - r.y * uPoseNow.z;
   float stb = r.x * uPoseNow.z - r.y * uPoseNow.w;
@@ -74,7 +66,7 @@ void main() {
   float across = stb / max(0.8 * uHull.y, 1e-3);
   s += uDt * uWhite.z * smoothstep(2.0, 7.0, speed) * exp(-aft * aft - across * across);
   // The bow's spray at planing speed: where the bottom meets water it was not in a step ago.
-  float rise = max(hullDepthAt(uPoseNow, p) - hullDepthAt(uPosePrev, p), 0.0) / uStepDt;
+  float rise = max(hullDepthAt(uPoseNow, p) - hullDepthAt(uPosePrev, p), 0.0) / uDt;
   s += uDt * uWhite.w * smoothstep(5.0, 9.0, speed) * rise;
 #endif
   s *= 1.0 - uSpray.z * uDt;

@@ -65,7 +65,7 @@ export class GpuBundle {
     this.notices = notices;
     this.options = options;
     this.scene = scene;
-    this.params = { ...defaultSimParams(options.simSize), waveUpdateSteps: options.profile.waveUpdateSteps };
+    this.params = defaultSimParams(options.simSize);
     const reclaimed = reclaimContext(canvas);
     if (reclaimed) {
       // The last Wakefield on this canvas gave its context back; it returns with a restored

@@ -43,19 +43,12 @@ export interface QualityProfile {
   readonly seaPatch: number;
   /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
   readonly seaTriangleBudget: number;
-  /**
-   * Fixed steps per dispersive water update. 2 would halve the transform's cost (BENCHMARKS.md:
-   * the 'low' frame from 1.4–1.6× the springs' to 1.24–1.32×), but at 2 the wake read back at
-   * 9 and 12 m/s had its largest amplitude on the track (0°, where one update a step gives
-   * 6.4° and 5.2°, as linear theory does), so every quality runs 1 until that is understood.
-   */
-  readonly waveUpdateSteps: 1 | 2;
 }
 
 export const QUALITY_PROFILES: Readonly<Record<QualityProfile['name'], QualityProfile>> = {
-  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaTriangleBudget: 6000, waveUpdateSteps: 1 },
-  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000, waveUpdateSteps: 1 },
-  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000, waveUpdateSteps: 1 },
+  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaTriangleBudget: 6000 },
+  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
+  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
 };
 /** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
 export const MAX_PIXEL_RATIO = 2;

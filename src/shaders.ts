@@ -22,7 +22,6 @@ import fftFrag from '../shaders/fft.frag?raw';
 import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
 import spectralPostFrag from '../shaders/spectral-post.frag?raw';
 import sincosGlsl from '../shaders/sincos.glsl?raw';
-import spectralShiftFrag from '../shaders/spectral-shift.frag?raw';
 import type { ShaderFile } from './gl/shader-source.ts';
 
 const file = (name: string, source: string): ShaderFile => ({ name, source });
@@ -43,7 +42,6 @@ export const SHADERS = {
   fftFrag: file('fft.frag', fftFrag),
   spectralRotateFrag: file('spectral-rotate.frag', spectralRotateFrag),
   spectralPostFrag: file('spectral-post.frag', spectralPostFrag),
-  spectralShiftFrag: file('spectral-shift.frag', spectralShiftFrag),
 } as const;
 
 export const CHUNKS: Readonly<Record<string, string>> = {

@@ -38,12 +38,6 @@ export interface SimParams {
    * to this at 2 cells (the dispersive mode): the grid resolves them too poorly to keep.
    */
   shortWaveDampingPerS: number;
-  /**
-   * Fixed steps per dispersive update (1, or 2 at 'low'): at 2 the water advances 2/60 s every
-   * other step, its transform split over the two steps (src/sim/spectral.ts), which the
-   * integrator's exactness for any step length allows.
-   */
-  waveUpdateSteps: number;
   /** White water (the dispersive mode): foam grows where the slope passes this (dimensionless)… */
   foamSlope: number;
   /** …at this rate per unit of slope beyond it (1/s); */
@@ -70,7 +64,6 @@ export function defaultSimParams(size: number): SimParams {
     displacementSigmaCells: 1.2,
     gravityMps2: 9.81,
     shortWaveDampingPerS: 3,
-    waveUpdateSteps: 1,
     foamSlope: 0.22,
     foamGrowthPerS: 12,
     trailGrowthPerS: 3,
@@ -103,6 +96,5 @@ export function validateSimParams(p: SimParams): void {
   if ((p.dampingPerS + p.spongeRatePerS) * p.dtS >= 1) {
     throw new SimulationError(`Damping rates must stay below 1/dt = ${(1 / p.dtS).toFixed(0)} per second, or a step would reverse the velocity.`);
   }
-  if (p.waveUpdateSteps !== 1 && p.waveUpdateSteps !== 2) throw new SimulationError(`Simulation parameter waveUpdateSteps must be 1 or 2 (got ${p.waveUpdateSteps}).`);
   if (p.spongeCells * 2 >= p.size) throw new SimulationError(`The absorbing border (${p.spongeCells} cells) must be narrower than half the domain (${p.size} cells).`);
 }

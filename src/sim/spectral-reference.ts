@@ -31,42 +31,16 @@ export class SpectralReference {
     this.im = new Float64Array(this.m * this.m);
   }
 
-  /** Half rate (waveUpdateSteps 2): which half the next step does, and the hull's last forced pose. */
-  private phase = 0;
-  private forced: HullPose | null = null;
-
   /** One step. Poses are relative to the new domain's texel (0,0) centre; shift as in Domain. */
   step(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
-    if (this.p.waveUpdateSteps === 1) {
-      this.forward(shiftX, shiftZ, hull, now, prev);
-      this.back(shiftX, shiftZ, 0, 0, hull, now, prev);
-      return;
-    }
-    if (this.phase === 0) {
-      // shaders/spectral-pre.frag over two steps' motion, the forward transform kept; the state
-      // follows the domain (shaders/spectral-shift.frag).
-      this.forward(shiftX, shiftZ, hull, now, this.forced ?? prev);
-      this.forced = { ...now };
-      const n = this.p.size;
-      const shifted = (a: Float32Array): Float32Array => {
-        const out = new Float32Array(n * n);
-        for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) out[j * n + i] = i + shiftX < 0 || j + shiftZ < 0 || i + shiftX >= n || j + shiftZ >= n ? 0 : a[(j + shiftZ) * n + i + shiftX]!;
-        return out;
-      };
-      this.height = shifted(this.height);
-      this.velocity = shifted(this.velocity);
-      this.spray = shifted(this.spray);
-      this.phase = 1;
-    } else {
-      this.back(shiftX, shiftZ, shiftX, shiftZ, hull, now, prev);
-      this.phase = 0;
-    }
+    this.forward(shiftX, shiftZ, hull, now, prev);
+    this.back(shiftX, shiftZ, hull, now, prev);
   }
 
   /** Real space in (scroll, band, the forcing from `from` to `now`) and the forward transform. */
   private forward(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, from: HullPose): void {
     const { size: n, cellSizeM: dx } = this.p;
-    const dt = this.p.dtS * this.p.waveUpdateSteps;
+    const dt = this.p.dtS;
     const m = this.m;
     const H = this.height, V = this.velocity;
     const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!);
@@ -91,20 +65,15 @@ export class SpectralReference {
     fft2(this.re, this.im, m, -1);
   }
 
-  /**
-   * Every mode's turn, the inverse transform and real space out: the transform's cell (i, j)
-   * is now at (i, j) − packedShift (the domain moved since it was made, at half rate), the old
-   * state's at (i, j) + shift.
-   */
-  private back(shiftX: number, shiftZ: number, packedShiftX: number, packedShiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
+  /** Every mode's turn, the inverse transform and real space out (the old state's cell at (i, j) + shift). */
+  private back(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
     const { size: n, cellSizeM: dx } = this.p;
-    const rate = this.p.waveUpdateSteps;
-    const dt = this.p.dtS * rate;
+    const dt = this.p.dtS;
     const m = this.m;
     const H = this.height, S = this.spray;
     const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!);
     const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
-    const diffusion = 1 - (1 - this.p.sprayDiffusion) ** rate;
+    const diffusion = this.p.sprayDiffusion;
     this.rotate(dt);
     fft2(this.re, this.im, m, 1);
     const box: [number, number, number, number] = [0, 0, 0, 0];
@@ -113,10 +82,8 @@ export class SpectralReference {
     for (let j = 0; j < n; j++) {
       for (let i = 0; i < n; i++) {
         const si = i + shiftX, sj = j + shiftZ;
-        const pi = i + packedShiftX, pj = j + packedShiftZ;
-        const inside = pi >= 0 && pj >= 0 && pi < n && pj < n;
-        const h = inside ? this.re[pj * m + pi]! / (m * m) : 0;
-        const v = inside ? this.im[pj * m + pi]! / (m * m) : 0;
+        const h = this.re[j * m + i]! / (m * m);
+        const v = this.im[j * m + i]! / (m * m);
         const s0 = at(S, si, sj);
         const mean = 0.25 * (at(S, si + 1, sj) + at(S, si - 1, sj) + at(S, si, sj + 1) + at(S, si, sj - 1));
         let s = s0 + diffusion * (mean - s0);

@@ -70,22 +70,12 @@ export class SpectralStepper implements WaveStepper {
   private readonly cols: [Work, Work];
   private readonly pre: Program;
   private readonly preForcing: Program;
-  /** shaders/fft.frag's variants, by STAGE_KIND and FIRST. */
-  private readonly stages: Map<string, Program> = new Map();
+  /** shaders/fft.frag's variants, at STAGE_KIND·2 + FIRST (no inverse-column FIRST). */
+  private readonly stages: (Program | undefined)[] = [];
   private readonly rotate: Program;
   private readonly post: Program;
   private readonly postForcing: Program;
-  private readonly shift: Program;
   private readonly bits: number;
-  /** Steps per update (1, or 2: the transform's halves on alternate steps). */
-  private readonly rate: number;
-  /** Which half the next step does at rate 2: 0 real space in and forward, 1 the rest. */
-  private phase = 0;
-  /** The hull's pose the forcing last reached (rate 2: the forcing spans both steps). */
-  private readonly forced: [number, number, number, number] = [0, 0, 1, 0];
-  private forcedKnown = false;
-  /** Which of the column textures holds the forward transform. */
-  private spectrum = 0;
   /** The forcing draw's scissor box in R texels, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
 
@@ -103,13 +93,11 @@ export class SpectralStepper implements WaveStepper {
       for (const first of kind === Kind.InverseColumn ? [0] : [0, 1]) {
         const prog = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS, defines: { STAGE_KIND: kind, FIRST: first } });
         prog.use().int('uM', m);
-        this.stages.set(`${kind}${first}`, prog);
+        this.stages[kind * 2 + first] = prog;
       }
     }
     this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS });
-    this.rate = p.waveUpdateSteps;
-    const dt = p.dtS * this.rate;
-    this.shift = new Program(ctx, { vert, frag: SHADERS.spectralShiftFrag, chunks: CHUNKS });
+    const dt = p.dtS;
     this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
     this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
     for (const prog of [this.pre, this.preForcing]) {
@@ -135,52 +123,21 @@ export class SpectralStepper implements WaveStepper {
       prog
         .use()
         .int('uM', m)
-        .int('uSize', p.size)
         .float('uDt', dt)
-        .float('uStepDt', p.dtS)
         .float('uCellSize', p.cellSizeM)
-        // The neighbours' pull per update: what `rate` steps of it would do.
-        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, 1 - (1 - p.sprayDiffusion) ** this.rate)
+        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
         .vec4('uWhite', p.foamSlope, p.foamGrowthPerS, p.trailGrowthPerS, p.bowSprayGrowth);
     }
   }
 
-  /** Forgets a half-done update (the water was replaced: the next step starts a new one). */
-  reset(): void {
-    this.phase = 0;
-    this.forcedKnown = false;
-  }
-
   step(read: StepTarget, write: StepTarget, f: StepFrame): void {
-    if (this.rate === 1) {
-      this.forward(read, f, f.prev);
-      this.inverse(read, write, f, 0, 0);
-      return;
-    }
-    if (this.phase === 0) {
-      // The forcing covers the hull's motion since the last update's (two steps).
-      this.forward(read, f, this.forcedKnown ? this.forced : f.prev);
-      this.forced.splice(0, 4, ...f.now);
-      this.forcedKnown = true;
-      // The state follows the domain meanwhile.
-      const { gl } = this.ctx;
-      this.ctx.state.apply(write.pass);
-      this.shift.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, read.texture.handle);
-      this.tri.draw();
-      this.phase = 1;
-    } else {
-      this.inverse(read, write, f, f.shiftX, f.shiftZ);
-      this.phase = 0;
-    }
-  }
-
-  /** Real space in and the forward transform: the spectrum ends in this.cols[this.spectrum]. */
-  private forward(read: StepTarget, f: StepFrame, from: readonly number[]): void {
     const { gl } = this.ctx;
+    const A2 = gl.TEXTURE_2D_ARRAY;
     const state = this.ctx.state;
     const tri = this.tri;
     const readTex = read.texture.handle;
     const m = this.fftSize;
+    // 1. Real space in, into rows[0].
     state.apply(this.rows[0].pass);
     this.pre.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
@@ -191,52 +148,32 @@ export class SpectralStepper implements WaveStepper {
       this.box[1] = Math.floor(z0 / 2);
       this.box[2] = m / 2;
       this.box[3] = Math.ceil((z0 + h) / 2) - this.box[1];
-      hullUniforms(this.preForcing.use(), f)
-        .vec4('uPosePrev', from[0]!, from[1]!, from[2]!, from[3]!)
-        .ivec2('uShift', f.shiftX, f.shiftZ)
-        .texture('uState', gl.TEXTURE_2D, readTex);
+      hullUniforms(this.preForcing.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
       state.apply(this.rows[0].forcingPass);
       tri.draw();
     }
+    // 2. Forward: rows, then columns (the first reads the rows' last output).
     let rowIn = 0;
     let colIn = 0;
     for (let s = 0; s < this.bits; s++, rowIn ^= 1) this.stage(Kind.ForwardRow, s, s === 0, this.rows[rowIn], this.rows[rowIn ^ 1]);
     this.stage(Kind.ForwardColumn, 0, true, this.rows[rowIn], this.cols[0]);
     for (let s = 1; s < this.bits - 1; s++, colIn ^= 1) this.stage(Kind.ForwardColumn, s, false, this.cols[colIn], this.cols[colIn ^ 1]);
-    this.spectrum = colIn;
-  }
-
-  /** The modes' turn, the inverse transform and real space out into `write`. */
-  private inverse(read: StepTarget, write: StepTarget, f: StepFrame, packedShiftX: number, packedShiftZ: number): void {
-    const { gl } = this.ctx;
-    const A2 = gl.TEXTURE_2D_ARRAY;
-    const state = this.ctx.state;
-    const tri = this.tri;
-    const readTex = read.texture.handle;
-    let colIn = this.spectrum;
+    // 3. Every mode turns at its own frequency.
     state.apply(this.cols[colIn ^ 1].pass);
     this.rotate.use().float('uVolume', f.volume).texture('uIn', A2, this.cols[colIn].texture.handle);
     tri.draw();
     colIn ^= 1;
+    // 4. Inverse: columns, then rows (the first reads the columns' last output), real space out.
     for (let s = this.bits - 2; s >= 0; s--, colIn ^= 1) this.stage(Kind.InverseColumn, s, false, this.cols[colIn], this.cols[colIn ^ 1]);
-    let rowIn = 1;
+    rowIn = 1;
     this.stage(Kind.InverseRow, this.bits - 1, true, this.cols[colIn], this.rows[rowIn]);
     for (let s = this.bits - 2; s >= 0; s--, rowIn ^= 1) this.stage(Kind.InverseRow, s, false, this.rows[rowIn], this.rows[rowIn ^ 1]);
     const out = this.rows[rowIn].texture.handle;
     state.apply(write.pass);
-    this.post
-      .use()
-      .ivec2('uShift', f.shiftX, f.shiftZ)
-      .ivec2('uPackedShift', packedShiftX, packedShiftZ)
-      .texture('uPacked', A2, out)
-      .texture('uState', gl.TEXTURE_2D, readTex);
+    this.post.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uPacked', A2, out).texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
     if (f.box) {
-      hullUniforms(this.postForcing.use(), f)
-        .ivec2('uShift', f.shiftX, f.shiftZ)
-        .ivec2('uPackedShift', packedShiftX, packedShiftZ)
-        .texture('uPacked', A2, out)
-        .texture('uState', gl.TEXTURE_2D, readTex);
+      hullUniforms(this.postForcing.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uPacked', A2, out).texture('uState', gl.TEXTURE_2D, readTex);
       state.apply(write.forcingPass);
       tri.draw();
     }
@@ -244,12 +181,12 @@ export class SpectralStepper implements WaveStepper {
 
   private stage(kind: Kind, s: number, first: boolean, from: Work, to: Work): void {
     this.ctx.state.apply(to.pass);
-    this.stages.get(`${kind}${first ? 1 : 0}`)!.use().int('uStage', s).texture('uIn', this.ctx.gl.TEXTURE_2D_ARRAY, from.texture.handle);
+    this.stages[kind * 2 + (first ? 1 : 0)]!.use().int('uStage', s).texture('uIn', this.ctx.gl.TEXTURE_2D_ARRAY, from.texture.handle);
     this.tri.draw();
   }
 
   dispose(): void {
     for (const w of [...this.rows, ...this.cols]) w.dispose();
-    for (const prog of [this.pre, this.preForcing, this.rotate, this.post, this.postForcing, this.shift, ...this.stages.values()]) prog.dispose();
+    for (const prog of [this.pre, this.preForcing, this.rotate, this.post, this.postForcing, ...this.stages]) prog?.dispose();
   }
 }

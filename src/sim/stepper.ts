@@ -48,8 +48,6 @@ export function hullUniforms(program: Program, f: StepFrame): Program {
  */
 export interface WaveStepper {
   step(read: StepTarget, write: StepTarget, frame: StepFrame): void;
-  /** Forgets any work in flight between steps: the state was replaced. */
-  reset(): void;
   dispose(): void;
 }
 
@@ -95,10 +93,6 @@ export class LocalStepper implements WaveStepper {
     hullUniforms(this.forcingProgram.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, tex);
     this.ctx.state.apply(write.forcingPass);
     this.tri.draw();
-  }
-
-  reset(): void {
-    // One pass a step: nothing carries over.
   }
 
   dispose(): void {

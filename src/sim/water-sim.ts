@@ -151,7 +151,6 @@ export class WaterSim {
   clear(): void {
     for (const t of [this.state.read, this.state.write]) this.ctx.state.clear(t.fb, 0, 0, 0, 0, false);
     this.frame.volume = 0;
-    this.stepper.reset();
     this.surfaceDirty = true;
     this.copy.cancel();
   }
@@ -283,7 +282,6 @@ export class WaterSim {
       if (Number.isFinite(h)) volume += Math.min(Math.max(h, -max), max);
     }
     this.frame.volume = volume;
-    this.stepper.reset();
     this.surfaceDirty = true;
     // A copy in flight holds the water this replaced.
     this.copy.cancel();

@@ -6,7 +6,6 @@ import { readFileSync } from 'node:fs';
 import { hullFromBounds } from '../../src/sim/hull.ts';
 import { parseObj } from '../../src/model/obj.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
-import { QUALITY_PROFILES } from '../../src/options.ts';
 import { ReferenceSim } from '../../src/sim/reference.ts';
 import { SpectralReference } from '../../src/sim/spectral-reference.ts';
 
@@ -96,8 +95,7 @@ for (const mode of ['dispersive', 'springs'] as const) test.describe(`water simu
       { steps: 60, set: { rudder: -0.7 } },
       { steps: 30, set: { rudder: 0.4, throttle: 0.5 } },
     ];
-    // As the page makes them at 'low' (its dispersive water updates every other step).
-    const params = { ...defaultSimParams(size), waveUpdateSteps: QUALITY_PROFILES.low.waveUpdateSteps };
+    const params = defaultSimParams(size);
     // The footprint the page takes from the boat model's outer hull.
     const mesh = parseObj(readFileSync('public/models/boat.obj', 'utf8'), 'boat.obj');
     const hull = hullFromBounds(mesh.groupBounds('outer_hull')!);
