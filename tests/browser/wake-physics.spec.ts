@@ -46,10 +46,11 @@ function dispersiveOnly(mode: WaveMode, why: string): void {
 }
 
 /**
- * Milliseconds a step of a 512² sim may take, for the tests' timeouts: 20 ms for the springs
- * under SwiftShader on a 2-core machine, and a dispersive operator may take 5–10 times that.
+ * Milliseconds a step of a 512² sim may take, for the tests' timeouts: the dispersive step
+ * measured 130 ms under SwiftShader on a 2-core machine with other tests beside it
+ * (BENCHMARKS.md), the springs' 27; 300 leaves room for a slower machine.
  */
-const STEP_MS_512 = Number(process.env.WAKE_PHYSICS_STEP_MS || 120);
+const STEP_MS_512 = Number(process.env.WAKE_PHYSICS_STEP_MS || 300);
 function budget(steps: number, size: number = PLAN.simSize): void {
   test.setTimeout(Math.round(60_000 + steps * STEP_MS_512 * (size / 512) ** 2));
 }
