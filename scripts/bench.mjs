@@ -18,7 +18,8 @@ args.push('--js-flags=--expose-gc');
 const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,waves,sim,heap,size').split(','));
 // WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
 const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || 'low,medium,high').split(',');
-const port = 4179;
+// WAKEFIELD_BENCH_PORT picks the preview port, so benches of two checkouts can run side by side.
+const port = Number(process.env.WAKEFIELD_BENCH_PORT || 4179);
 // vite's own entry, run by this node: killing it then really stops the server (npx would
 // leave its child running, and Vite refuses a second preview server for the same project).
 const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: ['ignore', 'ignore', 'pipe'] });
