@@ -20,6 +20,13 @@ uniform sampler2D uDetail;   // RG ripple slope (0.5 = flat), B foam noise ÷ 2,
 uniform float uDetailTileM;  // metres per detail tile; the render origin is a whole number of tiles
 uniform float uTime;         // simulation seconds
 uniform float uFoamThreshold;
+#if WIND_SEA
+// The wind sea's slopes and whitecaps per cascade (sea.vert has the layout of uCascade).
+uniform highp sampler2DArray uSeaSlope;
+uniform vec4 uCascade[4];
+uniform int uCascades;
+in vec2 vRest;
+#endif
 
 in vec3 vPos;
 in vec2 vSimUv;
@@ -40,9 +47,23 @@ void main() {
   // wake's slopes from the simulation add on top. The still layer's tap also holds the foam
   // noise (period uDetailTileM / 8 = 8 m, which divides the render origin's spacing, so the
   // pattern never jumps).
-  vec4 coarse = texture(uDetail, vPos.xz / uDetailTileM + vec2(0.011, 0.004) * uTime);
   vec4 fine = texture(uDetail, vPos.xz * (8.0 / uDetailTileM));
+  float whitecap = 0.0;
+#if WIND_SEA
+  // The wind sea's slopes from every cascade (mip-mapped: far away, averaged), its whitecaps
+  // the largest of theirs; the still fine layer adds the ripples shorter than any cascade.
+  for (int c = 0; c < 4; c++) {
+    if (c >= uCascades) break;
+    vec4 k = uCascade[c];
+    vec3 s = texture(uSeaSlope, vec3(k.xy + vRest * k.z, float(c))).xyz;
+    slope += s.xy;
+    whitecap = max(whitecap, s.z);
+  }
+  slope += (fine.rg * 2.0 - 1.0) * 0.05;
+#else
+  vec4 coarse = texture(uDetail, vPos.xz / uDetailTileM + vec2(0.011, 0.004) * uTime);
   slope += (coarse.rg * 2.0 - 1.0) * 0.09 + (fine.rg * 2.0 - 1.0) * 0.05;
+#endif
   vec3 N = normalize(vec3(-slope.x, 1.0, -slope.y));
 
   vec3 R = reflect(-V, N);
@@ -70,7 +91,7 @@ void main() {
   // Foam and spray: white where the spray passes the threshold, broken up by the noise.
   float spray = surf.a * vSimFade;
   float f = 2.0 * fine.b;
-  float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.3, spray * f);
+  float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.3, max(spray, whitecap) * f);
   // Even dense foam is mottled, water showing through where the noise is low.
   foam *= 0.5 + 0.5 * smoothstep(0.25, 1.1, f);
   vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;

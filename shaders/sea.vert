@@ -1,6 +1,7 @@
 #version 300 es
 // The sea grid: one P×P patch, placed per node (src/render/sea-grid.ts), morphed toward the
-// next coarser lattice with distance (CDLOD), displaced by the simulation's height.
+// next coarser lattice with distance (CDLOD), displaced by the wind sea (WIND_SEA 1: its
+// cascades' chop and height, src/render/wind-sea-textures.ts) and by the simulation's height.
 // Positions are relative to the render origin uOrigin (a multiple of every node size), so
 // float32 keeps millimetres however far the boat has gone.
 precision highp float;
@@ -17,7 +18,7 @@ uniform float uPatch;        // P
 uniform vec2 uMorph;         // morph start, end as fractions of ... (start fraction, range factor × leaf size)
 uniform int uLevels;
 uniform bool uSplit;         // drawing eye-plane nodes: node data from uSlots
-uniform vec4 uSlots[8];
+uniform vec4 uSlots[MAX_SPLIT_NODES];
 
 // The surface texture (sim-surface.frag): R height (m), G ∂h/∂x, B ∂h/∂z, A spray.
 uniform sampler2D uSurface;
@@ -25,6 +26,16 @@ uniform vec2 uSimOffset;     // texel (0,0)'s centre relative to the origin (m)
 uniform float uSimCell;      // m
 uniform float uSimSize;      // cells
 uniform float uSimEdgeCells; // cells over which the sim calms its border (its sponge band)
+
+#if WIND_SEA
+// The wind sea's cascades: layer c of uSeaDisp holds (Dx, h, Dz) over a tile; uCascade[c] is
+// (u, v of the render origin in the tile, 1 / tile (1/m), log2 of the tile's cell (m)).
+uniform highp sampler2DArray uSeaDisp;
+uniform vec4 uCascade[4];
+uniform int uGeoCascades;
+uniform vec2 uLod;           // the grid's finest spacing (m), and spacing per metre of distance
+out vec2 vRest;              // where the surface point rests before the chop, relative to the origin
+#endif
 
 uniform sampler2D uSkyDome;  // the sky's upper hemisphere (sky-dome.glsl)
 uniform float uHazeM;        // distance over which haze reaches 1 − 1/e
@@ -61,9 +72,24 @@ void main() {
     pos -= odd * s * m;
     if (m < 1.0) break;
   }
+  float sea = 0.0;
+#if WIND_SEA
+  vRest = pos;
+  // Each cascade at the mip level whose cell matches the vertex spacing here: near the eye the
+  // full tile (the surface seaHeightAt reads), farther its waves averaged, not aliased.
+  float lodSpacing = max(uLod.x, distance(vec3(pos.x, 0.0, pos.y), uEyeRel) * uLod.y);
+  vec3 d = vec3(0.0);
+  for (int c = 0; c < 4; c++) {
+    if (c >= uGeoCascades) break;
+    vec4 k = uCascade[c];
+    d += textureLod(uSeaDisp, vec3(k.xy + pos * k.z, float(c)), max(0.0, log2(lodSpacing) - k.w)).xyz;
+  }
+  pos += d.xz;
+  sea = d.y;
+#endif
   vec2 uv = ((pos - uSimOffset) / uSimCell + 0.5) / uSimSize;
   float fade = simFade(uv);
-  float h = fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0;
+  float h = sea + (fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0);
   vPos = vec3(pos.x, h, pos.y);
   vSimUv = uv;
   vSimFade = fade;

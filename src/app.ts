@@ -6,11 +6,14 @@ import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { progressNotice } from './model/load.ts';
 import { resolveOptions, type ResolvedOptions } from './options.ts';
-import type { BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
+import type { BoatInput, BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
 import { canvasArg, stepCount } from './validate.ts';
 import { createScene } from './world/scene.ts';
-import { createBoatPose, World } from './world/world.ts';
+import { createBoatPose, World, type WaterSampler } from './world/world.ts';
+import { WindSea } from './sea/wind-sea.ts';
+import { geoWavelengthM } from './render/sea.ts';
+import { coordinateArg } from './validate.ts';
 
 /**
  * One Wakefield on one canvas: the public API (docs/architecture.md has the contract), wiring
@@ -35,12 +38,25 @@ export class Wakefield {
   private readonly fps = new FpsMeter();
   private destroyed = false;
   private failure: unknown = null;
+  /** The open sea's waves (CPU fields; the GPU draws the same numbers). */
+  private readonly windSea: WindSea;
+  /** The water under the hull for the step being run: wind sea at its end, plus the wake. */
+  private stepTimeS = 0;
+  private readonly sampleWater: WaterSampler = (xs, zs, n, out) => {
+    const sea = this.windSea;
+    if (sea.active) {
+      sea.update(this.stepTimeS);
+      for (let i = 0; i < n; i++) out[i] = sea.heightAt(xs[i]!, zs[i]!);
+    } else out.fill(0, 0, n);
+    this.gpu.addWakeUnderHull(xs, zs, n, out, this.options.clock === 'manual');
+  };
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
     this.canvas = canvasArg(canvas);
     this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.world.camera.mode = this.options.camera;
-    this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.notices, this.world.boat.x, this.world.boat.z);
+    this.windSea = new WindSea({ windMps: this.options.wind, windFromDeg: this.options.windFromDeg, seed: this.options.seed, geoWavelengthM: geoWavelengthM(this.options.profile) });
+    this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.notices, this.windSea, this.world.boat.x, this.world.boat.z);
     this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), error: (e) => this.fail(e) });
     this.dom = new DomBindings(canvas, this.options, () => this.world.camera.mode === 'first', {
       resized: () => this.handleResize(),
@@ -63,6 +79,7 @@ export class Wakefield {
       await this.gpu.arrived;
       if (this.destroyed) return;
       this.gpu.useMesh(model.mesh, model.hull);
+      this.world.boat.setHull(model.hull);
       if (model.lacking && !this.gpu.lost) this.notices.show(model.lacking, NOTICE_FADE_MS);
     } catch (e) {
       this.fail(e);
@@ -138,8 +155,11 @@ export class Wakefield {
     return this.world.boat.public();
   }
 
-  /** Sets any of the boat's fields, all or none (RangeError/TypeError naming the field). */
-  setBoat(state: Partial<BoatState>): void {
+  /**
+   * Sets any of the boat's fields, all or none (RangeError/TypeError naming the field);
+   * heaveM, pitchRad and rollRad are the water's and are refused.
+   */
+  setBoat(state: BoatInput): void {
     this.world.setBoat(state);
   }
 
@@ -170,6 +190,20 @@ export class Wakefield {
     this.gpu.writeWater(water);
     // Before `ready` the first frame is still to come; after it, show the water now.
     if (this.gpu.hasMesh && !this.gpu.lost) this.renderFrame(1);
+  }
+
+  /**
+   * The sea's surface height (m) at world (x, z) now: the wind sea as drawn (from its CPU
+   * fields) plus the wake (sampled from the simulation, waiting for the GPU: for tests, tools
+   * and a few points a frame, not thousands).
+   * @throws {TypeError} for a coordinate that is not a finite number.
+   */
+  seaHeightAt(x: number, z: number): number {
+    this.alive('seaHeightAt()');
+    coordinateArg('seaHeightAt', 'x', x);
+    coordinateArg('seaHeightAt', 'z', z);
+    this.windSea.update(this.statsState.simSteps * STEP_SECONDS);
+    return this.windSea.heightAt(x, z) + this.gpu.wakeAt(x, z);
   }
 
   get stats(): Stats {
@@ -208,7 +242,8 @@ export class Wakefield {
     const { world, gpu } = this;
     const input = this.dom.controls ? this.dom.controls.state : this.input;
     for (let i = 0; i < n; i++) {
-      world.step(input, STEP_SECONDS);
+      this.stepTimeS = (this.statsState.simSteps + 1) * STEP_SECONDS;
+      world.step(input, STEP_SECONDS, this.sampleWater);
       this.statsState.simSteps++;
       if (!gpu.lost) gpu.step(world.boat.x, world.boat.z, world.boat.headingRad, world.prev);
     }
@@ -230,6 +265,7 @@ export class Wakefield {
     if (this.destroyed || this.gpu.lost) return;
     const { world, statsState: s } = this;
     const follow = world.pose(alpha, this.pose);
+    this.windSea.update(s.simSteps * STEP_SECONDS);
     this.gpu.render(world.camera, this.pose, follow, s.simSteps * STEP_SECONDS);
     const manual = this.options.clock === 'manual';
     this.dom.frame(world.boat, world.camera.mode, s.fps, world.drive.helpToggles, manual);

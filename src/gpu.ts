@@ -14,6 +14,7 @@ import type { CameraState, Stats, WaterSnapshot } from './types.ts';
 import type { BoatPose } from './world/world.ts';
 import type { Scene } from './world/scene.ts';
 import { NOTICE_FADE_MS, type Notices } from './listeners.ts';
+import type { WindSea } from './sea/wind-sea.ts';
 
 /**
  * Steps between CPU copies of the water (0.5 s), so a context-loss restore rolls the wake back
@@ -58,10 +59,16 @@ export class GpuBundle {
   private built = false;
   private sizeDirty = true;
   readonly params: SimParams;
+  /** The wind sea the sea draws (its fields live on the CPU; the textures are rebuilt with the rest). */
+  private readonly windSea: WindSea;
+  /** The wake under the hull as last read (the real-time loop's reads arrive a frame or two late). */
+  private readonly hullWake = new Float64Array(16);
+  private readonly one = new Float64Array(1);
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
-  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, x = 0, z = 0) {
+  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, windSea: WindSea, x = 0, z = 0) {
     this.canvas = canvas;
+    this.windSea = windSea;
     this.notices = notices;
     this.options = options;
     this.scene = scene;
@@ -99,7 +106,7 @@ export class GpuBundle {
       this.timer = new GpuTimer(this.ctx);
       this.tri = new FullscreenTriangle(this.ctx);
       this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
-      this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
+      this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri, this.windSea);
       if (this.mesh) this.renderer.setBoatMesh(this.mesh);
       if (this.hull) this.sim.hull = this.hull;
     } catch (e) {
@@ -167,6 +174,32 @@ export class GpuBundle {
     this.timer.begin('sim');
     this.sim.step(x, z, headingRad, prev.x, prev.z, prev.headingRad);
     this.timer.end();
+  }
+
+  /**
+   * The wake's height (m) at the hull's probe points, added into `out`. `wait`: sample the
+   * water as it is now and wait for the answer (the manual clock: the same calls, the same
+   * numbers). Otherwise the last sample to have arrived, and a new one started: the real-time
+   * loop never waits for the GPU, and the wake it feels is a frame or two old. Nothing while
+   * the context is lost.
+   */
+  addWakeUnderHull(xs: Float64Array, zs: Float64Array, n: number, out: Float64Array, wait: boolean): void {
+    if (this.lost || !this.built) return;
+    const w = this.hullWake;
+    if (wait) this.sim.heightsNow(xs, zs, n, w);
+    else {
+      this.sim.pollHeights(w, n);
+      this.sim.startHeights(xs, zs, n);
+    }
+    for (let i = 0; i < n; i++) out[i] = out[i]! + w[i]!;
+  }
+
+  /** The wake's height (m) at a world point as the sea draws it, waiting for the GPU; 0 while lost. */
+  wakeAt(x: number, z: number): number {
+    if (this.lost || !this.built) return 0;
+    this.one[0] = 0;
+    this.sim.heightsNow([x], [z], 1, this.one);
+    return this.one[0]!;
   }
 
   /** After a batch of steps: starts a copy of the water when one is due (see COPY_STEPS). */

@@ -14,6 +14,8 @@ export interface ResolvedOptions {
   hud: boolean;
   debug: 'none' | 'sim';
   waves: 'dispersive' | 'springs';
+  wind: number;
+  windFromDeg: number;
   /** What the chosen quality means, resolved once here and passed down. */
   profile: QualityProfile;
 }
@@ -59,6 +61,7 @@ export const DEFAULT_MODEL = 'models/boat.obj';
 type Kind =
   | { type: 'enum'; values: readonly string[] }
   | { type: 'int'; min: number; max: number; multipleOf?: number }
+  | { type: 'number'; min: number; max: number; unit: string }
   | { type: 'bool' }
   | { type: 'url' };
 
@@ -75,6 +78,8 @@ const SCHEMA: Record<OptionName, Kind> = {
   hud: { type: 'bool' },
   debug: { type: 'enum', values: ['none', 'sim'] },
   waves: { type: 'enum', values: ['dispersive', 'springs'] },
+  wind: { type: 'number', min: 0, max: 25, unit: 'm/s' },
+  windFromDeg: { type: 'number', min: 0, max: 360, unit: '°' },
 };
 
 /** Option names, in the order the README lists them. */
@@ -84,6 +89,7 @@ function allowed(kind: Kind): string {
   switch (kind.type) {
     case 'enum': return `one of ${kind.values.map((v) => `'${v}'`).join(', ')}`;
     case 'int': return `an integer from ${kind.min} to ${kind.max}${kind.multipleOf ? ` and a multiple of ${kind.multipleOf}` : ''}`;
+    case 'number': return `a number from ${kind.min} to ${kind.max} (${kind.unit})`;
     case 'bool': return `true or false`;
     case 'url': return `a non-empty URL`;
   }
@@ -113,6 +119,14 @@ function coerce(name: OptionName, value: unknown, fromText: boolean): unknown {
       if (!Number.isInteger(n) || n < kind.min || n > kind.max || (kind.multipleOf && n % kind.multipleOf !== 0)) return fail(name, value);
       return n;
     }
+    case 'number': {
+      let n: number;
+      if (typeof value === 'number') n = value;
+      else if (fromText && typeof value === 'string' && /^\s*[+-]?(\d+(\.\d*)?|\.\d+)\s*$/.test(value)) n = Number(value);
+      else return fail(name, value);
+      if (!Number.isFinite(n) || n < kind.min || n > kind.max) return fail(name, value);
+      return n;
+    }
     case 'bool':
       if (typeof value === 'boolean') return value;
       // An attribute present with no value (<wake-field hud>) means true, as HTML booleans do.
@@ -140,6 +154,8 @@ function defaults(): Draft {
     hud: true,
     debug: 'none',
     waves: 'dispersive',
+    wind: 5,
+    windFromDeg: 225,
   };
 }
 

@@ -7,6 +7,7 @@ import skyFrag from '../shaders/sky.frag?raw';
 import simStepFrag from '../shaders/sim-step.frag?raw';
 import simSurfaceFrag from '../shaders/sim-surface.frag?raw';
 import simDebugFrag from '../shaders/sim-debug.frag?raw';
+import simProbeFrag from '../shaders/sim-probe.frag?raw';
 import seaVert from '../shaders/sea.vert?raw';
 import seaFrag from '../shaders/sea.frag?raw';
 import boatVert from '../shaders/boat.vert?raw';
@@ -38,6 +39,7 @@ export const SHADERS = {
   simStepFrag: file('sim-step.frag', simStepFrag),
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
   simDebugFrag: file('sim-debug.frag', simDebugFrag),
+  simProbeFrag: file('sim-probe.frag', simProbeFrag),
   spectralPreFrag: file('spectral-pre.frag', spectralPreFrag),
   fftFrag: file('fft.frag', fftFrag),
   spectralRotateFrag: file('spectral-rotate.frag', spectralRotateFrag),

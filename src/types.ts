@@ -36,6 +36,13 @@ export interface WakefieldOptions {
    * 3.6 m/s, a Mach cone).
    */
   waves?: 'dispersive' | 'springs';
+  /**
+   * Wind speed at 19.5 m above the sea (m/s, 0 … 25): the fully developed wind sea it raises
+   * (significant height ≈ 0.21·U²/g, peak period ≈ 0.73·U s). 0 is a glassy sea.
+   */
+  wind?: number;
+  /** The compass direction the wind blows from (°, 0 … 360): 0 from −z, 90 from +x. */
+  windFromDeg?: number;
 }
 
 /**
@@ -52,7 +59,19 @@ export interface BoatState {
   throttle: number;
   /** -1 full left .. +1 full right (the way the bow swings). */
   rudder: number;
+  /** Rise of the hull above the calm waterline (m), as the water carries it. Read-only. */
+  readonly heaveM: number;
+  /** Bow up (rad): trim with speed plus the pitch the water gives. Read-only. */
+  readonly pitchRad: number;
+  /** Starboard side down (rad): bank into a turn plus the roll the water gives. Read-only. */
+  readonly rollRad: number;
 }
+
+/**
+ * What `setBoat` takes: any of the fields. heaveM, pitchRad and rollRad are the water's: they
+ * are accepted (so a state read from `boat` can be given back whole) and ignored.
+ */
+export type BoatInput = Partial<BoatState>;
 
 /**
  * The camera's public state . yawRad/pitchRad are the look direction relative to

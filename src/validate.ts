@@ -46,6 +46,14 @@ export function objectArg<T extends object>(call: string, arg: string, value: un
   return value as Partial<T>;
 }
 
+/** A world coordinate (m): a finite number. @throws {TypeError} naming the call and argument. */
+export function coordinateArg(call: string, arg: string, value: unknown): number {
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    throw new TypeError(`${call}: ${arg} must be a finite number of metres (got ${describeValue(value)}).`);
+  }
+  return value;
+}
+
 /** A short, safe description of any value for an error message. */
 export function describeValue(value: unknown): string {
   if (value === null) return 'null';

@@ -130,6 +130,11 @@ export class Program {
     if (l) this.ctx.gl.uniform4f(l, x, y, z, w);
     return this;
   }
+  vec2v(name: string, v: Float32Array): this {
+    const l = this.location(name, this.ctx.gl.FLOAT_VEC2);
+    if (l) this.ctx.gl.uniform2fv(l, v);
+    return this;
+  }
   vec3v(name: string, v: Float32Array): this {
     const l = this.location(name, this.ctx.gl.FLOAT_VEC3);
     if (l) this.ctx.gl.uniform3fv(l, v);

@@ -140,7 +140,7 @@ export class BoatRenderer {
   draw(pose: BoatPose, eye: ArrayLike<number>, viewProjRel: Float32Array, sky: WebGLTexture | null): void {
     const { gl } = this.ctx;
     const M = this.boatM;
-    mat4.fromTranslation(M, this.vec(pose.x - eye[0], -eye[1], pose.z - eye[2]));
+    mat4.fromTranslation(M, this.vec(pose.x - eye[0], pose.heaveM - eye[1], pose.z - eye[2]));
     mat4.rotateY(M, M, pose.headingRad);
     mat4.rotateX(M, M, pose.trimRad);
     mat4.rotateZ(M, M, -pose.rollRad);

@@ -1,7 +1,8 @@
 import type { GLContext } from '../gl/context.ts';
 import type { GpuTimer } from '../gl/gpu-timer.ts';
 import type { ResolvedOptions } from '../options.ts';
-import { createView, updateView, type View } from '../world/camera.ts';
+import { createView, updateView, type CameraRide, type View } from '../world/camera.ts';
+import type { WindSea } from '../sea/wind-sea.ts';
 import type { CameraState } from '../types.ts';
 import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
@@ -40,8 +41,12 @@ export class Renderer {
   private readonly surface: WaterSurface;
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
+  private readonly windSea: WindSea;
+  private readonly ride: CameraRide = { heaveM: 0, pitchRad: 0, rollRad: 0 };
+  /** The wind sea's height under the chase camera, which keeps above it. */
+  private readonly floorAt = (x: number, z: number): number => this.windSea.heightAt(x, z);
 
-  constructor(ctx: GLContext, scene: Scene, options: ResolvedOptions, timer: GpuTimer, surface: WaterSurface, tri: FullscreenTriangle) {
+  constructor(ctx: GLContext, scene: Scene, options: ResolvedOptions, timer: GpuTimer, surface: WaterSurface, tri: FullscreenTriangle, windSea: WindSea) {
     this.ctx = ctx;
     this.scene = scene;
     this.seed = options.seed;
@@ -49,7 +54,8 @@ export class Renderer {
     this.surface = surface;
     this.tri = tri;
     this.sky = new SkyRenderer(ctx, scene, options.profile.skyFaceSize);
-    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed);
+    this.windSea = windSea;
+    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
   }
 
@@ -81,7 +87,13 @@ export class Renderer {
       this.drawSimDebug();
       return;
     }
-    updateView(this.view, camera, pose.x, pose.z, camera.mode === 'first' ? pose.headingRad : followRad, width / height);
+    const first = camera.mode === 'first';
+    // First person sits in the hull (its heave) and turns with its share of pitch and roll;
+    // the chase camera rides the eased heave.
+    this.ride.heaveM = first ? pose.heaveM : pose.cameraHeaveM;
+    this.ride.pitchRad = first ? pose.cameraPitchRad : 0;
+    this.ride.rollRad = first ? pose.cameraRollRad : 0;
+    updateView(this.view, camera, pose.x, pose.z, first ? pose.headingRad : followRad, width / height, this.ride, this.windSea.active ? this.floorAt : undefined);
     // The same view with the eye at the origin, for geometry given relative to the eye.
     mat4.lookAt(this.viewEye, this.zero, this.view.dir, this.up);
     mat4.multiply(this.viewProjEye, this.view.proj, this.viewEye);

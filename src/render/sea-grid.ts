@@ -21,6 +21,8 @@ export interface SeaGridConfig {
   morphStart: number;
   /** Bound on the surface's height (m), for bounding boxes. */
   maxWaveM: number;
+  /** Bound on how far a vertex moves sideways (m): the wind sea's chop. */
+  maxShiftM: number;
   /** Most nodes drawn whole, and most eye-plane nodes, per frame. */
   maxNodes: number;
   maxSplitNodes: number;
@@ -36,8 +38,9 @@ export function seaGridConfig(patch: number): SeaGridConfig {
     rangeFactor: 3,
     morphStart: 0.6,
     maxWaveM: 1.5,
+    maxShiftM: 0,
     maxNodes: 512,
-    maxSplitNodes: 8,
+    maxSplitNodes: 16,
   };
 }
 
@@ -56,6 +59,8 @@ export interface SeaSelection {
   splitIndexCount: number;
   /** Triangles drawn in all. */
   triangles: number;
+  /** Nodes left out for want of room (maxNodes): a hole in the sea if ever > 0. */
+  dropped: number;
 }
 
 export function createSelection(cfg: SeaGridConfig): SeaSelection {
@@ -70,6 +75,7 @@ export function createSelection(cfg: SeaGridConfig): SeaSelection {
     splitIndices: new Uint16Array(cfg.maxSplitNodes * tris * 3),
     splitIndexCount: 0,
     triangles: 0,
+    dropped: 0,
   };
 }
 
@@ -98,6 +104,7 @@ export function selectSea(cfg: SeaGridConfig, cam: SeaCamera, out: SeaSelection)
   out.splitCount = 0;
   out.splitIndexCount = 0;
   out.triangles = 0;
+  out.dropped = 0;
   // One scratch context reused every frame: the selection allocates nothing.
   const ctx = scratch;
   ctx.cfg = cfg;
@@ -151,7 +158,8 @@ function visit(c: Ctx, x: number, z: number, level: number): void {
 function boxInFrustum(c: Ctx, x: number, z: number, size: number, a: number): boolean {
   const p = c.cam.planes;
   // World-space box: the plane's positive vertex test.
-  const wx0 = x + c.ox, wx1 = wx0 + size, wz0 = z + c.oz, wz1 = wz0 + size;
+  const m = c.cfg.maxShiftM;
+  const wx0 = x + c.ox - m, wx1 = wx0 + size + 2 * m, wz0 = z + c.oz - m, wz1 = wz0 + size + 2 * m;
   for (let k = 0; k < 6; k++) {
     const nx = p[k * 4], ny = p[k * 4 + 1], nz = p[k * 4 + 2], d = p[k * 4 + 3];
     const px = nx >= 0 ? wx1 : wx0;
@@ -170,16 +178,20 @@ function ahead(c: Ctx, x: number, y: number, z: number): number {
 
 function boxInFrontOfEye(c: Ctx, x: number, z: number, size: number, a: number): boolean {
   const d = c.cam.dir;
-  // The box's vertex least ahead of the eye.
-  const px = d[0] >= 0 ? x : x + size;
+  const m = c.cfg.maxShiftM;
+  // The box's vertex least ahead of the eye (the box widened by the chop).
+  const px = d[0] >= 0 ? x - m : x + size + m;
   const py = d[1] >= 0 ? -a : a;
-  const pz = d[2] >= 0 ? z : z + size;
+  const pz = d[2] >= 0 ? z - m : z + size + m;
   return ahead(c, px, py, pz) >= 0;
 }
 
 function emitWhole(c: Ctx, x: number, z: number, size: number, level: number): void {
   const o = c.out;
-  if (o.nodeCount >= c.cfg.maxNodes) return;
+  if (o.nodeCount >= c.cfg.maxNodes) {
+    o.dropped++;
+    return;
+  }
   const k = o.nodeCount * 4;
   o.nodes[k] = x;
   o.nodes[k + 1] = z;
@@ -193,14 +205,20 @@ function emitWhole(c: Ctx, x: number, z: number, size: number, level: number): v
 function emitSplit(c: Ctx, x: number, z: number, size: number, level: number): void {
   const o = c.out;
   const { patch: n, maxWaveM: a } = c.cfg;
-  if (o.splitCount >= c.cfg.maxSplitNodes) return;
+  // Out of slots (a tall sea's boxes straddle the eye's plane more often): drawn whole. The
+  // GPU clips what lies behind the eye; the split only saves drawing it.
+  if (o.splitCount >= c.cfg.maxSplitNodes) {
+    emitWhole(c, x, z, size, level);
+    return;
+  }
   const slot = o.splitCount++;
   o.splitNodes[slot * 4] = x;
   o.splitNodes[slot * 4 + 1] = z;
   o.splitNodes[slot * 4 + 2] = size;
   o.splitNodes[slot * 4 + 3] = level;
   const s = size / n;
-  const slack = a * Math.abs(c.cam.dir[1]);
+  // A vertex moves up to a vertically and maxShiftM sideways: that far behind may come ahead.
+  const slack = a * Math.abs(c.cam.dir[1]) + c.cfg.maxShiftM;
   const row = n + 1;
   const base = slot * row * row;
   const idx = o.splitIndices;

@@ -10,6 +10,8 @@ import type { QualityProfile } from '../options.ts';
 import type { View } from '../world/camera.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeDetailTexels } from './detail-texture.ts';
+import type { WindSea } from '../sea/wind-sea.ts';
+import { WindSeaTextures } from './wind-sea-textures.ts';
 import { createSelection, patchIndices, seaGridConfig, selectSea, type SeaGridConfig, type SeaSelection } from './sea-grid.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 
@@ -23,6 +25,17 @@ const DETAIL_SIZE = 256;
  */
 /** Opaque, depth-tested, both faces: a wave seen from below its crest is still the sea. */
 const SEA_PASS: PassState = {};
+/** The wake's bound on the surface height (m), before the wind sea's is added. */
+const WAKE_MAX_M = 1.5;
+
+/**
+ * The shortest wave (m) the sea grid draws as geometry: 8 of its finest spacings, where a
+ * piecewise-linear surface is within 8 % of the wave's amplitude. Shorter waves only shade.
+ */
+export function geoWavelengthM(profile: QualityProfile): number {
+  const cfg = seaGridConfig(profile.seaPatch);
+  return (8 * cfg.leafSizeM) / cfg.patch;
+}
 
 export class SeaRenderer {
   readonly cfg: SeaGridConfig;
@@ -43,9 +56,13 @@ export class SeaRenderer {
   private readonly target = new Float32Array(3);
   private readonly up = new Float32Array([0, 1, 0]);
   private readonly patchIndexCount: number;
+  private readonly windSea: WindSea;
+  private readonly seaTextures: WindSeaTextures;
+  private readonly cascadeUniform = new Float32Array(16);
 
-  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number) {
+  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea) {
     this.ctx = ctx;
+    this.windSea = windSea;
     const { gl } = ctx;
     this.cfg = seaGridConfig(profile.seaPatch);
     this.selection = createSelection(this.cfg);
@@ -90,8 +107,15 @@ export class SeaRenderer {
       mipmaps: 'nearest-level',
       data: makeDetailTexels(DETAIL_SIZE, seed),
     });
-    this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS });
+    this.seaTextures = new WindSeaTextures(ctx, windSea);
+    this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS, defines: { WIND_SEA: windSea.active ? 1 : 0, MAX_SPLIT_NODES: this.cfg.maxSplitNodes } });
     const p = this.program.use();
+    const leafSpacing = this.cfg.leafSizeM / n;
+    // A vertex at distance d lies on a level whose spacing is about d / (morph start × range
+    // factor × leaf size) leaf spacings (sea-grid.ts): the finest that level can be.
+    p.vec2('uLod', leafSpacing, leafSpacing / (this.cfg.morphStart * this.cfg.rangeFactor * this.cfg.leafSizeM))
+      .int('uCascades', windSea.cascades.length)
+      .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length);
     p.float('uPatch', n)
       .vec2('uMorph', this.cfg.morphStart, this.cfg.rangeFactor * this.cfg.leafSizeM)
       .int('uLevels', this.cfg.levels)
@@ -103,8 +127,10 @@ export class SeaRenderer {
       .float('uFoamThreshold', 0.12);
   }
 
-  /** Chooses the grid's nodes for this view (CPU; no GL). */
+  /** Chooses the grid's nodes for this view (CPU; no GL), bounding the surface as it is now. */
   select(view: View): void {
+    this.cfg.maxWaveM = WAKE_MAX_M + this.windSea.maxHeight;
+    this.cfg.maxShiftM = this.windSea.maxShift;
     mat4.frustumPlanes(this.planes, view.viewProj);
     selectSea(this.cfg, { eye: view.eye, dir: view.dir, planes: this.planes }, this.selection);
   }
@@ -138,6 +164,22 @@ export class SeaRenderer {
       .texture('uSurface', gl.TEXTURE_2D, surface.texture)
       .texture('uDetail', gl.TEXTURE_2D, this.detail.handle)
       .texture('uSkyDome', gl.TEXTURE_2D, skyDome);
+    if (this.windSea.active) {
+      this.seaTextures.update(this.windSea);
+      // Each tile's texel (0,0) centre lies at world (0, 0): the origin's place in the tile, in doubles.
+      const k = this.cascadeUniform;
+      this.windSea.cascades.forEach((c, i) => {
+        const half = 0.5 / c.n;
+        k[i * 4] = (((ox / c.tileM) % 1) + 1) % 1 + half;
+        k[i * 4 + 1] = (((oz / c.tileM) % 1) + 1) % 1 + half;
+        k[i * 4 + 2] = 1 / c.tileM;
+        // One level finer than the vertex spacing: geometry waves are ≥ 8 spacings long.
+        k[i * 4 + 3] = Math.log2(c.cellM) + 1;
+      });
+      p.vec4v('uCascade', k)
+        .texture('uSeaDisp', gl.TEXTURE_2D_ARRAY, this.seaTextures.disp!.handle)
+        .texture('uSeaSlope', gl.TEXTURE_2D_ARRAY, this.seaTextures.slope!.handle);
+    }
 
     if (sel.nodeCount > 0) {
       this.instanceBuffer.write(sel.nodes, 0, 0, sel.nodeCount * 4);
@@ -164,5 +206,6 @@ export class SeaRenderer {
     this.splitIndexBuffer.dispose();
     this.instanceBuffer.dispose();
     this.detail.dispose();
+    this.seaTextures.dispose();
   }
 }

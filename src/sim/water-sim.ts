@@ -15,6 +15,7 @@ import type { WaterSnapshot } from '../types.ts';
 import { packSnapshot, SNAPSHOT_RANGES, unpackRaw, type RawWater } from './snapshot.ts';
 import type { WaterSurface } from './surface.ts';
 import { AsyncReadback } from '../gl/readback.ts';
+import { PROBE_MAX, WaterProbe } from './probe.ts';
 import type { PassState } from '../gl/state.ts';
 
 
@@ -93,6 +94,10 @@ export class WaterSim {
   private readonly copy: AsyncReadback;
   private copyOriginX = 0;
   private copyOriginZ = 0;
+  /** The water at a few points (the wake under the hull, seaHeightAt). */
+  private readonly probe: WaterProbe;
+  private readonly probeX = new Float32Array(PROBE_MAX);
+  private readonly probeZ = new Float32Array(PROBE_MAX);
 
   constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(params);
@@ -123,6 +128,7 @@ export class WaterSim {
         : new LocalStepper(ctx, params, tri, operator, displacementKernel(params.displacementSigmaCells), STATE_BOUNDS);
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks: CHUNKS });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
+    this.probe = new WaterProbe(ctx, tri, params.spongeCells);
     const { domain, surface } = this;
     this.view = {
       get texture() {
@@ -153,6 +159,7 @@ export class WaterSim {
     this.frame.volume = 0;
     this.surfaceDirty = true;
     this.copy.cancel();
+    this.probe.cancel();
   }
 
   /** Centres the domain on (x, z) and calms the water (start-up and teleports). */
@@ -285,10 +292,48 @@ export class WaterSim {
     this.surfaceDirty = true;
     // A copy in flight holds the water this replaced.
     this.copy.cancel();
+    this.probe.cancel();
+  }
+
+  /** World points as the probe's texel coordinates (texel (0,0)'s centre at 0). */
+  private toProbe(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): number {
+    const n = Math.min(count, PROBE_MAX);
+    const cell = this.params.cellSizeM;
+    for (let i = 0; i < n; i++) {
+      this.probeX[i] = (xs[i]! - this.domain.originX) / cell;
+      this.probeZ[i] = (zs[i]! - this.domain.originZ) / cell;
+    }
+    return n;
+  }
+
+  /**
+   * The water's height (m) at up to PROBE_MAX world points as the sea draws it, into `out`,
+   * waiting for the GPU: for the manual clock and seaHeightAt (16 bytes come back, but the
+   * wait is for every command before it).
+   */
+  heightsNow(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, out: Float64Array | Float32Array): void {
+    const n = this.toProbe(xs, zs, count);
+    const v = this.probe.read(this.state.read.texture.handle, this.probeX, this.probeZ, n);
+    for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
+  }
+
+  /** Starts sampling the heights at these points without waiting; false while one is on its way. */
+  startHeights(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): boolean {
+    const n = this.toProbe(xs, zs, count);
+    return this.probe.start(this.state.read.texture.handle, this.probeX, this.probeZ, n);
+  }
+
+  /** The heights `startHeights` asked for, into `out`, once the GPU has them; whether it had. */
+  pollHeights(out: Float64Array | Float32Array, count: number): boolean {
+    if (!this.probe.poll()) return false;
+    const v = this.probe.values;
+    for (let i = 0; i < Math.min(count, PROBE_MAX); i++) out[i] = v[i * 4]!;
+    return true;
   }
 
   dispose(): void {
     this.copy.dispose();
+    this.probe.dispose();
     this.state.dispose();
     this.surfaceFb.dispose();
     this.surface.dispose();

@@ -1,9 +1,13 @@
 import { clamp, wrapAngle } from '../math/scalar.ts';
 import type { BoatState } from '../types.ts';
-import { numberIn, objectArg, type Range } from '../validate.ts';
+import { describeValue, numberIn, objectArg, type Range } from '../validate.ts';
+import type { HullShape } from '../sim/hull.ts';
+import { Buoyancy, PROBE_POINTS } from './buoyancy.ts';
 
 
 export const BOAT_FIELDS = ['x', 'z', 'headingRad', 'speedMps', 'throttle', 'rudder'] as const;
+/** What the water decides: read, never set. */
+export const BOAT_READ_ONLY = ['heaveM', 'pitchRad', 'rollRad'] as const;
 
 /**
  * What setBoat accepts. Positions: a 2 000 km square, where float32 render origins still keep
@@ -47,10 +51,15 @@ export class Boat implements BoatState {
   speedMps = 0;
   throttle = 0;
   rudder = 0;
-  /** Roll (positive: starboard side down), for the renderer. */
-  rollRad = 0;
-  /** Bow-up trim. */
+  /** Bank into a turn (positive: starboard side down). */
+  bankRad = 0;
+  /** Bow-up trim with speed. */
   trimRad = 0;
+  /** How the water carries the hull: heave, and pitch and roll on top of trim and bank. */
+  readonly buoyancy = new Buoyancy();
+  /** The probe points' world positions for the pose now (buoyancy.ts's points), reused. */
+  readonly probeX = new Float64Array(PROBE_POINTS);
+  readonly probeZ = new Float64Array(PROBE_POINTS);
   /** Propeller angle about its shaft (rad), for the renderer. */
   propellerRad = 0;
   /** Yaw rate of the last step (rad/s). */
@@ -63,7 +72,15 @@ export class Boat implements BoatState {
    *   value outside its range.
    */
   set(state: unknown): void {
-    const s = objectArg<BoatState>('setBoat', 'state', state, BOAT_FIELDS);
+    // The water's fields are taken and ignored, so a state read from `boat` can be given back
+    // whole (<wake-field> does on a rebuild); they must still be numbers.
+    const s = objectArg<BoatState>('setBoat', 'state', state, [...BOAT_FIELDS, ...BOAT_READ_ONLY]);
+    for (const field of BOAT_READ_ONLY) {
+      const v = s[field];
+      if (v !== undefined && (typeof v !== 'number' || !Number.isFinite(v))) {
+        throw new TypeError(`setBoat: ${field} is read-only (the water decides it) and, when given back, must be a finite number (got ${describeValue(v)}).`);
+      }
+    }
     const next: BoatState = this.public();
     for (const field of BOAT_FIELDS) {
       const v = s[field];
@@ -99,13 +116,56 @@ export class Boat implements BoatState {
     const s = Math.max(0, this.speedMps) / 12;
     const trimTarget = t.maxTrimRad * Math.min(1, s * 1.6) * (1 - 0.35 * Math.max(0, s - 0.6));
     const ease = 1 - Math.exp(-dt * 3);
-    this.rollRad += (bankTarget - this.rollRad) * ease;
+    this.bankRad += (bankTarget - this.bankRad) * ease;
     this.trimRad += (trimTarget - this.trimRad) * ease;
     // Propeller: up to ~40 rev/s at full throttle (a visual rate, not a physical one).
     this.propellerRad = (this.propellerRad + this.throttle * 250 * dt) % (Math.PI * 2);
   }
 
+  /**
+   * Rides the water: `heights` (m) under the probe points as `placeProbes()` put them. Heave,
+   * and pitch and roll about the trim and bank, follow it (buoyancy.ts).
+   */
+  ride(heights: ArrayLike<number>, dt: number): void {
+    this.buoyancy.step(heights, dt);
+  }
+
+  /** Puts the probe points (probeX, probeZ) under the hull where it is now. */
+  placeProbes(): void {
+    const b = this.buoyancy;
+    const c = Math.cos(this.headingRad), s = Math.sin(this.headingRad);
+    for (let i = 0; i < PROBE_POINTS; i++) {
+      // forward = (−sin h, −cos h), starboard = (cos h, −sin h) (src/sim/hull.ts).
+      const f = b.forward[i]!, st = b.starboard[i]!;
+      this.probeX[i] = this.x - f * s + st * c;
+      this.probeZ[i] = this.z - f * c - st * s;
+    }
+  }
+
+  /** The hull the probe points spread over. */
+  setHull(hull: HullShape): void {
+    this.buoyancy.setHull(hull);
+  }
+
+  /** Rise above the calm waterline (m). */
+  get heaveM(): number {
+    return this.buoyancy.heaveM;
+  }
+
+  /** Bow up (rad): the trim with speed and the water's pitch. */
+  get pitchRad(): number {
+    return this.trimRad + this.buoyancy.pitchRad;
+  }
+
+  /** Starboard side down (rad): the bank into a turn and the water's roll. */
+  get rollRad(): number {
+    return this.bankRad + this.buoyancy.rollRad;
+  }
+
   public(): BoatState {
-    return { x: this.x, z: this.z, headingRad: this.headingRad, speedMps: this.speedMps, throttle: this.throttle, rudder: this.rudder };
+    return {
+      x: this.x, z: this.z, headingRad: this.headingRad, speedMps: this.speedMps, throttle: this.throttle, rudder: this.rudder,
+      heaveM: this.heaveM, pitchRad: this.pitchRad, rollRad: this.rollRad,
+    };
   }
 }

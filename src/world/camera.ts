@@ -79,12 +79,36 @@ export class Camera implements CameraState {
 
 const tmpRot = mat4.create();
 const tmpTarget = new Float32Array(3);
+const tmpUp = new Float32Array(3);
 const UP = new Float32Array([0, 1, 0]);
 
+/** How the water moves the cameras (world.ts eases these): rise (m), pitch bow up and roll starboard down (rad). */
+export interface CameraRide {
+  heaveM: number;
+  pitchRad: number;
+  rollRad: number;
+}
+const CALM: CameraRide = { heaveM: 0, pitchRad: 0, rollRad: 0 };
+/** The chase camera keeps this far above the sea under it (m). */
+const CHASE_CLEARANCE_M = 0.5;
+
+/** v (boat frame: x starboard, y up, z aft) pitched bow up by p, rolled starboard down by r, then turned by heading h. */
+function boatToWorld(out: Float32Array | Float64Array, x: number, y: number, z: number, h: number, p: number, r: number): void {
+  const cr = Math.cos(r), sr = Math.sin(r), cp = Math.cos(p), sp = Math.sin(p), ch = Math.cos(h), sh = Math.sin(h);
+  // Roll (about the fore-and-aft axis), then pitch (about the athwartship axis), as the hull is drawn.
+  const x1 = x * cr + y * sr, y1 = -x * sr + y * cr;
+  const y2 = y1 * cp - z * sp, z2 = y1 * sp + z * cp;
+  out[0] = x1 * ch + z2 * sh;
+  out[1] = y2;
+  out[2] = -x1 * sh + z2 * ch;
+}
+
 /**
- * Places the camera for a boat pose (x, z, heading, roll, trim) and writes view and projection.
- * First person rides the boat (seat in the boat's frame, rolling and trimming with it); chase
- * stays level and looks at the boat.
+ * Places the camera for a boat pose (x, z, heading) and how the water moves it (`ride`), and
+ * writes view and projection. First person rides the boat: the seat in the boat's frame, moved
+ * with the hull's heave, pitch and roll (`ride`, the first person's eased share), the view
+ * turning with it. Chase rises and falls with the eased heave, stays level, looks at the boat,
+ * and keeps above the sea under it (`floorAt`, the sea's height there, when given).
  */
 export function updateView(
   out: View,
@@ -93,27 +117,39 @@ export function updateView(
   boatZ: number,
   headingRad: number,
   aspect: number,
+  ride: CameraRide = CALM,
+  floorAt?: (x: number, z: number) => number,
 ): void {
-  const yaw = headingRad + cam.yawRad;
   const cp = Math.cos(cam.pitchRad);
-  const dx = -Math.sin(yaw) * cp;
-  const dy = Math.sin(cam.pitchRad);
-  const dz = -Math.cos(yaw) * cp;
+  let dx: number, dy: number, dz: number;
+  let up: Float32Array = UP;
   if (cam.mode === 'first') {
-    const c = Math.cos(headingRad);
-    const s = Math.sin(headingRad);
-    // Boat frame → world: rotate by heading about +y (x' = x c + z s, z' = -x s + z c).
     const [sx, sy, sz] = SEAT_EYE;
-    out.eye[0] = boatX + sx * c + sz * s;
-    out.eye[1] = sy;
-    out.eye[2] = boatZ - sx * s + sz * c;
+    boatToWorld(out.eye, sx, sy, sz, headingRad, ride.pitchRad, ride.rollRad);
+    out.eye[0] += boatX;
+    out.eye[1] += ride.heaveM;
+    out.eye[2] += boatZ;
+    // The look direction in the boat's frame, then the hull's attitude and heading.
+    boatToWorld(tmpTarget, -Math.sin(cam.yawRad) * cp, Math.sin(cam.pitchRad), -Math.cos(cam.yawRad) * cp, headingRad, ride.pitchRad, ride.rollRad);
+    dx = tmpTarget[0]!;
+    dy = tmpTarget[1]!;
+    dz = tmpTarget[2]!;
+    if (ride.pitchRad !== 0 || ride.rollRad !== 0) {
+      boatToWorld(tmpUp, 0, 1, 0, headingRad, ride.pitchRad, ride.rollRad);
+      up = tmpUp;
+    }
     out.near = 0.08;
   } else {
+    const yaw = headingRad + cam.yawRad;
+    dx = -Math.sin(yaw) * cp;
+    dy = Math.sin(cam.pitchRad);
+    dz = -Math.cos(yaw) * cp;
     // Behind the look direction, aimed a little above the boat's deck.
     const lookY = 0.9;
     out.eye[0] = boatX - dx * cam.distanceM;
-    out.eye[1] = Math.max(0.6, lookY - dy * cam.distanceM);
+    out.eye[1] = Math.max(0.6, lookY - dy * cam.distanceM) + ride.heaveM;
     out.eye[2] = boatZ - dz * cam.distanceM;
+    if (floorAt) out.eye[1] = Math.max(out.eye[1], floorAt(out.eye[0], out.eye[2]) + CHASE_CLEARANCE_M);
     out.near = 0.25;
   }
   out.dir[0] = dx;
@@ -123,7 +159,7 @@ export function updateView(
   tmpTarget[1] = out.eye[1] + dy;
   tmpTarget[2] = out.eye[2] + dz;
   // lookAt only reads the eye's three numbers; a Float64Array serves.
-  mat4.lookAt(out.view, out.eye, tmpTarget, UP);
+  mat4.lookAt(out.view, out.eye, tmpTarget, up);
   out.aspect = aspect;
   mat4.perspective(out.proj, FOV_Y_RAD, aspect, out.near, out.far);
   mat4.multiply(out.viewProj, out.proj, out.view);

@@ -6,20 +6,36 @@ import { applyInput, createDriveState } from './drive.ts';
 
 /** The chase camera trails the boat's heading at this rate (1/s), so turns sweep, not snap. */
 const FOLLOW_RATE_PER_S = 3;
+/**
+ * The cameras' share of the boat's motion on the water: the chase camera follows the heave
+ * eased at CAMERA_EASE_PER_S; the first-person view turns with this share of the pitch and roll,
+ * eased too, so the horizon moves as it does for a seated helmsman, not as the hull snaps.
+ */
+const CAMERA_EASE_PER_S = 4;
+const SEAT_ROTATION_SHARE = 0.6;
+
+/** Heights (m) of the water at n world points (xs[i], zs[i]), into out. */
+export type WaterSampler = (xs: Float64Array, zs: Float64Array, n: number, out: Float64Array) => void;
 
 /** What the renderer needs of the boat's pose for one frame (interpolated between steps). */
 export interface BoatPose {
   x: number;
   z: number;
   headingRad: number;
+  /** Starboard side down, bow up (rad), rise (m): the whole attitude the hull is drawn with. */
   rollRad: number;
   trimRad: number;
+  heaveM: number;
   rudder: number;
   propellerRad: number;
+  /** What the cameras ride: eased heave (m), and the first person's share of pitch and roll (rad). */
+  cameraHeaveM: number;
+  cameraPitchRad: number;
+  cameraRollRad: number;
 }
 
 export function createBoatPose(): BoatPose {
-  return { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, rudder: 0, propellerRad: 0 };
+  return { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, heaveM: 0, rudder: 0, propellerRad: 0, cameraHeaveM: 0, cameraPitchRad: 0, cameraRollRad: 0 };
 }
 
 /**
@@ -36,15 +52,31 @@ export class World {
   readonly prev = { x: 0, z: 0, headingRad: 0 };
   private follow = 0;
   private prevFollow = 0;
+  private readonly heights = new Float64Array(16);
+  private camHeave = 0;
+  private camPitch = 0;
+  private camRoll = 0;
 
-  /** One fixed step: the controls, then the boat's dynamics, then the chase camera's easing. */
-  step(input: InputState, dt: number): void {
+  /**
+   * One fixed step: the controls, then the boat's dynamics, its ride on the water `water` gives
+   * under its hull (none: calm), then the cameras' easing.
+   */
+  step(input: InputState, dt: number, water?: WaterSampler): void {
     const boat = this.boat;
     applyInput(input, boat, this.camera, this.drive, dt);
     this.prev.x = boat.x;
     this.prev.z = boat.z;
     this.prev.headingRad = boat.headingRad;
     boat.step(dt);
+    boat.placeProbes();
+    const n = boat.probeX.length;
+    if (water) water(boat.probeX, boat.probeZ, n, this.heights);
+    else this.heights.fill(0);
+    boat.ride(this.heights, dt);
+    const ease = 1 - Math.exp(-CAMERA_EASE_PER_S * dt);
+    this.camHeave += (boat.heaveM - this.camHeave) * ease;
+    this.camPitch += (boat.buoyancy.pitchRad * SEAT_ROTATION_SHARE - this.camPitch) * ease;
+    this.camRoll += (boat.buoyancy.rollRad * SEAT_ROTATION_SHARE - this.camRoll) * ease;
     this.prevFollow = this.follow;
     this.follow = wrapAngle(this.follow + wrapAngle(boat.headingRad - this.follow) * (1 - Math.exp(-FOLLOW_RATE_PER_S * dt)));
   }
@@ -60,7 +92,11 @@ export class World {
     out.z = p.z + (b.z - p.z) * alpha;
     out.headingRad = p.headingRad + wrapAngle(b.headingRad - p.headingRad) * alpha;
     out.rollRad = b.rollRad;
-    out.trimRad = b.trimRad;
+    out.trimRad = b.pitchRad;
+    out.heaveM = b.heaveM;
+    out.cameraHeaveM = this.camHeave;
+    out.cameraPitchRad = this.camPitch;
+    out.cameraRollRad = this.camRoll;
     out.rudder = b.rudder;
     out.propellerRad = b.propellerRad;
     return this.prevFollow + wrapAngle(this.follow - this.prevFollow) * alpha;

@@ -56,21 +56,30 @@ const poses: CameraState[] = [];
   }
 }
 
-for (const quality of ['low', 'medium'] as const) {
-  test(`${quality}: the grid stays within its triangle budget and draws nothing wholly behind the eye`, () => {
+for (const [quality, sea] of [['low', 'calm'], ['medium', 'calm'], ['low', 'storm'], ['medium', 'storm']] as const) {
+  test(`${quality}, ${sea}: the grid stays within its triangle budget, drops no node and draws nothing wholly behind the eye`, () => {
     const cfg = seaGridConfig(QUALITY_PROFILES[quality].seaPatch);
+    // A storm's bounds (wind 25: crests of several metres, chop of a few) make taller, wider boxes.
+    if (sea === 'storm') {
+      cfg.maxWaveM = 12;
+      cfg.maxShiftM = 6;
+    }
     let worst = 0;
     for (const [i, cam] of poses.entries()) {
       const { sel, view } = select(cfg, cam, 1234.5 * i, -987.25 * i, i * 0.7);
       worst = Math.max(worst, sel.triangles);
-      expect(sel.triangles, `pose ${i}`).toBeLessThanOrEqual(QUALITY_PROFILES[quality].seaTriangleBudget);
+      // A storm's taller boxes refine the grid farther out (its LOD counts the eye's height
+      // above the highest crest): up to 15 % more triangles.
+      const budget = QUALITY_PROFILES[quality].seaTriangleBudget * (sea === 'storm' ? 1.15 : 1);
+      expect(sel.triangles, `pose ${i}`).toBeLessThanOrEqual(budget);
       expect(sel.nodeCount).toBeLessThan(cfg.maxNodes);
       expect(sel.splitCount).toBeLessThanOrEqual(cfg.maxSplitNodes);
+      expect(sel.dropped, `pose ${i}: nodes left out`).toBe(0);
       const ex = view.eye[0] - sel.originX, ey = view.eye[1], ez = view.eye[2] - sel.originZ;
       const d = view.dir;
       // A triangle is wholly behind when every corner, at any height the waves can reach,
       // lies behind the plane through the eye facing the view direction.
-      const slack = cfg.maxWaveM * Math.abs(d[1]);
+      const slack = cfg.maxWaveM * Math.abs(d[1]) + cfg.maxShiftM;
       let count = 0;
       let behind = 0;
       for (const tri of triangles(cfg, sel)) {
@@ -78,7 +87,8 @@ for (const quality of ['low', 'medium'] as const) {
         if (!(ahead + slack > 0)) behind++;
         count++;
       }
-      expect(behind, `pose ${i}: triangles wholly behind the eye`).toBe(0);
+      // In a storm, nodes past the split slots are drawn whole (the GPU clips them).
+      if (sea === 'calm') expect(behind, `pose ${i}: triangles wholly behind the eye`).toBe(0);
       expect(count).toBe(sel.triangles);
     }
     console.log(`${quality}: most triangles in ${poses.length} poses: ${worst}`);

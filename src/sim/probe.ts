@@ -1,0 +1,105 @@
+import type { GLContext } from '../gl/context.ts';
+import { Framebuffer } from '../gl/framebuffer.ts';
+import type { FullscreenTriangle } from '../gl/fullscreen.ts';
+import { Program } from '../gl/program.ts';
+import { AsyncReadback } from '../gl/readback.ts';
+import type { PassState } from '../gl/state.ts';
+import { Texture2D } from '../gl/texture.ts';
+import { CHUNKS, SHADERS } from '../shaders.ts';
+
+/** Points one probe draws at most (shaders/sim-probe.frag's uPoints). */
+export const PROBE_MAX = 16;
+
+/**
+ * The water's height and vertical velocity at a few points, as the sea draws them (the state
+ * sampled bilinearly and faded over the absorbing band): one row of PROBE_MAX texels drawn by
+ * shaders/sim-probe.frag, then read back. `read()` waits for the GPU (the manual clock and
+ * `seaHeightAt`, where an answer is wanted now and the same calls must give the same numbers);
+ * `start()`/`poll()` never stall a frame (a pixel-pack buffer and a fence: the real-time loop's
+ * wake under the hull, a frame or two old).
+ */
+export class WaterProbe {
+  /** Height, velocity, 0, 0 per point, from the last read or poll. */
+  readonly values = new Float32Array(PROBE_MAX * 4);
+  private readonly ctx: GLContext;
+  private readonly tri: FullscreenTriangle;
+  private readonly texture: Texture2D;
+  private readonly fb: Framebuffer;
+  private readonly pass: PassState;
+  private readonly program: Program;
+  private readonly readback: AsyncReadback;
+  private readonly points = new Float32Array(PROBE_MAX * 2);
+
+  constructor(ctx: GLContext, tri: FullscreenTriangle, edgeCells: number) {
+    this.ctx = ctx;
+    this.tri = tri;
+    const { gl } = ctx;
+    const f32 = ctx.caps.simFormat === 'rgba32f';
+    this.texture = new Texture2D(ctx, {
+      width: PROBE_MAX,
+      height: 1,
+      internalFormat: f32 ? gl.RGBA32F : gl.RGBA16F,
+      format: gl.RGBA,
+      type: f32 ? gl.FLOAT : gl.HALF_FLOAT,
+      filter: gl.NEAREST,
+    });
+    this.fb = new Framebuffer(ctx, 'water probe', [this.texture]);
+    this.pass = { target: this.fb, depth: false };
+    this.program = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simProbeFrag, chunks: CHUNKS });
+    this.program.use().float('uEdgeCells', edgeCells);
+    this.readback = new AsyncReadback(ctx, PROBE_MAX, 1);
+  }
+
+  /** Whether a `start()`ed read is still on its way. */
+  get pending(): boolean {
+    return this.readback.pending;
+  }
+
+  /** Sets the points (texel coordinates of `state`, at most PROBE_MAX) and draws their samples. */
+  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): void {
+    const { gl } = this.ctx;
+    const n = Math.min(count, PROBE_MAX);
+    for (let i = 0; i < PROBE_MAX; i++) {
+      this.points[i * 2] = i < n ? xs[i]! : 0;
+      this.points[i * 2 + 1] = i < n ? zs[i]! : 0;
+    }
+    this.ctx.state.apply(this.pass);
+    this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
+    this.tri.draw();
+  }
+
+  /** Samples now and waits for the answer (into `values`). */
+  read(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
+    const { gl } = this.ctx;
+    this.draw(state, xs, zs, count);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fb.handle);
+    gl.readPixels(0, 0, PROBE_MAX, 1, gl.RGBA, gl.FLOAT, this.values);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    this.ctx.state.forget();
+    return this.values;
+  }
+
+  /** Samples without waiting; false (and nothing drawn) while the last one is on its way. */
+  start(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): boolean {
+    if (this.readback.pending) return false;
+    this.draw(state, xs, zs, count);
+    return this.readback.start(this.fb);
+  }
+
+  /** Takes a started sample into `values` once the GPU has made it; whether it did. */
+  poll(): boolean {
+    return this.readback.poll(this.values);
+  }
+
+  /** Forgets a sample on its way (the water it sampled was replaced). */
+  cancel(): void {
+    this.readback.cancel();
+  }
+
+  dispose(): void {
+    this.readback.dispose();
+    this.program.dispose();
+    this.fb.dispose();
+    this.texture.dispose();
+  }
+}
