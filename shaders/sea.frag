@@ -25,6 +25,7 @@ uniform float uFoamThreshold;
 uniform highp sampler2DArray uSeaSlope;
 uniform vec4 uCascade[4];
 uniform int uCascades;
+uniform vec2 uWhitecap;      // the summed compression where whitecaps start, and where they are full
 in vec2 vRest;
 #endif
 
@@ -34,8 +35,31 @@ in float vSimFade;
 in vec4 vHaze;
 out vec4 fragColor;
 
+#if DEBUG_SURFACE
+// debug=surface-xz / surface-y (src/types.ts): the surface's world position, 16 bits in two
+// 8-bit channels (hi, lo) each.
+uniform vec2 uOriginMod;     // the render origin's x, z mod 256 m
+vec2 pack16(float t) {
+  float v = floor(clamp(t, 0.0, 1.0) * 65535.0 + 0.5);
+  float hi = floor(v / 256.0);
+  return vec2(hi, v - hi * 256.0) / 255.0;
+}
+#endif
+
 
 void main() {
+#if DEBUG_SURFACE
+  // The canvas's alpha is not kept (it is opaque), so each page carries one 16-bit number in RG
+  // and a byte of z in B: x and z's high byte, or the height and z's low byte.
+  vec2 w = mod(vPos.xz + uOriginMod, 256.0) / 256.0;
+  vec2 z = pack16(w.y);
+#if DEBUG_SURFACE == 1
+  fragColor = vec4(pack16(w.x), z.x, 1.0);
+#else
+  fragColor = vec4(pack16((vPos.y + 32.0) / 64.0), z.y, 1.0);
+#endif
+  return;
+#endif
   vec3 toEye = uEyeRel - vPos;
   float dist = length(toEye);
   vec3 V = toEye / dist;
@@ -50,15 +74,18 @@ void main() {
   vec4 fine = texture(uDetail, vPos.xz * (8.0 / uDetailTileM));
   float whitecap = 0.0;
 #if WIND_SEA
-  // The wind sea's slopes from every cascade (mip-mapped: far away, averaged), its whitecaps
-  // the largest of theirs; the still fine layer adds the ripples shorter than any cascade.
+  // The wind sea's slopes from every cascade (mip-mapped: far away, averaged), and whitecaps
+  // where their summed compression nears a fold (src/sea/wind-sea.ts); the still fine layer
+  // adds the ripples shorter than any cascade.
+  float squeeze = 0.0;
   for (int c = 0; c < 4; c++) {
     if (c >= uCascades) break;
     vec4 k = uCascade[c];
     vec3 s = texture(uSeaSlope, vec3(k.xy + vRest * k.z, float(c))).xyz;
     slope += s.xy;
-    whitecap = max(whitecap, s.z);
+    squeeze += s.z;
   }
+  whitecap = smoothstep(uWhitecap.x, uWhitecap.y, squeeze);
   slope += (fine.rg * 2.0 - 1.0) * 0.05;
 #else
   vec4 coarse = texture(uDetail, vPos.xz / uDetailTileM + vec2(0.011, 0.004) * uTime);

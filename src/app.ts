@@ -265,7 +265,8 @@ export class Wakefield {
     if (this.destroyed || this.gpu.lost) return;
     const { world, statsState: s } = this;
     const follow = world.pose(alpha, this.pose);
-    this.windSea.update(s.simSteps * STEP_SECONDS);
+    // The whole sea for the picture; the steps only made what the boat reads.
+    this.windSea.update(s.simSteps * STEP_SECONDS, true);
     this.gpu.render(world.camera, this.pose, follow, s.simSteps * STEP_SECONDS);
     const manual = this.options.clock === 'manual';
     this.dom.frame(world.boat, world.camera.mode, s.fps, world.drive.helpToggles, manual);

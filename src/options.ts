@@ -12,7 +12,7 @@ export interface ResolvedOptions {
   model: string;
   controls: boolean;
   hud: boolean;
-  debug: 'none' | 'sim';
+  debug: 'none' | 'sim' | 'surface-xz' | 'surface-y';
   waves: 'dispersive' | 'springs';
   wind: number;
   windFromDeg: number;
@@ -43,14 +43,21 @@ export interface QualityProfile {
    * themselves are what costs.
    */
   readonly seaPatch: number;
+  /**
+   * The same with a wind sea (wind > 0): the grid then carries waves at least 8 of its finest
+   * spacings long as geometry (docs/physics.md, "The wind sea"), 8 m at 'low' with 1 m between
+   * vertices, and `seaHeightAt` matches the drawn surface near the eye.
+   */
+  readonly seaPatchWind: number;
   /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
   readonly seaTriangleBudget: number;
+  readonly seaTriangleBudgetWind: number;
 }
 
 export const QUALITY_PROFILES: Readonly<Record<QualityProfile['name'], QualityProfile>> = {
-  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaTriangleBudget: 6000 },
-  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
-  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaTriangleBudget: 80000 },
+  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaPatchWind: 8, seaTriangleBudget: 6000, seaTriangleBudgetWind: 24000 },
+  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000 },
+  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000 },
 };
 /** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
 export const MAX_PIXEL_RATIO = 2;
@@ -76,7 +83,7 @@ const SCHEMA: Record<OptionName, Kind> = {
   model: { type: 'url' },
   controls: { type: 'bool' },
   hud: { type: 'bool' },
-  debug: { type: 'enum', values: ['none', 'sim'] },
+  debug: { type: 'enum', values: ['none', 'sim', 'surface-xz', 'surface-y'] },
   waves: { type: 'enum', values: ['dispersive', 'springs'] },
   wind: { type: 'number', min: 0, max: 25, unit: 'm/s' },
   windFromDeg: { type: 'number', min: 0, max: 360, unit: '°' },

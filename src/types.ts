@@ -28,8 +28,15 @@ export interface WakefieldOptions {
   controls?: boolean;
   /** Speed/heading read-out and help overlay. */
   hud?: boolean;
-  /** 'sim' draws the simulation's height and spray textures instead of the scene. */
-  debug?: 'none' | 'sim';
+  /**
+   * 'sim' draws the simulation's height and spray textures instead of the scene. 'surface-xz'
+   * and 'surface-y' draw only the sea, each pixel the drawn surface's own world position there
+   * as 16-bit numbers (hi, lo) in two 8-bit channels: 'surface-xz' x mod 256 m in RG and the
+   * high byte of z mod 256 m in B, 'surface-y' the height + 32 m over 64 m in RG and z's low
+   * byte in B (two pages with the same seed and calls draw the same sea); the rest is black.
+   * For tests and tools that check the drawn surface against `seaHeightAt`.
+   */
+  debug?: 'none' | 'sim' | 'surface-xz' | 'surface-y';
   /**
    * The wave physics: 'dispersive' (the default) is deep water, ω² = g·k, so a boat leaves
    * Kelvin's 19.5° wake; 'springs' is the report's spring-column membrane (one wave speed,

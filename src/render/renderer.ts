@@ -42,6 +42,8 @@ export class Renderer {
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
   private readonly windSea: WindSea;
+  /** debug=surface-xz / surface-y: the sea alone, drawn as its positions (1, 2), else 0. */
+  private readonly debugSurface: number;
   private readonly ride: CameraRide = { heaveM: 0, pitchRad: 0, rollRad: 0 };
   /** The wind sea's height under the chase camera, which keeps above it. */
   private readonly floorAt = (x: number, z: number): number => this.windSea.heightAt(x, z);
@@ -55,7 +57,8 @@ export class Renderer {
     this.tri = tri;
     this.sky = new SkyRenderer(ctx, scene, options.profile.skyFaceSize);
     this.windSea = windSea;
-    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea);
+    this.debugSurface = options.debug === 'surface-xz' ? 1 : options.debug === 'surface-y' ? 2 : 0;
+    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea, this.debugSurface);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
   }
 
@@ -99,7 +102,7 @@ export class Renderer {
     mat4.multiply(this.viewProjEye, this.view.proj, this.viewEye);
     state.clear(null, 0, 0, 0, 1, true);
 
-    if (this.boat) {
+    if (this.boat && !this.debugSurface) {
       this.timer.begin('boat');
       this.boat.draw(pose, this.view.eye, this.viewProjEye, this.sky.cube.handle);
       this.timer.end();
@@ -109,6 +112,7 @@ export class Renderer {
     this.sea.draw(this.view, this.surface, this.sky.dome.handle, timeS);
     this.timer.end();
 
+    if (this.debugSurface) return;
     this.timer.begin('sky');
     this.sky.draw(this.view.viewRotProj);
     this.timer.end();

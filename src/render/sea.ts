@@ -10,7 +10,7 @@ import type { QualityProfile } from '../options.ts';
 import type { View } from '../world/camera.ts';
 import type { Scene } from '../world/scene.ts';
 import { makeDetailTexels } from './detail-texture.ts';
-import type { WindSea } from '../sea/wind-sea.ts';
+import { WHITECAP_RAMP, whitecapThreshold, type WindSea } from '../sea/wind-sea.ts';
 import { WindSeaTextures } from './wind-sea-textures.ts';
 import { createSelection, patchIndices, seaGridConfig, selectSea, type SeaGridConfig, type SeaSelection } from './sea-grid.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
@@ -33,7 +33,7 @@ const WAKE_MAX_M = 1.5;
  * piecewise-linear surface is within 8 % of the wave's amplitude. Shorter waves only shade.
  */
 export function geoWavelengthM(profile: QualityProfile): number {
-  const cfg = seaGridConfig(profile.seaPatch);
+  const cfg = seaGridConfig(profile.seaPatchWind);
   return (8 * cfg.leafSizeM) / cfg.patch;
 }
 
@@ -60,11 +60,15 @@ export class SeaRenderer {
   private readonly seaTextures: WindSeaTextures;
   private readonly cascadeUniform = new Float32Array(16);
 
-  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea) {
+  private readonly debugSurface: number;
+
+  /** `debugSurface`: 0 the sea; 1 or 2 its positions (debug=surface-xz, surface-y: src/types.ts). */
+  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea, debugSurface = 0) {
+    this.debugSurface = debugSurface;
     this.ctx = ctx;
     this.windSea = windSea;
     const { gl } = ctx;
-    this.cfg = seaGridConfig(profile.seaPatch);
+    this.cfg = seaGridConfig(windSea.active ? profile.seaPatchWind : profile.seaPatch);
     this.selection = createSelection(this.cfg);
     const n = this.cfg.patch;
     const row = n + 1;
@@ -108,14 +112,15 @@ export class SeaRenderer {
       data: makeDetailTexels(DETAIL_SIZE, seed),
     });
     this.seaTextures = new WindSeaTextures(ctx, windSea);
-    this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS, defines: { WIND_SEA: windSea.active ? 1 : 0, MAX_SPLIT_NODES: this.cfg.maxSplitNodes } });
+    this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS, defines: { WIND_SEA: windSea.active ? 1 : 0, MAX_SPLIT_NODES: this.cfg.maxSplitNodes, DEBUG_SURFACE: debugSurface } });
     const p = this.program.use();
     const leafSpacing = this.cfg.leafSizeM / n;
     // A vertex at distance d lies on a level whose spacing is about d / (morph start × range
     // factor × leaf size) leaf spacings (sea-grid.ts): the finest that level can be.
     p.vec2('uLod', leafSpacing, leafSpacing / (this.cfg.morphStart * this.cfg.rangeFactor * this.cfg.leafSizeM))
       .int('uCascades', windSea.cascades.length)
-      .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length);
+      .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length)
+      .vec2('uWhitecap', whitecapThreshold(windSea.spec.windMps), whitecapThreshold(windSea.spec.windMps) + WHITECAP_RAMP);
     p.float('uPatch', n)
       .vec2('uMorph', this.cfg.morphStart, this.cfg.rangeFactor * this.cfg.leafSizeM)
       .int('uLevels', this.cfg.levels)
@@ -164,6 +169,7 @@ export class SeaRenderer {
       .texture('uSurface', gl.TEXTURE_2D, surface.texture)
       .texture('uDetail', gl.TEXTURE_2D, this.detail.handle)
       .texture('uSkyDome', gl.TEXTURE_2D, skyDome);
+    if (this.debugSurface) p.vec2('uOriginMod', ((ox % 256) + 256) % 256, ((oz % 256) + 256) % 256);
     if (this.windSea.active) {
       this.seaTextures.update(this.windSea);
       // Each tile's texel (0,0) centre lies at world (0, 0): the origin's place in the tile, in doubles.

@@ -24,6 +24,16 @@ export const PM_PEAK = 0.877;
 export const SPREAD_S = 5;
 /** Horizontal chop λ: D = −λ·Σ k̂·a·sin(…). */
 export const CHOP = 0.8;
+/**
+ * Whitecaps: the sea shows foam where the cascades' summed compression passes the threshold,
+ * full WHITECAP_RAMP above it. The threshold falls with the wind (the steepness of the waves the
+ * cascades hold hardly changes with it, the breaking does): measured on the fields (seed 1),
+ * about 1 % of the surface at 8 m/s, 2 % at 12 and 6 % at 15; none at 5.
+ */
+export function whitecapThreshold(windMps: number): number {
+  return Math.min(Math.max(0.24 - 0.006 * windMps, 0.14), 0.24);
+}
+export const WHITECAP_RAMP = 0.1;
 /** Cells per cascade side. */
 export const CASCADE_CELLS = 64;
 /** A cascade holds wavelengths from L/16 (4 cells) up to the next cascade's L/16. */
@@ -35,9 +45,6 @@ const TOP_TILE_PEAKS = 16;
 /** Cascades stop once one reaches waves this short (m), or at MAX_CASCADES. */
 const SHORTEST_M = 1.5;
 export const MAX_CASCADES = 4;
-/** Whitecaps: foam where the Jacobian of the chopped surface falls below FOAM_J, fading over FOAM_LIFE_S. */
-const FOAM_J = 0.55;
-const FOAM_LIFE_S = 2.5;
 /** Fixed-point iterations that find the rest point p0 drawn at a given (x, z). */
 const INVERT_ITERATIONS = 6;
 
@@ -137,19 +144,23 @@ export class Cascade {
   private readonly bi: Float64Array;
   /** Variance of the drawn height (m²), Σ a²/2 over the geometry modes. */
   readonly heightVariance: number;
+  /** H̃ of each active mode at the time being made. */
+  private readonly hr: Float64Array;
+  private readonly hi: Float64Array;
   /** Transform scratch (three complex fields). */
   private readonly re: Float64Array[];
   private readonly im: Float64Array[];
   /**
    * The fields at the last update, row-major (j·n + i, cell (i, j) at world (i, j)·cellM mod L):
-   * disp RGBA = (Dx, h, Dz, 0) m; slope RGBA = (∂h/∂x, ∂h/∂z, foam 0..1, 0).
+   * disp RGBA = (Dx, h, Dz, 0) m; slope RGBA = (∂h/∂x, ∂h/∂z, compression −∇·D, 0): the sum of
+   * the cascades' compressions is 1 where the chopped surface folds (its Jacobian ≈ 1 − that),
+   * and the sea draws whitecaps where it nears it (shaders/sea.frag).
    */
   readonly disp: Float32Array;
   readonly slope: Float32Array;
   /** The bounds of the last update: max |h| and max |D| (m). */
   maxHeight = 0;
   maxShift = 0;
-  private readonly foam: Float64Array;
 
   constructor(tileM: number, kLo: number, kHi: number, kGeo: number, omegaP: number, wx: number, wz: number, seed: number, n = CASCADE_CELLS) {
     this.tileM = tileM;
@@ -222,91 +233,114 @@ export class Cascade {
     }
     this.geometry = anyGeo;
     this.heightVariance = variance;
+    this.hr = new Float64Array(m);
+    this.hi = new Float64Array(m);
     this.re = [0, 1, 2].map(() => new Float64Array(n * n));
     this.im = [0, 1, 2].map(() => new Float64Array(n * n));
     this.disp = new Float32Array(n * n * 4);
     this.slope = new Float32Array(n * n * 4);
-    this.foam = new Float64Array(n * n);
   }
 
-  /** The fields at time t (s); `dtS` since the last update ages the foam. */
-  update(t: number, dtS: number, fft: Fft2): void {
-    const n = this.n;
-    const [are, bre, cre] = this.re as [Float64Array, Float64Array, Float64Array];
-    const [aim, bim, cim] = this.im as [Float64Array, Float64Array, Float64Array];
-    are.fill(0); aim.fill(0); bre.fill(0); bim.fill(0); cre.fill(0); cim.fill(0);
-    const geometry = this.geometry;
+  /** The time the drawn fields (disp, and ∂h/∂x) hold, and the time the shading ones do. */
+  private dispTime = Number.NaN;
+  private shadeTime = Number.NaN;
+
+  /** H̃(k, t) of every active mode into (hr, hi), the same for both halves of an update. */
+  private spectrumAt(t: number, hr: Float64Array, hi: Float64Array): void {
     for (let q = 0; q < this.modes; q++) {
-      const k = this.index[q]!;
       const w = this.omega[q]! * t;
       const c = Math.cos(w), s = Math.sin(w);
       const Ar = this.ar[q]!, Ai = this.ai[q]!, Br = this.br[q]!, Bi = this.bi[q]!;
       // H = A·e^{−iωt} + B·e^{iωt}
-      const hr = (Ar + Br) * c + (Ai - Bi) * s;
-      const hi = (Ai + Bi) * c + (Br - Ar) * s;
-      const kx = this.kx[q]!, kz = this.kz[q]!;
-      if (geometry) {
-        // Drawn: (h + i·Dx) and (Dz + i·∂h/∂x) and ∂h/∂z, with D̃ = i·λ·(k/|k|)·H̃ and ∂̃ = i·k·H̃;
-        // the drawn parts only for wavelengths the grid carries.
-        const g = this.geo[q]!;
-        const qx = g * CHOP * kx * this.kinv[q]!, qz = g * CHOP * kz * this.kinv[q]!;
-        are[k] = g * hr - qx * hr;
-        aim[k] = g * hi - qx * hi;
-        bre[k] = -kx * hr - qz * hi;
-        bim[k] = qz * hr - kx * hi;
-        cre[k] = -kz * hi;
-        cim[k] = kz * hr;
-      } else {
-        // Shading only: ∂h/∂x + i·∂h/∂z.
-        are[k] = -kx * hi - kz * hr;
-        aim[k] = kx * hr - kz * hi;
-      }
+      hr[q] = (Ar + Br) * c + (Ai - Bi) * s;
+      hi[q] = (Ai + Bi) * c + (Br - Ar) * s;
+    }
+  }
+
+  /**
+   * The drawn fields at time t (s): h, Dx, Dz (and ∂h/∂x, which shares their transforms), what
+   * heightAt and the boat read; two transforms, nothing for a cascade that only shades.
+   */
+  updateDrawn(t: number, fft: Fft2): void {
+    if (!this.geometry || t === this.dispTime) return;
+    this.dispTime = t;
+    const n = this.n;
+    const [are, bre] = this.re as [Float64Array, Float64Array];
+    const [aim, bim] = this.im as [Float64Array, Float64Array];
+    are.fill(0); aim.fill(0); bre.fill(0); bim.fill(0);
+    const hr = this.hr, hi = this.hi;
+    this.spectrumAt(t, hr, hi);
+    for (let q = 0; q < this.modes; q++) {
+      const k = this.index[q]!;
+      const r = hr[q]!, m = hi[q]!;
+      const kx = this.kx[q]!;
+      // (h + i·Dx) and (Dz + i·∂h/∂x), with D̃ = i·λ·(k/|k|)·H̃ and ∂̃ = i·k·H̃; the drawn parts
+      // only for wavelengths the grid carries.
+      const g = this.geo[q]!;
+      const qx = g * CHOP * kx * this.kinv[q]!, qz = g * CHOP * this.kz[q]! * this.kinv[q]!;
+      are[k] = g * r - qx * r;
+      aim[k] = g * m - qx * m;
+      bre[k] = -kx * r - qz * m;
+      bim[k] = qz * r - kx * m;
     }
     fft.transform(are, aim, 1);
+    fft.transform(bre, bim, 1);
     const disp = this.disp, slope = this.slope;
     let maxH = 0, maxD = 0;
-    if (geometry) {
-      fft.transform(bre, bim, 1);
-      fft.transform(cre, cim, 1);
-      for (let p = 0; p < n * n; p++) {
-        const h = are[p]!, dx = aim[p]!, dz = bre[p]!;
-        disp[p * 4] = dx;
-        disp[p * 4 + 1] = h;
-        disp[p * 4 + 2] = dz;
-        slope[p * 4] = bim[p]!;
-        slope[p * 4 + 1] = cre[p]!;
-        maxH = Math.max(maxH, Math.abs(h));
-        maxD = Math.max(maxD, Math.abs(dx), Math.abs(dz));
-      }
-      this.updateFoam(dtS);
-    } else {
-      for (let p = 0; p < n * n; p++) {
-        slope[p * 4] = are[p]!;
-        slope[p * 4 + 1] = aim[p]!;
-      }
+    for (let p = 0; p < n * n; p++) {
+      const h = are[p]!, dx = aim[p]!, dz = bre[p]!;
+      disp[p * 4] = dx;
+      disp[p * 4 + 1] = h;
+      disp[p * 4 + 2] = dz;
+      slope[p * 4] = bim[p]!;
+      maxH = Math.max(maxH, Math.abs(h));
+      maxD = Math.max(maxD, Math.abs(dx), Math.abs(dz));
     }
     this.maxHeight = maxH;
     this.maxShift = maxD;
   }
 
-  /** Whitecaps where the chopped surface nearly folds (its Jacobian), kept for a while after. */
-  private updateFoam(dtS: number): void {
-    const n = this.n, d = this.disp, inv = 1 / (2 * this.cellM);
-    const keep = dtS > 0 ? Math.exp(-dtS / FOAM_LIFE_S) : 1;
-    for (let j = 0; j < n; j++) {
-      const jp = ((j + 1) % n) * n, jm = ((j + n - 1) % n) * n, jo = j * n;
-      for (let i = 0; i < n; i++) {
-        const ip = (i + 1) % n, im = (i + n - 1) % n;
-        const dxdx = (d[(jo + ip) * 4]! - d[(jo + im) * 4]!) * inv;
-        const dzdz = (d[(jp + i) * 4 + 2]! - d[(jm + i) * 4 + 2]!) * inv;
-        const dxdz = (d[(jp + i) * 4]! - d[(jm + i) * 4]!) * inv;
-        const dzdx = (d[(jo + ip) * 4 + 2]! - d[(jo + im) * 4 + 2]!) * inv;
-        const jac = (1 + dxdx) * (1 + dzdz) - dxdz * dzdx;
-        const fresh = Math.min(Math.max((FOAM_J - jac) / FOAM_J, 0) * 2, 1);
-        const p = jo + i;
-        const f = Math.max(this.foam[p]! * keep, fresh);
-        this.foam[p] = f;
-        this.slope[p * 4 + 2] = f;
+  /**
+   * What only the fragments need at time t: ∂h/∂z and the compression of a drawn cascade (after
+   * `updateDrawn`), both slopes of one that only shades.
+   */
+  updateShading(t: number, fft: Fft2): void {
+    if (t === this.shadeTime) return;
+    this.shadeTime = t;
+    this.updateDrawn(t, fft);
+    const n = this.n;
+    const cre = this.re[2]!, cim = this.im[2]!;
+    cre.fill(0); cim.fill(0);
+    const hr = this.hr, hi = this.hi;
+    this.spectrumAt(t, hr, hi);
+    const geometry = this.geometry;
+    for (let q = 0; q < this.modes; q++) {
+      const k = this.index[q]!;
+      const r = hr[q]!, m = hi[q]!;
+      const kx = this.kx[q]!, kz = this.kz[q]!;
+      if (geometry) {
+        // ∂h/∂z + i·(the chop's compression), −∇·D = λ·|k|·H̃ (every wavelength of the cascade:
+        // whitecaps are the short steep waves' too).
+        const ck = CHOP / this.kinv[q]!;
+        cre[k] = -kz * m - ck * m;
+        cim[k] = kz * r + ck * r;
+      } else {
+        // ∂h/∂x + i·∂h/∂z.
+        cre[k] = -kx * m - kz * r;
+        cim[k] = kx * r - kz * m;
+      }
+    }
+    fft.transform(cre, cim, 1);
+    const slope = this.slope;
+    if (geometry) {
+      for (let p = 0; p < n * n; p++) {
+        slope[p * 4 + 1] = cre[p]!;
+        slope[p * 4 + 2] = cim[p]!;
+      }
+    } else {
+      for (let p = 0; p < n * n; p++) {
+        slope[p * 4] = cre[p]!;
+        slope[p * 4 + 1] = cim[p]!;
       }
     }
   }
@@ -333,8 +367,9 @@ export class WindSea {
   /** The geometry cascades, for heightAt. */
   private readonly drawn: Cascade[];
   private readonly fft = new Fft2(CASCADE_CELLS);
-  /** The time the fields hold (s); NaN before the first update. */
+  /** The time the drawn fields hold (s), and the shading ones; NaN before the first update. */
   timeS = Number.NaN;
+  private shadeTimeS = Number.NaN;
   /** Bumped on every update, so the textures know when to upload. */
   version = 0;
 
@@ -363,11 +398,20 @@ export class WindSea {
     return this.drawn.reduce((s, c) => s + c.heightVariance, 0);
   }
 
-  /** Brings every field to time t (s); does nothing if they hold it already. */
-  update(t: number): void {
-    if (t === this.timeS) return;
-    const dt = Number.isNaN(this.timeS) ? 0 : Math.min(Math.max(t - this.timeS, 0), 1);
-    for (const c of this.cascades) c.update(t, dt, this.fft);
+  /**
+   * Brings the fields to time t (s): the drawn ones (what heightAt reads: each fixed step, for
+   * the boat), and with `shading` the rest too (what only the fragments need: once a frame).
+   * Does nothing for what holds t already.
+   */
+  update(t: number, shading = false): void {
+    if (shading) {
+      if (t === this.shadeTimeS) return;
+      for (const c of this.cascades) c.updateShading(t, this.fft);
+      this.shadeTimeS = t;
+    } else {
+      if (t === this.timeS) return;
+      for (const c of this.drawn) c.updateDrawn(t, this.fft);
+    }
     this.timeS = t;
     this.version++;
   }

@@ -126,9 +126,12 @@ export class Buoyancy {
     this.lastH = mean;
     this.lastP = pitchW;
     this.lastR = rollW;
-    [this.heaveM, this.heaveVel] = spring(this.heaveM, this.heaveVel, mean, rateH, b.heavePeriodS, b.heaveDamping, dt);
-    [this.pitchRad, this.pitchVel] = spring(this.pitchRad, this.pitchVel, pitchW, rateP, b.pitchPeriodS, b.pitchDamping, dt);
-    [this.rollRad, this.rollVel] = spring(this.rollRad, this.rollVel, rollW, rateR, b.rollPeriodS, b.rollDamping, dt);
+    this.heaveVel += springAccel(this.heaveM, this.heaveVel, mean, rateH, b.heavePeriodS, b.heaveDamping) * dt;
+    this.heaveM += this.heaveVel * dt;
+    this.pitchVel += springAccel(this.pitchRad, this.pitchVel, pitchW, rateP, b.pitchPeriodS, b.pitchDamping) * dt;
+    this.pitchRad += this.pitchVel * dt;
+    this.rollVel += springAccel(this.rollRad, this.rollVel, rollW, rateR, b.rollPeriodS, b.rollDamping) * dt;
+    this.rollRad += this.rollVel * dt;
     // Out of the water or awash, the water has no more hold: the offset stops growing.
     this.heaveM = Math.min(Math.max(this.heaveM, mean - b.maxOffsetM), mean + b.maxOffsetM);
     this.pitchRad = Math.min(Math.max(this.pitchRad, -b.maxPitchRad), b.maxPitchRad);
@@ -137,12 +140,10 @@ export class Buoyancy {
 }
 
 /**
- * One semi-implicit Euler step of x'' = ω²·(target − x) − 2ζω·(x' − target') (stable for
- * ω·dt well under 1: at 1/60 s and a 1.2 s period it is 0.09).
+ * x'' = ω²·(target − x) − 2ζω·(x' − target'), stepped semi-implicitly (velocity first, then
+ * position: stable for ω·dt well under 1; at 1/60 s and a 1.2 s period it is 0.09).
  */
-function spring(x: number, v: number, target: number, targetRate: number, periodS: number, zeta: number, dt: number): [number, number] {
+function springAccel(x: number, v: number, target: number, targetRate: number, periodS: number, zeta: number): number {
   const w = (2 * Math.PI) / periodS;
-  const a = w * w * (target - x) - 2 * zeta * w * (v - targetRate);
-  const nv = v + a * dt;
-  return [x + nv * dt, nv];
+  return w * w * (target - x) - 2 * zeta * w * (v - targetRate);
 }

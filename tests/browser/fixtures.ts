@@ -195,6 +195,10 @@ export const test = base.extend<Fixtures>({
   open: async ({ page, problems }, use) => {
     void problems;
     await use(async (params = {}, path = 'index.html') => {
+      // The page's default is a wind sea (wind 5); the tests of the wake, the boat and the page
+      // run on glassy water unless they ask for wind, so their pictures show what they test
+      // (tests/browser/wind-sea.spec.ts is the wind sea's).
+      if (path === 'index.html' && !('wind' in params)) params = { ...params, wind: 0 };
       const q = new URLSearchParams(Object.entries(params).map(([k, v]) => [k, String(v)]));
       await page.goto(`${path}${q.size ? `?${q}` : ''}`);
       await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 60_000 });

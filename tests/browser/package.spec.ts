@@ -18,8 +18,11 @@ type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | nu
 
 const root = resolve(import.meta.dirname, '../..');
 const BUILT = ['dist/wakefield.js', 'dist/wakefield.js.map', 'dist/types/index.d.ts', 'dist/models/boat.obj'];
-/** The library's gzipped budget (BENCHMARKS.md: issue 8's 40 KB, raised for issue 14's dispersive water), in bytes. */
-const GZIP_BUDGET = 48 * 1024;
+/**
+ * The library's gzipped budget (BENCHMARKS.md: issue 8's 40 KB, raised for issue 14's dispersive
+ * water and issue 15's wind sea and buoyancy), in bytes.
+ */
+const GZIP_BUDGET = 56 * 1024;
 
 let scratch = '';
 let tarball = '';

@@ -58,7 +58,9 @@ const poses: CameraState[] = [];
 
 for (const [quality, sea] of [['low', 'calm'], ['medium', 'calm'], ['low', 'storm'], ['medium', 'storm']] as const) {
   test(`${quality}, ${sea}: the grid stays within its triangle budget, drops no node and draws nothing wholly behind the eye`, () => {
-    const cfg = seaGridConfig(QUALITY_PROFILES[quality].seaPatch);
+    const profile = QUALITY_PROFILES[quality];
+    // A wind sea draws the finer grid (seaPatchWind).
+    const cfg = seaGridConfig(sea === 'calm' ? profile.seaPatch : profile.seaPatchWind);
     // A storm's bounds (wind 25: crests of several metres, chop of a few) make taller, wider boxes.
     if (sea === 'storm') {
       cfg.maxWaveM = 12;
@@ -70,7 +72,7 @@ for (const [quality, sea] of [['low', 'calm'], ['medium', 'calm'], ['low', 'stor
       worst = Math.max(worst, sel.triangles);
       // A storm's taller boxes refine the grid farther out (its LOD counts the eye's height
       // above the highest crest): up to 15 % more triangles.
-      const budget = QUALITY_PROFILES[quality].seaTriangleBudget * (sea === 'storm' ? 1.15 : 1);
+      const budget = sea === 'calm' ? profile.seaTriangleBudget : profile.seaTriangleBudgetWind * 1.15;
       expect(sel.triangles, `pose ${i}`).toBeLessThanOrEqual(budget);
       expect(sel.nodeCount).toBeLessThan(cfg.maxNodes);
       expect(sel.splitCount).toBeLessThanOrEqual(cfg.maxSplitNodes);

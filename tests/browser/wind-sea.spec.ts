@@ -1,0 +1,259 @@
+import type { Page } from '@playwright/test';
+import { test, expect, expectReady } from './fixtures.ts';
+
+// The wind sea and the boat riding it (issue 15), read back from the page: seaHeightAt's
+// statistics against Pierson–Moskowitz (docs/physics.md, "The wind sea": Hs ≈ 0.21·U²/g,
+// Tz ≈ 0.71·Tp, Tp ≈ 0.73·U), the boat's heave, pitch and roll against the water under it,
+// seaHeightAt against the drawn surface, and the pictures. Figures are logged for the notes.
+
+const G = 9.81;
+type WF = NonNullable<Window['wakefield']>;
+
+async function run<T>(page: Page, script: (wf: WF, arg: never) => T, arg?: unknown): Promise<T> {
+  return page.evaluate(`(${script.toString()})(window.wakefield, ${JSON.stringify(arg ?? null)})`) as Promise<T>;
+}
+
+for (const wind of [8, 12]) {
+  test(`wind ${wind}: 4σ of seaHeightAt over a 200 m square is 0.21·U²/g ± 20 %; Tz at a point over 120 s is 0.71·Tp ± 20 %`, async ({ page, open }) => {
+    test.setTimeout(240_000);
+    // A small sim: these are the wind sea's figures, and the boat stays at rest (no wake).
+    await open({ clock: 'manual', quality: 'low', simSize: 64, hud: false, controls: false, wind, seed: 3 });
+    await expectReady(page);
+    const r = await run(page, (wf) => {
+      // Pooled over four 200 m squares, 4 m apart, at four times: one square holds only a few
+      // peak wavelengths (120 m at 12 m/s), so a single one scatters.
+      let sum = 0, sum2 = 0, count = 0;
+      for (let k = 0; k < 4; k++) {
+        if (k > 0) wf.step(600);
+        const cx = -100 + 500 * k, cz = 300 - 700 * k;
+        for (let j = 0; j < 50; j++) for (let i = 0; i < 50; i++) {
+          const h = wf.seaHeightAt(cx + i * 4, cz + j * 4);
+          sum += h;
+          sum2 += h * h;
+          count++;
+        }
+      }
+      const mean = sum / count;
+      const hs = 4 * Math.sqrt(sum2 / count - mean * mean);
+      // 120 s at a fixed point, every 0.1 s.
+      let last = 0, ups = 0, first = -1, lastUp = -1;
+      for (let k = 0; k <= 1200; k++) {
+        if (k > 0) wf.step(6);
+        const h = wf.seaHeightAt(37.3, -52.9);
+        if (k > 0 && last < 0 && h >= 0) {
+          ups++;
+          if (first < 0) first = k;
+          lastUp = k;
+        }
+        last = h;
+      }
+      return { hs, tz: ((lastUp - first) * 0.1) / (ups - 1), ups };
+    });
+    const hsWant = (0.21 * wind * wind) / G;
+    const tzWant = 0.71 * ((2 * Math.PI) / 0.877) * (wind / G);
+    console.log(`wind ${wind}: 4σ ${r.hs.toFixed(3)} m against 0.21·U²/g = ${hsWant.toFixed(3)} m (×${(r.hs / hsWant).toFixed(3)}); Tz ${r.tz.toFixed(2)} s over ${r.ups} up-crossings against 0.71·Tp = ${tzWant.toFixed(2)} s (×${(r.tz / tzWant).toFixed(3)})`);
+    expect(Math.abs(r.hs / hsWant - 1)).toBeLessThan(0.2);
+    expect(Math.abs(r.tz / tzWant - 1)).toBeLessThan(0.2);
+  });
+}
+
+test('wind 0 is a flat sea away from the wake (σ < 1 mm)', async ({ page, open }) => {
+  await open({ clock: 'manual', quality: 'low', simSize: 64, hud: false, controls: false, wind: 0 });
+  await expectReady(page);
+  const sigma = await run(page, (wf) => {
+    wf.step(120);
+    let s2 = 0, n = 0;
+    for (let j = 0; j < 20; j++) for (let i = 0; i < 20; i++) {
+      const h = wf.seaHeightAt(200 + i * 10, -300 + j * 10);
+      s2 += h * h;
+      n++;
+    }
+    return Math.sqrt(s2 / n);
+  });
+  console.log(`wind 0: σ of seaHeightAt ${sigma} m`);
+  expect(sigma).toBeLessThan(1e-3);
+});
+
+test('wind 10, boat at rest: heave follows the surface (σ within 40 %), pitch and roll move (σ > 0.5°)', async ({ page, open }) => {
+  test.setTimeout(240_000);
+  await open({ clock: 'manual', quality: 'low', simSize: 64, hud: false, controls: false, wind: 10, seed: 5 });
+  await expectReady(page);
+  const r = await run(page, (wf) => {
+    // Beam on to the wind (from 225°: the waves run toward 45°), so it rolls as well as pitches.
+    wf.setBoat({ headingRad: Math.PI / 4 });
+    wf.step(300);
+    const heave: number[] = [], surf: number[] = [], pitch: number[] = [], roll: number[] = [];
+    for (let k = 0; k < 600; k++) {
+      wf.step(6);
+      const b = wf.boat;
+      heave.push(b.heaveM);
+      pitch.push(b.pitchRad);
+      roll.push(b.rollRad);
+      surf.push(wf.seaHeightAt(b.x, b.z));
+    }
+    const sd = (a: number[]) => {
+      const m = a.reduce((s, v) => s + v, 0) / a.length;
+      return Math.sqrt(a.reduce((s, v) => s + (v - m) ** 2, 0) / a.length);
+    };
+    return { heave: sd(heave), surf: sd(surf), pitch: sd(pitch), roll: sd(roll) };
+  });
+  const deg = 180 / Math.PI;
+  console.log(`wind 10 at rest: σ heave ${r.heave.toFixed(3)} m, σ surface ${r.surf.toFixed(3)} m (×${(r.heave / r.surf).toFixed(2)}); σ pitch ${(r.pitch * deg).toFixed(2)}°, σ roll ${(r.roll * deg).toFixed(2)}°`);
+  expect(Math.abs(r.heave / r.surf - 1)).toBeLessThan(0.4);
+  expect(r.pitch * deg).toBeGreaterThan(0.5);
+  expect(r.roll * deg).toBeGreaterThan(0.5);
+});
+
+test('wind 0, 8 m/s: after a full circle the boat runs into its own wake and its pitch shows it (> 1° peak to peak within 3 s)', async ({ page, open }) => {
+  test.setTimeout(300_000);
+  await open({ clock: 'manual', quality: 'low', hud: false, controls: false, wind: 0 });
+  await expectReady(page);
+  const r = await run(page, (wf) => {
+    const U = 8;
+    // Held at 8 m/s: the throttle that balances the drag (src/world/boat.ts).
+    wf.setBoat({ speedMps: U, throttle: (0.06 * U + 0.016 * U * U) / 3.2 });
+    wf.step(240);
+    const h0 = wf.boat.headingRad;
+    // Full left rudder until the heading has come round once.
+    wf.setBoat({ rudder: -1 });
+    let turned = 0, prev = h0, steps = 0;
+    while (turned < 2 * Math.PI - 0.15 && steps < 3000) {
+      wf.step(1);
+      steps++;
+      const h = wf.boat.headingRad;
+      let d = h - prev;
+      if (d > Math.PI) d -= 2 * Math.PI;
+      if (d < -Math.PI) d += 2 * Math.PI;
+      turned += Math.abs(d);
+      prev = h;
+    }
+    wf.setBoat({ rudder: 0 });
+    // Steady-state pitch on the straight before the turn is the reference: record the next 6 s.
+    const pitch: number[] = [];
+    for (let k = 0; k < 360; k++) {
+      wf.step(1);
+      pitch.push(wf.boat.pitchRad);
+    }
+    // The largest peak-to-peak change within any 3 s window.
+    let best = 0;
+    for (let a = 0; a < pitch.length; a++) {
+      let lo = Infinity, hi = -Infinity;
+      for (let b = a; b < Math.min(pitch.length, a + 180); b++) {
+        lo = Math.min(lo, pitch[b]!);
+        hi = Math.max(hi, pitch[b]!);
+      }
+      best = Math.max(best, hi - lo);
+    }
+    return { best, turnSteps: steps, speed: wf.boat.speedMps };
+  });
+  console.log(`own wake at 8 m/s: the turn took ${(r.turnSteps / 60).toFixed(1)} s; largest pitch change within 3 s after it ${((r.best * 180) / Math.PI).toFixed(2)}° (speed ${r.speed.toFixed(2)} m/s)`);
+  expect((r.best * 180) / Math.PI).toBeGreaterThan(1);
+});
+
+/** The canvas's pixels as RGBA bytes. */
+/**
+ * The drawing buffer's pixels as RGBA bytes, at its own size: drawn again (step(0) runs no step)
+ * and read in the same task. A screenshot would be the canvas scaled to its CSS size, which
+ * blends neighbouring codes.
+ */
+async function pixels(page: Page): Promise<{ w: number; h: number; data: number[] }> {
+  return page.evaluate(async () => {
+    window.wakefield!.step(0);
+    const url = document.querySelector('canvas')!.toDataURL('image/png');
+    const img = new Image();
+    img.src = url;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d')!;
+    g.drawImage(img, 0, 0);
+    return { w: img.width, h: img.height, data: Array.from(g.getImageData(0, 0, img.width, img.height).data) };
+  });
+}
+
+test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near a low camera, wind 8 and a wake, within 2 cm', async ({ page, open }) => {
+  test.setTimeout(240_000);
+  const script = (wf: WF) => {
+    wf.setBoat({ throttle: 0.6, rudder: 0.3 });
+    wf.step(360);
+    wf.setBoat({ throttle: 0, rudder: 0 });
+    wf.setCamera({ mode: 'chase', yawRad: 2.2, pitchRad: -0.18, distanceM: 9 });
+    wf.step(1);
+  };
+  const base = { clock: 'manual', quality: 'low', hud: false, controls: false, wind: 8, seed: 9 };
+  // Two pages with the same seed and calls hold the same sea: one draws x, z, the other the height.
+  await open({ ...base, debug: 'surface-xz' });
+  await expectReady(page);
+  await run(page, script);
+  const xz = await pixels(page);
+  await open({ ...base, debug: 'surface-y' });
+  await expectReady(page);
+  await run(page, script);
+  const y = await pixels(page);
+  const boat = await run(page, (wf) => wf.boat);
+  const points: { x: number; z: number; y: number }[] = [];
+  const unpack = (hi: number, lo: number) => (hi * 256 + lo) / 65535;
+  // 20 pixels from a lattice over the lower half of the canvas, where the sea is near, away
+  // from the hull: within a metre or so of it the wake's 0.5 m cells are finer than the 1 m grid
+  // (and the hull hides that water).
+  const unwrap = (v: number, ref: number) => v + 256 * Math.round((ref - v) / 256);
+  for (let j = 0; j < 6 && points.length < 20; j++) for (let i = 0; i < 8 && points.length < 20; i++) {
+    const px = Math.round(((i + 0.5) / 8) * xz.w), py = Math.round(xz.h * (0.52 + 0.08 * j));
+    const k = (py * xz.w + px) * 4;
+    // Black: no sea drawn there.
+    if (xz.data[k]! + xz.data[k + 1]! + xz.data[k + 2]! === 0) continue;
+    // x, z mod 256 m, unwrapped about the boat.
+    const p = {
+      x: unwrap(unpack(xz.data[k]!, xz.data[k + 1]!) * 256, boat.x),
+      z: unwrap(unpack(xz.data[k + 2]!, y.data[k + 2]!) * 256, boat.z),
+      y: unpack(y.data[k]!, y.data[k + 1]!) * 64 - 32,
+    };
+    if (Math.hypot(p.x - boat.x, p.z - boat.z) >= 4) points.push(p);
+  }
+  expect(points.length).toBe(20);
+  const api = await run(page, (wf, pts: { x: number; z: number }[]) => pts.map((p) => wf.seaHeightAt(p.x, p.z)), points);
+  const err = points.map((p, i) => Math.abs(p.y - api[i]!));
+  const spread = Math.max(...points.map((p) => p.y)) - Math.min(...points.map((p) => p.y));
+  console.log(`drawn against seaHeightAt at 20 pixels: largest difference ${(Math.max(...err) * 100).toFixed(2)} cm, mean ${((err.reduce((a, b) => a + b, 0) / err.length) * 100).toFixed(2)} cm; the heights span ${spread.toFixed(2)} m; distances from the boat ${points.map((p) => Math.hypot(p.x - boat.x, p.z - boat.z).toFixed(0)).join(' ')} m`);
+  // A sea with waves in it (not a test that passes on flat water).
+  expect(spread).toBeGreaterThan(0.3);
+  for (const e of err) expect(e).toBeLessThan(0.02);
+});
+
+test.describe('pictures', () => {
+  for (const wind of [0, 5, 15]) {
+    test(`wind ${wind}: chase and first person`, async ({ page, open }) => {
+      test.setTimeout(180_000);
+      await open({ clock: 'manual', quality: 'low', hud: false, controls: false, wind, seed: 2 });
+      await expectReady(page);
+      await run(page, (wf) => {
+        wf.setBoat({ throttle: 0.5 });
+        wf.step(240);
+        wf.setCamera({ mode: 'chase', yawRad: 0.5, pitchRad: -0.2, distanceM: 12 });
+        wf.step(1);
+      });
+      await expect(page.locator('canvas')).toHaveScreenshot(`wind${wind}-chase.png`);
+      await run(page, (wf) => {
+        wf.setCamera({ mode: 'first', yawRad: 0.3, pitchRad: -0.08 });
+        wf.step(1);
+      });
+      await expect(page.locator('canvas')).toHaveScreenshot(`wind${wind}-first.png`);
+    });
+  }
+
+  test('wind 12: down the wind to the horizon, no repeated pattern', async ({ page, open }) => {
+    test.setTimeout(180_000);
+    await page.setViewportSize({ width: 640, height: 360 });
+    await open({ clock: 'manual', quality: 'low', hud: false, controls: false, wind: 12, seed: 2 });
+    await expectReady(page);
+    await run(page, (wf) => {
+      // The wind from 225° blows toward (+x, −z); heading −π/4 points the bow (and the camera) that way.
+      wf.setBoat({ headingRad: -Math.PI / 4 });
+      wf.step(60);
+      wf.setCamera({ mode: 'chase', yawRad: 0, pitchRad: -0.06, distanceM: 8 });
+      wf.step(1);
+    });
+    await expect(page.locator('canvas')).toHaveScreenshot('wind12-downwind-horizon.png');
+  });
+});
