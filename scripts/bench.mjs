@@ -15,7 +15,7 @@ const args = gpu
 // The heap is read after a forced collection, so what it shows is what stays, not garbage.
 args.push('--js-flags=--expose-gc');
 // WAKEFIELD_BENCH_ONLY=frame,sim,heap,size runs only those parts.
-const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,waves,sim,heap,size').split(','));
+const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,waves,wind,sim,heap,size').split(','));
 // WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
 const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || 'low,medium,high').split(',');
 // WAKEFIELD_BENCH_PORT picks the preview port, so benches of two checkouts can run side by side.
@@ -157,7 +157,8 @@ try {
     const pages = {};
     for (const waves of ['springs', 'dispersive']) {
       const page = (pages[waves] = await browser.newPage({ viewport: { width: 1280, height: 720 } }));
-      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&waves=${waves}`);
+      // On a glassy sea: the bound is the wave solver's, not the wind sea's (that is `wind`).
+      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&wind=0&waves=${waves}`);
       await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
       await page.evaluate(() => {
         const wf = window.wakefield;
@@ -187,6 +188,45 @@ try {
     for (const p of Object.values(pages)) await p.close();
     const s = pct(ms.springs, 0.5), d = pct(ms.dispersive, 0.5);
     emit({ kind: 'waves', viewport: '1280x720', quality: 'low', springsMs: +s.toFixed(1), dispersiveMs: +d.toFixed(1), ratio: +(d / s).toFixed(2) });
+  }
+  // The 'low' frame at 1280×720 with a glassy sea, the default wind and a gale (issue 15's cost
+  // bound: wind 5 at most 1.25× wind 0), as peers in one run like the waves above. The boat
+  // runs, so the wind sea's fields are made each step and uploaded each frame.
+  if (only.has('wind')) {
+    const winds = [0, 5, 15];
+    const pages = {};
+    for (const wind of winds) {
+      const page = (pages[wind] = await browser.newPage({ viewport: { width: 1280, height: 720 } }));
+      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&wind=${wind}`);
+      await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
+      await page.evaluate(() => {
+        const wf = window.wakefield;
+        wf.setBoat({ throttle: 1, rudder: 0.3 });
+        wf.step(60);
+      });
+    }
+    const ms = Object.fromEntries(winds.map((w) => [w, []]));
+    for (let round = 0; round < 6; round++) {
+      for (const wind of winds) {
+        const r = await pages[wind].evaluate(() => {
+          const wf = window.wakefield;
+          const gl = wf.canvas.getContext('webgl2');
+          const px = new Uint8Array(4);
+          const out = [];
+          for (let i = 0; i < 6; i++) {
+            const t = performance.now();
+            wf.step(1);
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+            out.push(performance.now() - t);
+          }
+          return out.slice(1);
+        });
+        ms[wind].push(...r);
+      }
+    }
+    for (const p of Object.values(pages)) await p.close();
+    const m = Object.fromEntries(winds.map((w) => [w, pct(ms[w], 0.5)]));
+    emit({ kind: 'wind', viewport: '1280x720', quality: 'low', wind0Ms: +m[0].toFixed(1), wind5Ms: +m[5].toFixed(1), wind15Ms: +m[15].toFixed(1), ratio5: +(m[5] / m[0]).toFixed(2), ratio15: +(m[15] / m[0]).toFixed(2) });
   }
   for (const [size, waves] of only.has('sim') ? [256, 512, 1024].flatMap((n) => [[n, 'springs'], [n, 'dispersive']]) : []) {
     const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
@@ -251,6 +291,7 @@ try {
       console.log(`| frame ${r.quality} ${r.viewport} (buffer ${r.buffer}) | median ${r.medianMs} ms, p95 ${r.p95Ms} ms; ${r.drawCalls} draws, ${r.triangles} triangles, buffer uploads ${r.bufferUploads} (${r.bufferKB} KB), texture uploads ${r.textureUploads} (${r.textureKB} KB)${passes}${timers}; start-up ${r.startupMs} ms |`);
     }
     if (r.kind === 'sim') console.log(`| sim step ${r.size}², ${r.waves} | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
+    if (r.kind === 'wind') console.log(`| frame ${r.quality} ${r.viewport}, wind 0 / 5 / 15 (alternating) | ${r.wind0Ms} / ${r.wind5Ms} / ${r.wind15Ms} ms: wind 5 ×${r.ratio5}, wind 15 ×${r.ratio15} |`);
     if (r.kind === 'waves') console.log(`| frame ${r.quality} ${r.viewport}, springs vs dispersive (alternating) | ${r.springsMs} ms vs ${r.dispersiveMs} ms: ×${r.ratio} |`);
     if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
     if (r.kind === 'size') console.log(`| JS | page ${r.jsKB} KB raw, ${r.jsGzipKB} KB gzipped; library ${r.libKB} KB, ${r.libGzipKB} KB gzipped |`);
