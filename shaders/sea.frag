@@ -64,7 +64,8 @@ void main() {
   float dist = length(toEye);
   vec3 V = toEye / dist;
 
-  vec4 surf = texture(uSurface, vSimUv);
+  // Every cell's slope (level 0), also where the wake's geometry is drawn smoothed (sea.vert).
+  vec4 surf = textureLod(uSurface, vSimUv, 0.0);
   vec2 slope = surf.gb * vSimFade;
   // Two layers of small ripples: one drifting, one still and eight times finer, so their sum
   // keeps changing and the sea is never a mirror. Their strength is an open-ocean calm; the

@@ -34,6 +34,7 @@ uniform highp sampler2DArray uSeaDisp;
 uniform vec4 uCascade[4];
 uniform int uGeoCascades;
 uniform vec2 uLod;           // the grid's finest spacing (m), and spacing per metre of distance
+uniform float uWakeLod;      // the surface's mip level the wake is drawn from (src/render/sea.ts)
 out vec2 vRest;              // where the surface point rests before the chop, relative to the origin
 #endif
 
@@ -89,7 +90,12 @@ void main() {
 #endif
   vec2 uv = ((pos - uSimOffset) / uSimCell + 0.5) / uSimSize;
   float fade = simFade(uv);
-  float h = sea + (fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0);
+#if WIND_SEA
+  float wakeLod = uWakeLod;
+#else
+  float wakeLod = 0.0;
+#endif
+  float h = sea + (fade > 0.0 ? textureLod(uSurface, uv, wakeLod).r * fade : 0.0);
   vPos = vec3(pos.x, h, pos.y);
   vSimUv = uv;
   vSimFade = fade;

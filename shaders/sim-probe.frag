@@ -7,9 +7,14 @@
 precision highp float;
 precision highp int;
 
+// DRAWN 1: uState is the surface texture instead (R height), sampled at mip level uLod with
+// its own filtering, as the sea's vertices sample it under a wind sea (shaders/sea.vert).
 uniform highp sampler2D uState;
 uniform vec2 uPoints[16];
 uniform float uEdgeCells;
+#if DRAWN
+uniform float uLod;
+#endif
 
 out vec4 outProbe;
 
@@ -21,6 +26,15 @@ void main() {
   int i = int(gl_FragCoord.x);
   ivec2 n = textureSize(uState, 0);
   vec2 p = uPoints[i];
+#if DRAWN
+  {
+    vec2 uv = (p + 0.5) / vec2(n);
+    vec2 e = min(uv, 1.0 - uv) * vec2(n);
+    float fade = smoothstep(0.0, uEdgeCells, min(e.x, e.y));
+    outProbe = vec4(textureLod(uState, uv, uLod).r * fade, 0.0, 0.0, 0.0);
+    return;
+  }
+#endif
   vec2 f = floor(p);
   vec2 t = p - f;
   ivec2 q = ivec2(f);

@@ -5,6 +5,7 @@ import { GLState } from './gl/state.ts';
 import type { ObjMesh } from './model/obj.ts';
 import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
+import { drawnWakeLod } from './render/sea.ts';
 import type { HullShape } from './sim/hull.ts';
 import { defaultSimParams, type SimParams } from './sim/params.ts';
 import { checkSnapshot, packSnapshot, unpackRaw, type RawWater } from './sim/snapshot.ts';
@@ -105,7 +106,8 @@ export class GpuBundle {
     try {
       this.timer = new GpuTimer(this.ctx);
       this.tri = new FullscreenTriangle(this.ctx);
-      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
+      // Under a wind sea the wake is drawn smoothed from the surface's mip chain (src/render/sea.ts).
+      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.windSea.active);
       this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri, this.windSea);
       if (this.mesh) this.renderer.setBoatMesh(this.mesh);
       if (this.hull) this.sim.hull = this.hull;
@@ -198,7 +200,9 @@ export class GpuBundle {
   wakeAt(x: number, z: number): number {
     if (this.lost || !this.built) return 0;
     this.one[0] = 0;
-    this.sim.heightsNow([x], [z], 1, this.one);
+    // As drawn: under a wind sea from the surface's mip level the sea's vertices use.
+    if (this.windSea.active) this.sim.heightsDrawn([x], [z], 1, drawnWakeLod(this.options.profile, this.params.cellSizeM), this.one);
+    else this.sim.heightsNow([x], [z], 1, this.one);
     return this.one[0]!;
   }
 

@@ -29,6 +29,17 @@ const SEA_PASS: PassState = {};
 const WAKE_MAX_M = 1.5;
 
 /**
+ * Under a wind sea, the mip level of the sim's surface texture the wake is drawn from: half a
+ * level past the one whose cell is the grid's finest spacing, so the wake's geometry holds the
+ * waves the grid can draw and `seaHeightAt` (which samples the same level) is what is drawn;
+ * the fragments shade with every cell.
+ */
+export function drawnWakeLod(profile: QualityProfile, simCellM: number): number {
+  const cfg = seaGridConfig(profile.seaPatchWind);
+  return Math.max(0, Math.log2(cfg.leafSizeM / cfg.patch / simCellM) + 0.5);
+}
+
+/**
  * The shortest wave (m) the sea grid draws as geometry: 8 of its finest spacings, where a
  * piecewise-linear surface is within 8 % of the wave's amplitude. Shorter waves only shade.
  */
@@ -63,7 +74,7 @@ export class SeaRenderer {
   private readonly debugSurface: number;
 
   /** `debugSurface`: 0 the sea; 1 or 2 its positions (debug=surface-xz, surface-y: src/types.ts). */
-  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea, debugSurface = 0) {
+  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea, debugSurface = 0, wakeLod = 0) {
     this.debugSurface = debugSurface;
     this.ctx = ctx;
     this.windSea = windSea;
@@ -118,6 +129,7 @@ export class SeaRenderer {
     // A vertex at distance d lies on a level whose spacing is about d / (morph start × range
     // factor × leaf size) leaf spacings (sea-grid.ts): the finest that level can be.
     p.vec2('uLod', leafSpacing, leafSpacing / (this.cfg.morphStart * this.cfg.rangeFactor * this.cfg.leafSizeM))
+      .float('uWakeLod', wakeLod)
       .int('uCascades', windSea.cascades.length)
       .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length)
       .vec2('uWhitecap', whitecapThreshold(windSea.spec.windMps), whitecapThreshold(windSea.spec.windMps) + WHITECAP_RAMP);

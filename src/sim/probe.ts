@@ -27,6 +27,8 @@ export class WaterProbe {
   private readonly fb: Framebuffer;
   private readonly pass: PassState;
   private readonly program: Program;
+  /** The same samples from the surface texture at a mip level (DRAWN 1). */
+  private readonly drawnProgram: Program;
   private readonly readback: AsyncReadback;
   private readonly points = new Float32Array(PROBE_MAX * 2);
 
@@ -45,8 +47,10 @@ export class WaterProbe {
     });
     this.fb = new Framebuffer(ctx, 'water probe', [this.texture]);
     this.pass = { target: this.fb, depth: false };
-    this.program = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simProbeFrag, chunks: CHUNKS });
+    this.program = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simProbeFrag, chunks: CHUNKS, defines: { DRAWN: 0 } });
     this.program.use().float('uEdgeCells', edgeCells);
+    this.drawnProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simProbeFrag, chunks: CHUNKS, defines: { DRAWN: 1 } });
+    this.drawnProgram.use().float('uEdgeCells', edgeCells);
     this.readback = new AsyncReadback(ctx, PROBE_MAX, 1);
   }
 
@@ -56,7 +60,7 @@ export class WaterProbe {
   }
 
   /** Sets the points (texel coordinates of `state`, at most PROBE_MAX) and draws their samples. */
-  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): void {
+  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod = -1): void {
     const { gl } = this.ctx;
     const n = Math.min(count, PROBE_MAX);
     for (let i = 0; i < PROBE_MAX; i++) {
@@ -64,14 +68,24 @@ export class WaterProbe {
       this.points[i * 2 + 1] = i < n ? zs[i]! : 0;
     }
     this.ctx.state.apply(this.pass);
-    this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
+    if (lod < 0) this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
+    else this.drawnProgram.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points).float('uLod', lod);
     this.tri.draw();
   }
 
   /** Samples now and waits for the answer (into `values`). */
   read(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
+    return this.readNow(state, xs, zs, count, -1);
+  }
+
+  /** Samples the surface texture at mip level `lod`, filtered as the sea's vertices sample it, and waits. */
+  readDrawn(surface: WebGLTexture | null, lod: number, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
+    return this.readNow(surface, xs, zs, count, lod);
+  }
+
+  private readNow(texture: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number): Float32Array {
     const { gl } = this.ctx;
-    this.draw(state, xs, zs, count);
+    this.draw(texture, xs, zs, count, lod);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fb.handle);
     gl.readPixels(0, 0, PROBE_MAX, 1, gl.RGBA, gl.FLOAT, this.values);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
@@ -99,6 +113,7 @@ export class WaterProbe {
   dispose(): void {
     this.readback.dispose();
     this.program.dispose();
+    this.drawnProgram.dispose();
     this.fb.dispose();
     this.texture.dispose();
   }

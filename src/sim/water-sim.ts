@@ -99,7 +99,16 @@ export class WaterSim {
   private readonly probeX = new Float32Array(PROBE_MAX);
   private readonly probeZ = new Float32Array(PROBE_MAX);
 
-  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR) {
+  /** Whether the surface texture keeps mip levels (the sea draws the wake smoothed: see `surfaceMips`). */
+  private readonly surfaceMips: boolean;
+
+  /**
+   * `surfaceMips`: the surface texture gets its mip chain each frame, so the sea can draw the
+   * wake smoothed to what its grid carries (under a wind sea, src/render/sea.ts) while its
+   * fragments still shade with every cell; `heightsDrawn` reads it the same way.
+   */
+  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR, surfaceMips = false) {
+    this.surfaceMips = surfaceMips;
     validateSimParams(params);
     operator.validate(params);
     this.ctx = ctx;
@@ -119,6 +128,7 @@ export class WaterSim {
       format: gl.RGBA,
       type: gl.HALF_FLOAT,
       filter: gl.LINEAR,
+      mipmaps: surfaceMips,
     });
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
     this.surfacePass = { target: this.surfaceFb, depth: false };
@@ -202,6 +212,11 @@ export class WaterSim {
     this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
     this.ctx.state.apply(this.surfacePass);
     this.tri.draw();
+    if (this.surfaceMips) {
+      gl.bindTexture(gl.TEXTURE_2D, this.surface.handle);
+      gl.generateMipmap(gl.TEXTURE_2D);
+      gl.bindTexture(gl.TEXTURE_2D, null);
+    }
     this.surfaceDirty = false;
   }
 
@@ -314,6 +329,17 @@ export class WaterSim {
   heightsNow(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, out: Float64Array | Float32Array): void {
     const n = this.toProbe(xs, zs, count);
     const v = this.probe.read(this.state.read.texture.handle, this.probeX, this.probeZ, n);
+    for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
+  }
+
+  /**
+   * The wake's height (m) at world points as the sea's vertices draw it: the surface texture
+   * (as last made) at mip level `lod`, faded over the band; waits for the GPU (seaHeightAt).
+   */
+  heightsDrawn(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number, out: Float64Array | Float32Array): void {
+    this.updateSurface();
+    const n = this.toProbe(xs, zs, count);
+    const v = this.probe.readDrawn(this.surface.handle, lod, this.probeX, this.probeZ, n);
     for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
   }
 
