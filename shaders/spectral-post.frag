@@ -6,8 +6,9 @@
 precision highp float;
 precision highp int;
 
-// The inverse transform, an R texture (shaders/fft.frag): cell (i, j) is at layer i ≥ M/2,
-// texel (i mod M/2, j / 2), RG for even j and BA for odd.
+// The inverse transform, the rows' last inverse pass's output (shaders/fft.frag), blocked over
+// IN_R layers: cell (i, j) is at layer i / (M/IN_R), texel (i mod M/IN_R, j / 2), RG for even j
+// and BA for odd.
 uniform highp sampler2DArray uPacked;
 uniform int uM;
 uniform highp sampler2D uState;  // the state before the step (for the spray)
@@ -36,8 +37,8 @@ out vec4 outState;
 
 void main() {
   ivec2 ij = ivec2(gl_FragCoord.xy);
-  int l = ij.x >= uM / 2 ? 1 : 0;
-  vec4 z = texelFetch(uPacked, ivec3(ij.x - l * (uM / 2), ij.y / 2, l), 0);
+  int w = uM / IN_R;
+  vec4 z = texelFetch(uPacked, ivec3(ij.x % w, ij.y / 2, ij.x / w), 0);
   vec2 hv = (ij.y & 1) == 0 ? z.xy : z.zw;
   float h = hv.x;
   float v = hv.y;

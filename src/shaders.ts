@@ -17,7 +17,7 @@ import skyColorGlsl from '../shaders/sky-color.glsl?raw';
 import skyDomeGlsl from '../shaders/sky-dome.glsl?raw';
 import tonemapGlsl from '../shaders/tonemap.glsl?raw';
 import waveSpringGlsl from '../shaders/wave-spring.glsl?raw';
-import spectralPreFrag from '../shaders/spectral-pre.frag?raw';
+import spectralInGlsl from '../shaders/spectral-in.glsl?raw';
 import fftFrag from '../shaders/fft.frag?raw';
 import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
 import spectralPostFrag from '../shaders/spectral-post.frag?raw';
@@ -38,7 +38,6 @@ export const SHADERS = {
   simStepFrag: file('sim-step.frag', simStepFrag),
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
   simDebugFrag: file('sim-debug.frag', simDebugFrag),
-  spectralPreFrag: file('spectral-pre.frag', spectralPreFrag),
   fftFrag: file('fft.frag', fftFrag),
   spectralRotateFrag: file('spectral-rotate.frag', spectralRotateFrag),
   spectralPostFrag: file('spectral-post.frag', spectralPostFrag),
@@ -51,6 +50,7 @@ export const CHUNKS: Readonly<Record<string, string>> = {
   'tonemap.glsl': tonemapGlsl,
   'hull.glsl': hullGlsl,
   'sincos.glsl': sincosGlsl,
+  'spectral-in.glsl': spectralInGlsl,
   // Wave operators (src/sim/wave-operator.ts), each included as 'wave-op.glsl' by the sim step.
   'wave-spring.glsl': waveSpringGlsl,
 };

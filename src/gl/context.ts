@@ -16,6 +16,8 @@ export interface Capabilities {
   readonly timerQuery: TimerQueryExt | null;
   readonly maxVertexTextureUnits: number;
   readonly maxTextureSize: number;
+  /** Colour outputs one draw may write: MAX_DRAW_BUFFERS and MAX_COLOR_ATTACHMENTS, the less (≥ 4). */
+  readonly maxDrawBuffers: number;
 }
 
 /** The timer-query extension's constants (the object has no TypeScript type in lib.dom). */
@@ -244,6 +246,7 @@ export function probeCapabilities(gl: WebGL2RenderingContext): Capabilities {
     timerQuery,
     maxVertexTextureUnits: gl.getParameter(gl.MAX_VERTEX_TEXTURE_IMAGE_UNITS) as number,
     maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
+    maxDrawBuffers: Math.min(gl.getParameter(gl.MAX_DRAW_BUFFERS) as number, gl.getParameter(gl.MAX_COLOR_ATTACHMENTS) as number),
   };
 }
 

@@ -1,6 +1,6 @@
 import type { GLContext } from './context.ts';
 
-/** What a 2-D texture array is made with: fixed size and format, no filtering, no data. */
+/** What a 2-D texture array is made with: fixed size and format, no filtering. */
 export interface TextureArrayDescriptor {
   readonly width: number;
   readonly height: number;
@@ -8,6 +8,8 @@ export interface TextureArrayDescriptor {
   readonly internalFormat: number;
   readonly format: number;
   readonly type: number;
+  /** Contents (layer after layer), or none. */
+  readonly data?: ArrayBufferView | null;
 }
 
 /**
@@ -30,7 +32,7 @@ export class TextureArray {
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.texImage3D(gl.TEXTURE_2D_ARRAY, 0, desc.internalFormat, desc.width, desc.height, desc.layers, 0, desc.format, desc.type, null);
+    gl.texImage3D(gl.TEXTURE_2D_ARRAY, 0, desc.internalFormat, desc.width, desc.height, desc.layers, 0, desc.format, desc.type, desc.data ?? null);
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
   }
 

@@ -7,21 +7,21 @@ import { TextureArray } from '../gl/texture-array.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 import type { SimParams } from './params.ts';
 import { hullUniforms, type StepFrame, type StepTarget, type WaveStepper } from './stepper.ts';
-import { fftSize, shortWaveK } from './spectral-grid.ts';
+import { fftSize, rotationTable } from './spectral-grid.ts';
 
-/** A two-layer complex texture array and the framebuffer that writes both layers at once. */
+/** A complex texture array of `layers` layers and the framebuffer that writes them all at once. */
 class Work {
   readonly texture: TextureArray;
   readonly fb: Framebuffer;
   readonly pass: PassState;
   readonly forcingPass: PassState;
-  constructor(ctx: GLContext, width: number, height: number, label: string, box: readonly [number, number, number, number]) {
+  constructor(ctx: GLContext, width: number, height: number, layers: number, label: string, box: readonly [number, number, number, number]) {
     const { gl } = ctx;
     const f32 = ctx.caps.simFormat === 'rgba32f';
     this.texture = new TextureArray(ctx, {
       width,
       height,
-      layers: 2,
+      layers,
       internalFormat: f32 ? gl.RGBA32F : gl.RGBA16F,
       format: gl.RGBA,
       type: f32 ? gl.FLOAT : gl.HALF_FLOAT,
@@ -37,88 +37,145 @@ class Work {
   }
 }
 
-/** shaders/fft.frag's STAGE_KIND. */
-const enum Kind {
-  ForwardRow = 0,
-  ForwardColumn = 1,
-  InverseColumn = 2,
-  InverseRow = 3,
+/** One draw of shaders/fft.frag: its program, first radix-2 stage, input (null: the state) and output. */
+interface FftPass {
+  readonly program: Program;
+  /** The first forward row pass only: the same pass with the hull's forcing, for the box's row pairs. */
+  readonly forcing: Program | null;
+  readonly stage: number;
+  readonly from: Work | null;
+  readonly to: Work;
+}
+
+/**
+ * n radix-2 stages as passes of at most 2^maxLog (as even as possible, the larger first): 8 →
+ * 3, 3, 2; 7 → 3, 2, 2.
+ */
+export function splitStages(n: number, maxLog: number): number[] {
+  const passes = Math.ceil(n / maxLog);
+  const out: number[] = [];
+  for (let i = 0; i < passes; i++) out.push(Math.floor(n / passes) + (i < n % passes ? 1 : 0));
+  return out;
 }
 
 /**
  * Deep water, ω² = g·k, integrated exactly per Fourier mode (docs/physics.md, "The dispersive
  * step"; the choice against iWave and eWave is in docs/architecture.md). Each step:
- *   1. real space in (shaders/spectral-pre.frag): scroll, absorbing band, the hull's forcing,
- *      (height, velocity) packed as one complex number per cell, two rows per texel;
- *   2. forward FFT, constant geometry (shaders/fft.frag): log2 M row stages on the R textures,
- *      then log2(M/2) column stages over the even and the odd rows at once on the C textures;
- *   3. every mode turns at its own ω for one step (shaders/spectral-rotate.frag), which also
+ *   1. forward FFT, constant geometry, radix-2 stages fused up to eight at a pass
+ *      (shaders/fft.frag): log2 M stages along the rows, the first pass reading real space
+ *      (shaders/spectral-in.glsl: scroll, absorbing band, the hull's forcing, (height, velocity)
+ *      packed as one complex number per cell, two rows per texel), then log2(M/2) along the
+ *      columns over the even and the odd rows at once;
+ *   2. every mode turns at its own ω for one step (shaders/spectral-rotate.frag), which also
  *      finishes the column transform and starts the inverse one;
- *   4. the inverse FFT, the same stages undone in reverse order, and real space out with the
+ *   3. the inverse FFT, the same stages undone in reverse order, and real space out with the
  *      spray (shaders/spectral-post.frag).
- * Every FFT stage reads two texels a fragment and writes two (one into each layer), so each
- * texel is read once a stage. Everything outside the FFT (forcing, band, spray, the state's
- * layout) is what the springs' step has, so readWater/writeWater, the copies and the renderer
- * do not know which one runs.
+ * A pass of radix R reads R texels a fragment and writes R (one into each layer of its target),
+ * so each texel is read and written once a pass: at 256², 3 + 3 passes each way instead of 8 + 7
+ * single stages. Everything outside the FFT (forcing, band, spray, the state's layout) is what
+ * the springs' step has, so readWater/writeWater, the copies and the renderer do not know which
+ * one runs.
  */
 export class SpectralStepper implements WaveStepper {
   readonly fftSize: number;
   private readonly ctx: GLContext;
   private readonly tri: FullscreenTriangle;
-  /** Rows: M/2 × M/2 (row pairs) × 2 layers. Columns: M × M/4 × 2. Two of each, ping-pong. */
-  private readonly rows: [Work, Work];
-  private readonly cols: [Work, Work];
-  private readonly pre: Program;
-  private readonly preForcing: Program;
-  /** shaders/fft.frag's variants, at STAGE_KIND·2 + FIRST (no inverse-column FIRST). */
-  private readonly stages: (Program | undefined)[] = [];
+  private readonly works: Work[] = [];
+  private readonly programs: Program[] = [];
+  private readonly forward: FftPass[] = [];
+  private readonly inverse: FftPass[] = [];
+  /** The spectral pass's input (the columns' last forward pass) and output. */
+  private readonly spectrumIn: Work;
+  private readonly spectrumOut: Work;
   private readonly rotate: Program;
+  /** shaders/spectral-rotate.frag's per-mode coefficients (spectral-grid.ts, rotationTable). */
+  private readonly coef: TextureArray;
   private readonly post: Program;
   private readonly postForcing: Program;
-  private readonly bits: number;
-  /** The forcing draw's scissor box in R texels, reused. */
+  /** The forcing draw's scissor box in the first row pass's texels, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
 
   constructor(ctx: GLContext, p: SimParams, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>) {
     this.ctx = ctx;
     this.tri = tri;
     const m = (this.fftSize = fftSize(p.size));
-    this.bits = Math.round(Math.log2(m));
-    this.rows = [new Work(ctx, m / 2, m / 2, 'spectral rows A', this.box), new Work(ctx, m / 2, m / 2, 'spectral rows B', this.box)];
-    this.cols = [new Work(ctx, m, m / 4, 'spectral columns A', this.box), new Work(ctx, m, m / 4, 'spectral columns B', this.box)];
+    const bits = Math.round(Math.log2(m));
+    if (bits < 3) throw new Error(`The dispersive step needs an FFT grid of at least 8 cells a side, not ${m}.`);
+    const maxLog = Math.min(3, Math.floor(Math.log2(ctx.caps.maxDrawBuffers)));
+    const rowLogs = splitStages(bits, maxLog);
+    const colLogs = splitStages(bits - 1, maxLog);
     const vert = SHADERS.fullscreenVert;
-    this.pre = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
-    this.preForcing = new Program(ctx, { vert, frag: SHADERS.spectralPreFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
-    for (const kind of [Kind.ForwardRow, Kind.ForwardColumn, Kind.InverseColumn, Kind.InverseRow]) {
-      for (const first of kind === Kind.InverseColumn ? [0] : [0, 1]) {
-        const prog = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS, defines: { STAGE_KIND: kind, FIRST: first } });
-        prog.use().int('uM', m);
-        this.stages[kind * 2 + first] = prog;
+    const dt = p.dtS;
+    // Targets by axis and layer count, made when a pass needs one that is not its own input.
+    const pool = new Map<string, Work[]>();
+    const target = (axis: 0 | 1, layers: number, avoid: Work | null): Work => {
+      const key = `${axis}:${layers}`;
+      const list = pool.get(key) ?? [];
+      pool.set(key, list);
+      let w = list.find((x) => x !== avoid);
+      if (!w) {
+        const [width, height] = axis === 0 ? [m / layers, m / 2] : [m, m / (2 * layers)];
+        w = new Work(ctx, width, height, layers, `spectral ${axis === 0 ? 'rows' : 'columns'} ×${layers} ${list.length}`, this.box);
+        list.push(w);
+        this.works.push(w);
+      }
+      return w;
+    };
+    const program = (defines: Record<string, number>): Program => {
+      const prog = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS, defines: { IN_R: 1, FORCING: 0, FFT_M: m, ...defines, ...bounds } });
+      prog.use();
+      if (defines.SRC === 0) {
+        prog
+          .int('uSize', p.size)
+          .float('uDt', dt)
+          .float('uCellSize', p.cellSizeM)
+          .float('uSpongeCells', p.spongeCells)
+          .float('uSpongeRate', p.spongeRatePerS);
+      }
+      this.programs.push(prog);
+      return prog;
+    };
+    // Forward: rows (the first from real space), then columns (the first from the rows' last).
+    let from: Work | null = null;
+    let stage = 0;
+    let inR = 1;
+    for (const [axis, logs] of [[0, rowLogs], [1, colLogs]] as const) {
+      stage = 0;
+      logs.forEach((log, i) => {
+        const src = from === null ? 0 : i === 0 ? 2 : 1;
+        const defines = { AXIS: axis, INVERSE: 0, LOG_R: log, SRC: src, IN_R: inR };
+        const to = target(axis, 1 << log, from);
+        this.forward.push({ program: program(defines), forcing: src === 0 ? program({ ...defines, FORCING: 1 }) : null, stage, from, to });
+        from = to;
+        stage += log;
+        inR = 1 << log;
+      });
+    }
+    this.spectrumIn = from!;
+    this.spectrumOut = target(1, 2, from);
+    // Inverse: the same passes in reverse order, columns (the first from the spectral pass's
+    // two-layer output), then rows (the first from the columns' last).
+    from = this.spectrumOut;
+    inR = 2;
+    for (const [axis, logs] of [[1, colLogs], [0, rowLogs]] as const) {
+      stage = logs.reduce((a, b) => a + b, 0);
+      for (let i = logs.length - 1; i >= 0; i--) {
+        const log = logs[i]!;
+        stage -= log;
+        const src = axis === 0 && i === logs.length - 1 ? 2 : 1;
+        const to = target(axis, 1 << log, from);
+        this.inverse.push({ program: program({ AXIS: axis, INVERSE: 1, LOG_R: log, SRC: src, IN_R: inR }), forcing: null, stage, from, to });
+        from = to;
+        inR = 1 << log;
       }
     }
-    this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS });
-    const dt = p.dtS;
-    this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 0, ...bounds } });
-    this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...bounds } });
-    for (const prog of [this.pre, this.preForcing]) {
-      prog
-        .use()
-        .int('uSize', p.size)
-        .int('uM', m)
-        .float('uDt', dt)
-        .float('uCellSize', p.cellSizeM)
-        .float('uSpongeCells', p.spongeCells)
-        .float('uSpongeRate', p.spongeRatePerS);
-    }
-    this.rotate
-      .use()
-      .int('uM', m)
-      .int('uBits', this.bits)
-      .float('uDt', dt)
-      .float('uCellSize', p.cellSizeM)
-      .float('uGravity', p.gravityMps2)
-      .float('uDamping', p.dampingPerS)
-      .vec2('uShortWaves', p.shortWaveDampingPerS, shortWaveK(p));
+    const rr = 1 << rowLogs[rowLogs.length - 1]!;
+    this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS, defines: { FFT_M: m, RC: 1 << colLogs[colLogs.length - 1]! } });
+    const { gl } = ctx;
+    this.coef = new TextureArray(ctx, { width: m, height: m / 4, layers: 4, internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, data: rotationTable(p, m, rr) });
+    const postDefines = { IN_R: 1 << rowLogs[0]!, ...bounds };
+    this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 0, ...postDefines } });
+    this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...postDefines } });
     for (const prog of [this.post, this.postForcing]) {
       prog
         .use()
@@ -136,39 +193,36 @@ export class SpectralStepper implements WaveStepper {
     const state = this.ctx.state;
     const tri = this.tri;
     const readTex = read.texture.handle;
-    const m = this.fftSize;
-    // 1. Real space in, into rows[0].
-    state.apply(this.rows[0].pass);
-    this.pre.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
+    // 1. Forward; the first pass reads real space, then again with the forcing around the hull.
+    for (const pass of this.forward) {
+      state.apply(pass.to.pass);
+      const prog = pass.program.use().int('uStage', pass.stage);
+      if (pass.from) prog.texture('uIn', A2, pass.from.texture.handle);
+      else prog.ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
+      tri.draw();
+      if (pass.forcing && f.box) {
+        // Row pairs z0/2 … (z0 + h)/2, every position along the rows.
+        const [, z0, , h] = f.box;
+        this.box[0] = 0;
+        this.box[1] = Math.floor(z0 / 2);
+        this.box[2] = pass.to.texture.desc.width;
+        this.box[3] = Math.ceil((z0 + h) / 2) - this.box[1];
+        hullUniforms(pass.forcing.use(), f).int('uStage', pass.stage).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
+        state.apply(pass.to.forcingPass);
+        tri.draw();
+      }
+    }
+    // 2. Every mode turns at its own frequency.
+    state.apply(this.spectrumOut.pass);
+    this.rotate.use().float('uVolume', f.volume).texture('uIn', A2, this.spectrumIn.texture.handle).texture('uCoef', A2, this.coef.handle);
     tri.draw();
-    if (f.box) {
-      // Row pairs z0/2 … z1/2; every column, as the hull straddles the two layers' halves.
-      const [, z0, , h] = f.box;
-      this.box[0] = 0;
-      this.box[1] = Math.floor(z0 / 2);
-      this.box[2] = m / 2;
-      this.box[3] = Math.ceil((z0 + h) / 2) - this.box[1];
-      hullUniforms(this.preForcing.use(), f).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
-      state.apply(this.rows[0].forcingPass);
+    // 3. Inverse, and real space out.
+    for (const pass of this.inverse) {
+      state.apply(pass.to.pass);
+      pass.program.use().int('uStage', pass.stage).texture('uIn', A2, pass.from!.texture.handle);
       tri.draw();
     }
-    // 2. Forward: rows, then columns (the first reads the rows' last output).
-    let rowIn = 0;
-    let colIn = 0;
-    for (let s = 0; s < this.bits; s++, rowIn ^= 1) this.stage(Kind.ForwardRow, s, s === 0, this.rows[rowIn], this.rows[rowIn ^ 1]);
-    this.stage(Kind.ForwardColumn, 0, true, this.rows[rowIn], this.cols[0]);
-    for (let s = 1; s < this.bits - 1; s++, colIn ^= 1) this.stage(Kind.ForwardColumn, s, false, this.cols[colIn], this.cols[colIn ^ 1]);
-    // 3. Every mode turns at its own frequency.
-    state.apply(this.cols[colIn ^ 1].pass);
-    this.rotate.use().float('uVolume', f.volume).texture('uIn', A2, this.cols[colIn].texture.handle);
-    tri.draw();
-    colIn ^= 1;
-    // 4. Inverse: columns, then rows (the first reads the columns' last output), real space out.
-    for (let s = this.bits - 2; s >= 0; s--, colIn ^= 1) this.stage(Kind.InverseColumn, s, false, this.cols[colIn], this.cols[colIn ^ 1]);
-    rowIn = 1;
-    this.stage(Kind.InverseRow, this.bits - 1, true, this.cols[colIn], this.rows[rowIn]);
-    for (let s = this.bits - 2; s >= 0; s--, rowIn ^= 1) this.stage(Kind.InverseRow, s, false, this.rows[rowIn], this.rows[rowIn ^ 1]);
-    const out = this.rows[rowIn].texture.handle;
+    const out = this.inverse[this.inverse.length - 1]!.to.texture.handle;
     state.apply(write.pass);
     this.post.use().ivec2('uShift', f.shiftX, f.shiftZ).texture('uPacked', A2, out).texture('uState', gl.TEXTURE_2D, readTex);
     tri.draw();
@@ -179,14 +233,9 @@ export class SpectralStepper implements WaveStepper {
     }
   }
 
-  private stage(kind: Kind, s: number, first: boolean, from: Work, to: Work): void {
-    this.ctx.state.apply(to.pass);
-    this.stages[kind * 2 + (first ? 1 : 0)]!.use().int('uStage', s).texture('uIn', this.ctx.gl.TEXTURE_2D_ARRAY, from.texture.handle);
-    this.tri.draw();
-  }
-
   dispose(): void {
-    for (const w of [...this.rows, ...this.cols]) w.dispose();
-    for (const prog of [this.pre, this.preForcing, this.rotate, this.post, this.postForcing, ...this.stages]) prog?.dispose();
+    for (const w of this.works) w.dispose();
+    this.coef.dispose();
+    for (const prog of [this.rotate, this.post, this.postForcing, ...this.programs]) prog.dispose();
   }
 }

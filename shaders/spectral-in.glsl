@@ -1,17 +1,12 @@
-#version 300 es
-// Dispersive step, 1 of 4 (src/sim/spectral.ts): real space in. Scrolls the state with the
-// domain, applies the absorbing band, adds the hull's forcing (FORCING 1, a scissored square
-// around it), and packs (height, velocity) as one complex number per cell, two rows per texel,
-// for the FFT (docs/physics.md, "The dispersive step"), into the two layers of an R texture:
-//   layer l, texel (p, r): RG = (h, v) of cell (p + l·M/2, 2r), BA = the same of cell (p + l·M/2, 2r + 1).
-// Cells beyond the real domain (when it is padded up to a power of two) are zero.
-precision highp float;
-precision highp int;
-
+// Dispersive step, real space in (src/sim/spectral.ts; the first forward row pass of
+// shaders/fft.frag includes this with PRE 1): scrolls the state with the domain, applies the
+// absorbing band, adds the hull's forcing (FORCING 1, a scissored draw over the row pairs around
+// it), and gives (height, velocity) as one complex number per cell for the transform
+// (docs/physics.md, "The dispersive step"). Cells beyond the real domain (when it is padded up
+// to a power of two) are zero.
 uniform highp sampler2D uState;
 uniform ivec2 uShift;
 uniform int uSize;          // real cells per side (N); the FFT grid may be larger
-uniform int uM;             // FFT grid cells per side
 uniform float uDt;
 uniform float uCellSize;
 uniform float uSpongeCells;
@@ -59,14 +54,4 @@ vec2 cellIn(ivec2 ij) {
   h += footprint(uPoseNow, p) - footprint(uPosePrev, p);
 #endif
   return vec2(h, v);
-}
-
-layout(location = 0) out vec4 out0;
-layout(location = 1) out vec4 out1;
-
-void main() {
-  ivec2 t = ivec2(gl_FragCoord.xy);
-  int x1 = t.x + uM / 2;
-  out0 = vec4(cellIn(ivec2(t.x, 2 * t.y)), cellIn(ivec2(t.x, 2 * t.y + 1)));
-  out1 = vec4(cellIn(ivec2(x1, 2 * t.y)), cellIn(ivec2(x1, 2 * t.y + 1)));
 }
