@@ -201,11 +201,15 @@ export class SpectralStepper implements WaveStepper {
       else prog.ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
       tri.draw();
       if (pass.forcing && f.box) {
-        // Row pairs z0/2 … (z0 + h)/2, every position along the rows.
-        const [, z0, , h] = f.box;
-        this.box[0] = 0;
+        // Row pairs z0/2 … (z0 + h)/2; fragment m holds the cells m + c·M/R, so the box's
+        // columns x0 … x0 + w are the fragments x0 mod M/R onwards (all of them if that wraps).
+        const [x0, z0, w, h] = f.box;
+        const width = pass.to.texture.desc.width;
+        const from = x0 % width;
+        const wraps = w >= width || from + w > width;
+        this.box[0] = wraps ? 0 : from;
         this.box[1] = Math.floor(z0 / 2);
-        this.box[2] = pass.to.texture.desc.width;
+        this.box[2] = wraps ? width : w;
         this.box[3] = Math.ceil((z0 + h) / 2) - this.box[1];
         hullUniforms(pass.forcing.use(), f).int('uStage', pass.stage).ivec2('uShift', f.shiftX, f.shiftZ).texture('uState', gl.TEXTURE_2D, readTex);
         state.apply(pass.to.forcingPass);
