@@ -1,6 +1,6 @@
 #version 300 es
 // One pass of the dispersive step's 2-D FFT: LOG_R consecutive radix-2 stages fused, constant
-// geometry (src/sim/spectral.ts; docs/physics.md, "The dispersive step", has the layouts). A
+// geometry (src/sim/spectral.ts; docs/physics.md, "The dispersive step", has the stages). A
 // fragment reads R = 2^LOG_R texels and writes R, one into each layer of the target (multiple
 // render targets), so a pass reads and writes each texel once, whatever its radix. Each texel
 // holds two complex numbers (RG, BA: the even and the odd row of a pair) that go through the
@@ -15,8 +15,8 @@
 // Fused: fragment m < L/R holds v[c] = x[m + c·L/R]; each stage pairs v[c] with v[c + R/2] and
 // puts its two results in v[2c], v[2c + 1], and after LOG_R stages v[c] = z[R·m + c]. (Before
 // stage k of the pass, v[c] with c = 2^k·a + b, b < 2^k, holds index 2^k·m + 2^k·a·L/R + b, so
-// v[c + R/2] holds that plus L/2: the same pairing at every stage.) The arithmetic is that of
-// LOG_R single stages, in the same order.
+// v[c + R/2] holds that plus L/2: the same pairing at every stage.) The butterflies are those
+// of LOG_R single stages, in the same order.
 // Storage of element q along the transformed axis, in an n-layer array:
 //   "interleaved": layer q mod n, position q / n    "blocked": layer q / (L/n), position q mod (L/n)
 // A forward pass writes interleaved, an inverse one blocked (R layers, output c to layer c at
@@ -25,7 +25,8 @@
 // forward pass's interleaved storage (IN_R layers), the row element q = (xf mod M/IN_R)·IN_R +
 // xf / (M/IN_R).
 //   AXIS     0 rows, 1 columns            INVERSE  0 forward, 1 inverse
-//   SRC      0 real space (the state: PRE; the first forward row pass, FORCING 0/1)
+//   SRC      0 real space (the state, through shaders/spectral-in.glsl; the first forward row
+//              pass, FORCING 0/1)
 //            1 the previous pass on the same axis, IN_R layers (forward interleaved, inverse
 //              blocked; the first inverse column pass reads the spectral pass's 2-layer blocked)
 //            2 the other axis's last pass (forward columns from rows, inverse rows from columns)
