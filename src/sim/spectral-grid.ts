@@ -15,6 +15,17 @@ export function shortWaveK(p: SimParams): number {
   return (2 * Math.PI) / (4 * p.cellSizeM);
 }
 
+/**
+ * n radix-2 stages as FFT passes of at most 2^maxLog stages each (shaders/fft.frag), as even as
+ * possible, the larger first: 8 → 3, 3, 2; 7 → 3, 2, 2.
+ */
+export function splitStages(n: number, maxLog: number): number[] {
+  const passes = Math.ceil(n / maxLog);
+  const out: number[] = [];
+  for (let i = 0; i < passes; i++) out.push(Math.floor(n / passes) + (i < n % passes ? 1 : 0));
+  return out;
+}
+
 /** v's lowest `bits` bits in reverse order. */
 function bitReverse(v: number, bits: number): number {
   let r = 0;

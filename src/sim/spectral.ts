@@ -7,7 +7,7 @@ import { TextureArray } from '../gl/texture-array.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 import type { SimParams } from './params.ts';
 import { hullUniforms, type StepFrame, type StepTarget, type WaveStepper } from './stepper.ts';
-import { fftSize, rotationTable } from './spectral-grid.ts';
+import { fftSize, rotationTable, splitStages } from './spectral-grid.ts';
 
 /** A complex texture array of `layers` layers and the framebuffer that writes them all at once. */
 class Work {
@@ -45,17 +45,6 @@ interface FftPass {
   readonly stage: number;
   readonly from: Work | null;
   readonly to: Work;
-}
-
-/**
- * n radix-2 stages as passes of at most 2^maxLog (as even as possible, the larger first): 8 →
- * 3, 3, 2; 7 → 3, 2, 2.
- */
-export function splitStages(n: number, maxLog: number): number[] {
-  const passes = Math.ceil(n / maxLog);
-  const out: number[] = [];
-  for (let i = 0; i < passes; i++) out.push(Math.floor(n / passes) + (i < n % passes ? 1 : 0));
-  return out;
 }
 
 /**

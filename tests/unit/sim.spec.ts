@@ -4,6 +4,7 @@ import { Domain, displacementKernel } from '../../src/sim/domain.ts';
 import { DEFAULT_HULL, hullDepth, hullDepthAt } from '../../src/sim/hull.ts';
 import { defaultSimParams, validateSimParams } from '../../src/sim/params.ts';
 import { ReferenceSim } from '../../src/sim/reference.ts';
+import { fftSize, rotationTable, splitStages } from '../../src/sim/spectral-grid.ts';
 
 test('the CFL bound is checked: an unstable wave speed is refused with a sentence', () => {
   const ok = defaultSimParams(256);
@@ -98,4 +99,48 @@ test('reference: forcing conserves volume while the waves are inside the domain'
   const peak = Math.max(...sim.height.map(Math.abs));
   expect(peak).toBeGreaterThan(0.01);
   expect(Math.abs(vol)).toBeLessThan(1e-5);
+});
+
+test('the dispersive FFT: stages split into passes of at most the radix the GPU allows', () => {
+  expect(splitStages(8, 3)).toEqual([3, 3, 2]);
+  expect(splitStages(7, 3)).toEqual([3, 2, 2]);
+  expect(splitStages(10, 3)).toEqual([3, 3, 2, 2]);
+  expect(splitStages(7, 2)).toEqual([2, 2, 2, 1]);
+  for (let n = 1; n <= 12; n++) for (const max of [1, 2, 3]) {
+    const s = splitStages(n, max);
+    expect(s.reduce((a, b) => a + b, 0)).toBe(n);
+    expect(Math.max(...s)).toBeLessThanOrEqual(max);
+  }
+});
+
+test('the spectral pass\'s table: every mode\'s mirror is its mirror\'s, the turns are rotations that decay', () => {
+  const p = defaultSimParams(64);
+  const m = fftSize(p.size);
+  let wrongMirrors = 0, worst = 0, least = 1;
+  for (const rr of [2, 4, 8]) {
+    const t = rotationTable(p, m, rr);
+    const layer = m * (m / 4) * 4;
+    for (let h = 0; h < 2; h++) {
+      for (let y = 0; y < m / 4; y++) {
+        for (let xf = 0; xf < m; xf++) {
+          const b = ((2 * h + 1) * (m / 4) + y) * m * 4 + xf * 4;
+          const a = b - layer;
+          const mirror = t[b + 2]!;
+          const mx = mirror % m, mq = Math.floor(mirror / m);
+          // The mirror's own entry (column index mq: half mq ≥ M/4) points back here.
+          const mh = mq >= m / 4 ? 1 : 0;
+          const back = t[((2 * mh + 1) * (m / 4) + (mq - mh * (m / 4))) * m * 4 + mx * 4 + 2]!;
+          if (back !== xf + m * (y + h * (m / 4))) wrongMirrors++;
+          // (d·cos)² + (d·sin/ω)·(d·ω·sin) = d²: at most 1, and near it (little damping).
+          for (const d2 of [t[a]! ** 2 + t[a + 1]! * t[a + 2]!, t[a + 3]! ** 2 + t[b]! * t[b + 1]!]) {
+            worst = Math.max(worst, d2);
+            least = Math.min(least, d2);
+          }
+        }
+      }
+    }
+  }
+  expect(wrongMirrors).toBe(0);
+  expect(worst).toBeLessThanOrEqual(1 + 1e-6);
+  expect(least).toBeGreaterThan(0.85);
 });
