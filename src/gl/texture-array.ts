@@ -1,6 +1,6 @@
 import type { GLContext } from './context.ts';
 
-/** What a 2-D texture array is made with: fixed size and format, no filtering, no data. */
+/** What a 2-D texture array is made with: fixed size and format, no filtering. */
 export interface TextureArrayDescriptor {
   readonly width: number;
   readonly height: number;
@@ -13,6 +13,8 @@ export interface TextureArrayDescriptor {
    * it, one level, NEAREST and clamped.
    */
   readonly mipLevels?: number;
+  /** Contents of level 0 (layer after layer), or none. */
+  readonly data?: ArrayBufferView | null;
 }
 
 /**
@@ -42,7 +44,7 @@ export class TextureArray {
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_T, mipped ? gl.REPEAT : gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAX_LEVEL, levels - 1);
     for (let l = 0; l < levels; l++) {
-      gl.texImage3D(gl.TEXTURE_2D_ARRAY, l, desc.internalFormat, Math.max(1, desc.width >> l), Math.max(1, desc.height >> l), desc.layers, 0, desc.format, desc.type, null);
+      gl.texImage3D(gl.TEXTURE_2D_ARRAY, l, desc.internalFormat, Math.max(1, desc.width >> l), Math.max(1, desc.height >> l), desc.layers, 0, desc.format, desc.type, l === 0 ? (desc.data ?? null) : null);
     }
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, null);
   }
