@@ -29,7 +29,7 @@ export class Wakefield {
   private readonly pose = createBoatPose();
   private readonly notices = new Notices();
   private readonly errors = new Listeners<unknown>();
-  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
+  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, timeScale: 1, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
   /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
   private wantRunning = false;
   private readonly fps = new FpsMeter();
@@ -41,7 +41,7 @@ export class Wakefield {
     this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.world.camera.mode = this.options.camera;
     this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.notices, this.world.boat.x, this.world.boat.z);
-    this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), error: (e) => this.fail(e) });
+    this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), rescale: (scale) => this.gpu.setRenderScale(scale), error: (e) => this.fail(e) });
     this.dom = new DomBindings(canvas, this.options, () => this.world.camera.mode === 'first', {
       resized: () => this.handleResize(),
       visibility: () => this.updateRunning(),
@@ -175,7 +175,8 @@ export class Wakefield {
   get stats(): Stats {
     const s = this.gpu.fillStats(this.statsState);
     s.stepsLastFrame = this.loop.clock.lastSteps;
-    s.slowed = this.loop.clock.slowed;
+    s.timeScale = this.loop.running ? this.loop.governor.timeScale : 1;
+    s.slowed = this.loop.clock.slowed || s.timeScale < 1;
     return { ...s, gpuPassMs: { ...s.gpuPassMs } };
   }
 

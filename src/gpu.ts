@@ -57,6 +57,8 @@ export class GpuBundle {
   /** Whether the GL parts exist (not before a reclaimed context returns, nor after a loss). */
   private built = false;
   private sizeDirty = true;
+  /** The real-time loop's render scale, relative to the quality's own (src/governor.ts). */
+  private scaleFactor = 1;
   readonly params: SimParams;
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
@@ -208,6 +210,13 @@ export class GpuBundle {
     this.sizeDirty = true;
   }
 
+  /** The drawing buffer at `factor` of the quality's render scale from the next frame on. */
+  setRenderScale(factor: number): void {
+    if (factor === this.scaleFactor) return;
+    this.scaleFactor = factor;
+    this.sizeDirty = true;
+  }
+
   /** Draws one frame: the sim's surface for this frame, then the scene. */
   render(camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
     this.applySize();
@@ -220,7 +229,7 @@ export class GpuBundle {
     if (!this.sizeDirty) return;
     this.sizeDirty = false;
     const dpr = Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO);
-    const scale = this.options.profile.renderScale;
+    const scale = this.options.profile.renderScale * this.scaleFactor;
     const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr * scale));
     const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr * scale));
     if (this.canvas.width !== w) this.canvas.width = w;
@@ -230,7 +239,7 @@ export class GpuBundle {
   /** Writes what the GPU side knows into `s`: live objects, triangles, size, pass times. */
   fillStats(s: Stats): Stats {
     s.liveObjects = this.ctx.resources.live();
-    s.renderScale = this.options.profile.renderScale;
+    s.renderScale = this.options.profile.renderScale * this.scaleFactor;
     s.seaTriangles = this.built ? this.renderer.sea.selection.triangles : 0;
     s.width = this.canvas.width;
     s.height = this.canvas.height;

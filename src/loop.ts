@@ -1,3 +1,5 @@
+import { FrameGovernor } from './governor.ts';
+
 /**
  * Fixed-step time ("Fix Your Timestep", docs/conventions.md, 11). The simulation always advances in steps
  * of exactly 1/60 s; rendering happens once per display frame and interpolates between the last
@@ -79,13 +81,20 @@ export interface LoopCallbacks {
   step(steps: number): void;
   /** Draws one frame; `alpha` interpolates between the last two steps. */
   render(alpha: number, frameSeconds: number): void;
+  /** The governor changed the render scale (relative to the quality's own) for the next frame. */
+  rescale(scale: number): void;
   /** An exception from inside requestAnimationFrame: the loop has stopped. */
   error(e: unknown): void;
 }
 
-/** requestAnimationFrame driver around a FixedStepClock. */
+/**
+ * requestAnimationFrame driver around a FixedStepClock, with a FrameGovernor (src/governor.ts)
+ * that holds a frame rate by lowering the render scale, then the simulation's speed.
+ */
 export class Loop {
   readonly clock = new FixedStepClock();
+  /** Kept across stop() and start(): the machine it measured is still the same. */
+  readonly governor = new FrameGovernor();
   private readonly cb: LoopCallbacks;
   private raf = 0;
   private last = -1;
@@ -94,7 +103,9 @@ export class Loop {
     const frameSeconds = this.last < 0 ? 0 : (now - this.last) / 1000;
     this.last = now;
     try {
-      const steps = this.clock.advance(frameSeconds);
+      // The interval that ends now was the last frame's: its steps and its render.
+      if (this.governor.frame(frameSeconds * 1000, this.clock.lastSteps, this.clock.stepSeconds)) this.cb.rescale(this.governor.scale);
+      const steps = this.clock.advance(frameSeconds * this.governor.timeScale);
       if (steps > 0) this.cb.step(steps);
       this.cb.render(this.clock.alpha, frameSeconds);
     } catch (e) {

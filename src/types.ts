@@ -104,11 +104,19 @@ export interface Stats {
   /** Fixed steps the last real-time frame ran (at most 3: see MAX_STEPS_PER_FRAME in loop.ts). */
   stepsLastFrame: number;
   /**
-   * Whether real-time frames were too slow to keep up within the last second: the simulation
-   * then runs slower than the wall clock rather than running ever more steps a frame.
+   * Whether the simulation runs slower than the wall clock: frames too slow to keep up within
+   * the last second (at most 3 steps a frame, never more), or a time scale below 1.
    */
   slowed: boolean;
-  /** The drawing buffer's size relative to the canvas's CSS pixels × devicePixelRatio. */
+  /**
+   * Simulated seconds per wall-clock second in the real-time loop: 1, or less while frames are
+   * too slow to hold 30 fps at the lowest render scale (src/governor.ts); 1 when not running.
+   */
+  timeScale: number;
+  /**
+   * The drawing buffer's size relative to the canvas's CSS pixels × devicePixelRatio: the
+   * quality's own, or down to half of it while the real-time loop holds its frame rate.
+   */
   renderScale: number;
   /** Drawing-buffer size in pixels. */
   width: number;

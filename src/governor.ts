@@ -1,0 +1,116 @@
+/**
+ * What the real-time loop does when frames are slow (issue 16): it holds a target frame rate
+ * by giving up, in this order, render resolution and then simulation speed, and takes them back
+ * in the opposite order when the machine frees up. Kept free of DOM and GL, so it can be tested
+ * without a browser; the loop (src/loop.ts) feeds it each frame's wall-clock interval.
+ *
+ * - Frames are judged over windows of about WINDOW_MS of wall time (their mean interval), so one
+ *   hitch (a collection, a shader compile) changes nothing.
+ * - A window slower than SLOW_MS: the render scale steps down by SCALE_STEP, to MIN_SCALE of the
+ *   quality's own; at its floor, the time scale (simulated seconds per wall-clock second) steps
+ *   down instead, to MIN_TIME_SCALE. Fewer steps a frame is what makes a frame cheaper when the
+ *   step is the dear part (docs/performance.md). A window slower than twice SLOW_MS does both,
+ *   two scale steps at once.
+ * - A window faster than FAST_MS: the time scale steps back up first (the simulation at its own
+ *   speed matters more than sharpness), then the render scale, each to 1.
+ * - With the manual clock there is no governor: step(n) and its pictures are exact.
+ */
+
+/** The frame rate held: 30 fps. Above it nothing is given up; a 60 Hz display runs at 60. */
+export const TARGET_FRAME_MS = 1000 / 30;
+/** A window of frames slower than this (on average) gives something up. */
+export const SLOW_MS = TARGET_FRAME_MS;
+/** A window faster than this takes something back: headroom for the step up to fit in. */
+export const FAST_MS = TARGET_FRAME_MS * 0.7;
+/** Wall time a judgement is made over. */
+export const WINDOW_MS = 250;
+/** One step of the render scale (pixels ×0.72 down, ×1.38 up). */
+export const SCALE_STEP = 0.85;
+/** The lowest render scale, relative to the quality's own (half the resolution on each axis). */
+export const MIN_SCALE = 0.5;
+/**
+ * One step of the time scale down, from the rate the simulation really ran at in the window
+ * (the step cap may already have slowed it); up is its inverse, from the time scale.
+ */
+export const TIME_STEP = 0.85;
+/** The slowest the simulation is let run: a quarter of real time. */
+export const MIN_TIME_SCALE = 0.25;
+/** The render scale snaps to these steps (from 1 by SCALE_STEP), so the buffer size is reused. */
+const SCALE_LEVELS = levels(1, SCALE_STEP, MIN_SCALE);
+
+function levels(top: number, step: number, floor: number): number[] {
+  const out = [top];
+  while (out[out.length - 1] * step > floor + 1e-9) out.push(out[out.length - 1] * step);
+  out.push(floor);
+  return out;
+}
+
+export class FrameGovernor {
+  /** Index into SCALE_LEVELS: 0 is full. */
+  private scaleLevel = 0;
+  private time = 1;
+  private windowMs = 0;
+  private windowFrames = 0;
+  private windowSteps = 0;
+  /** Mean frame interval of the last finished window (ms), 0 before one. */
+  lastWindowMs = 0;
+
+  /** The render scale relative to the quality's own (MIN_SCALE..1). */
+  get scale(): number {
+    return SCALE_LEVELS[this.scaleLevel];
+  }
+
+  /** Simulated seconds per wall-clock second (MIN_TIME_SCALE..1). */
+  get timeScale(): number {
+    return this.time;
+  }
+
+  /** Whether anything is given up now. */
+  get reduced(): boolean {
+    return this.scaleLevel > 0 || this.time < 1;
+  }
+
+  /**
+   * Counts one real-time frame that took `frameMs` since the one before (wall clock) and ran
+   * `steps` fixed steps of `stepSeconds` each.
+   * @returns whether the render scale changed (the drawing buffer must follow).
+   */
+  frame(frameMs: number, steps: number, stepSeconds: number): boolean {
+    if (!Number.isFinite(frameMs) || frameMs <= 0) return false;
+    // A frame of seconds (a tab back from the background, a debugger) says nothing of the load.
+    if (frameMs > 1000) {
+      this.windowMs = this.windowFrames = this.windowSteps = 0;
+      return false;
+    }
+    this.windowMs += frameMs;
+    this.windowFrames++;
+    this.windowSteps += steps;
+    if (this.windowMs < WINDOW_MS || this.windowFrames < 2) return false;
+    const mean = this.windowMs / this.windowFrames;
+    const ran = (this.windowSteps * stepSeconds * 1000) / this.windowMs;
+    this.windowMs = this.windowFrames = this.windowSteps = 0;
+    this.lastWindowMs = mean;
+    const scaleBefore = this.scaleLevel;
+    if (mean > 2 * SLOW_MS) {
+      // Far too slow (a dear step, a loaded machine): both at once, or the frames' own slowness
+      // makes the way down take seconds.
+      this.scaleLevel = Math.min(SCALE_LEVELS.length - 1, this.scaleLevel + 2);
+      this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
+    } else if (mean > SLOW_MS) {
+      if (this.scaleLevel < SCALE_LEVELS.length - 1) this.scaleLevel++;
+      else this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
+    } else if (mean < FAST_MS) {
+      if (this.time < 1) this.time = Math.min(1, this.time / TIME_STEP);
+      else if (this.scaleLevel > 0) this.scaleLevel--;
+    }
+    return this.scaleLevel !== scaleBefore;
+  }
+
+  /** Back to full. */
+  reset(): void {
+    this.scaleLevel = 0;
+    this.time = 1;
+    this.windowMs = this.windowFrames = this.windowSteps = 0;
+    this.lastWindowMs = 0;
+  }
+}
