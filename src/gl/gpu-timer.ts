@@ -15,9 +15,13 @@ export class GpuTimer {
   private readonly averages = new Map<string, number>();
   private active = false;
 
-  constructor(ctx: GLContext) {
+  /**
+   * `enabled` false makes every call a no-op: under a software renderer the figures are not
+   * usable (BENCHMARKS.md) and the queries cost the frame (docs/performance.md).
+   */
+  constructor(ctx: GLContext, enabled = true) {
     this.ctx = ctx;
-    this.ext = ctx.caps.timerQuery;
+    this.ext = enabled ? ctx.caps.timerQuery : null;
   }
 
   get available(): boolean {
@@ -50,11 +54,15 @@ export class GpuTimer {
   poll(): void {
     if (!this.ext) return;
     const { gl } = this.ctx;
-    const disjoint = gl.getParameter(this.ext.GPU_DISJOINT_EXT) as boolean;
+    // Asked only once a result is there: a getParameter waits for the GPU to catch up with
+    // every command sent (a query's availability does not), so asking every frame would take
+    // away the overlap of the page's next frame with the GPU's work on this one.
+    let disjoint: boolean | null = null;
     while (this.pending.length > 0) {
       const head = this.pending[0];
       if (this.active && head === this.pending[this.pending.length - 1]) break;
       if (!gl.getQueryParameter(head.query, gl.QUERY_RESULT_AVAILABLE)) break;
+      disjoint ??= gl.getParameter(this.ext.GPU_DISJOINT_EXT) as boolean;
       const ns = gl.getQueryParameter(head.query, gl.QUERY_RESULT) as number;
       this.pending.shift();
       this.free.push(head);
