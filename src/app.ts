@@ -5,12 +5,16 @@ import { Listeners, NOTICE_FADE_MS, Notices } from './listeners.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { progressNotice } from './model/load.ts';
-import { resolveOptions, type ResolvedOptions } from './options.ts';
+import { AUTO_MIN_SIM_SIZE, resolveOptions, type ResolvedOptions } from './options.ts';
 import type { BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
 import { canvasArg, stepCount } from './validate.ts';
 import { createScene } from './world/scene.ts';
 import { createBoatPose, World } from './world/world.ts';
+
+/** How often (real-time seconds) 'auto' judges the sim's size, and for how long from the start. */
+const AUTO_JUDGE_S = 3;
+const AUTO_WINDOW_S = 12;
 
 /**
  * One Wakefield on one canvas: the public API (docs/architecture.md has the contract), wiring
@@ -19,7 +23,14 @@ import { createBoatPose, World } from './world/world.ts';
  */
 export class Wakefield {
   readonly ready: Promise<void>;
-  readonly options: Readonly<ResolvedOptions>;
+  /** The options resolved; 'auto' may halve simSize after the first real-time frames. */
+  get options(): Readonly<ResolvedOptions> {
+    return this.resolved;
+  }
+  private resolved: ResolvedOptions;
+  /** Real-time seconds since 'auto' last judged the sim's size (AUTO_JUDGE_S), and in all. */
+  private autoJudgeS = 0;
+  private autoRunS = 0;
   readonly canvas: HTMLCanvasElement;
   private readonly world = new World();
   private readonly gpu: GpuBundle;
@@ -33,15 +44,17 @@ export class Wakefield {
   /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
   private wantRunning = false;
   private readonly fps = new FpsMeter();
+  /** What the HUD is told of the loop's policy (src/governor.ts), reused each frame. */
+  private readonly slowState = { timeScale: 1, slowed: false };
   private destroyed = false;
   private failure: unknown = null;
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
     this.canvas = canvasArg(canvas);
-    this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
+    this.resolved = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.world.camera.mode = this.options.camera;
     this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.notices, this.world.boat.x, this.world.boat.z);
-    this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), rescale: (scale) => this.gpu.setRenderScale(scale), error: (e) => this.fail(e) });
+    this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha, frameSeconds) => this.realtimeFrame(alpha, frameSeconds), rescale: (scale) => this.gpu.setRenderScale(scale), error: (e) => this.fail(e) });
     this.dom = new DomBindings(canvas, this.options, () => this.world.camera.mode === 'first', {
       resized: () => this.handleResize(),
       visibility: () => this.updateRunning(),
@@ -227,13 +240,42 @@ export class Wakefield {
     }
   }
 
+  private realtimeFrame(alpha: number, frameSeconds: number): void {
+    this.renderFrame(alpha);
+    if (this.resolved.autoSim) this.judgeAuto(frameSeconds);
+  }
+
+  /**
+   * Quality 'auto' measured (issue 16): every AUTO_JUDGE_S of real-time frames within the first
+   * AUTO_WINDOW_S, if the governor had to slow the simulation below half of real time (the
+   * render scale is given up first, so it is at its floor), the machine cannot run this sim:
+   * it is halved (the water calm again, early in the drive), down to AUTO_MIN_SIM_SIZE. Later
+   * slowness is a busy machine, not this one, and the governor alone answers it.
+   */
+  private judgeAuto(frameSeconds: number): void {
+    this.autoJudgeS += frameSeconds;
+    this.autoRunS += frameSeconds;
+    if (this.autoRunS > AUTO_WINDOW_S) {
+      this.resolved = { ...this.resolved, autoSim: false };
+      return;
+    }
+    if (this.autoJudgeS < AUTO_JUDGE_S) return;
+    this.autoJudgeS = 0;
+    const size = this.resolved.simSize / 2;
+    if (this.loop.governor.timeScale >= 0.5 || size < AUTO_MIN_SIM_SIZE || this.gpu.lost) return;
+    this.gpu.resizeSim(size, this.world.boat.x, this.world.boat.z);
+    this.resolved = { ...this.resolved, simSize: size, autoSim: size / 2 >= AUTO_MIN_SIM_SIZE };
+  }
+
   private renderFrame(alpha: number): void {
     if (this.destroyed || this.gpu.lost) return;
     const { world, statsState: s } = this;
     const follow = world.pose(alpha, this.pose);
     this.gpu.render(world.camera, this.pose, follow, s.simSteps * STEP_SECONDS);
     const manual = this.options.clock === 'manual';
-    this.dom.frame(world.boat, world.camera.mode, s.fps, world.drive.helpToggles, manual);
+    this.slowState.timeScale = this.loop.running ? this.loop.governor.timeScale : 1;
+    this.slowState.slowed = this.loop.running && (this.loop.clock.slowed || this.slowState.timeScale < 1);
+    this.dom.frame(world.boat, world.camera.mode, s.fps, world.drive.helpToggles, manual, this.slowState);
     world.drive.helpToggles = 0;
     s.frames++;
     if (!manual) s.fps = this.fps.frame(performance.now());

@@ -30,11 +30,17 @@ export const SCALE_STEP = 0.85;
 export const MIN_SCALE = 0.5;
 /**
  * One step of the time scale down, from the rate the simulation really ran at in the window
- * (the step cap may already have slowed it); up is its inverse, from the time scale.
+ * (the step cap may already have slowed it).
  */
 export const TIME_STEP = 0.85;
-/** The slowest the simulation is let run: a quarter of real time. */
-export const MIN_TIME_SCALE = 0.25;
+/** One step of it up: larger, so that from its floor it is back at 1 within about 2 s. */
+export const TIME_STEP_UP = 1 / 0.75;
+/**
+ * The slowest the simulation is let run: a tenth of real time. That low because a step that
+ * alone takes longer than a frame (the dispersive 256² step: 25-45 ms here, docs/performance.md)
+ * must run in fewer than every other frame for the page to hold 15 fps on a busy machine.
+ */
+export const MIN_TIME_SCALE = 0.1;
 /** The render scale snaps to these steps (from 1 by SCALE_STEP), so the buffer size is reused. */
 const SCALE_LEVELS = levels(1, SCALE_STEP, MIN_SCALE);
 
@@ -100,7 +106,7 @@ export class FrameGovernor {
       if (this.scaleLevel < SCALE_LEVELS.length - 1) this.scaleLevel++;
       else this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
     } else if (mean < FAST_MS) {
-      if (this.time < 1) this.time = Math.min(1, this.time / TIME_STEP);
+      if (this.time < 1) this.time = Math.min(1, this.time * TIME_STEP_UP);
       else if (this.scaleLevel > 0) this.scaleLevel--;
     }
     return this.scaleLevel !== scaleBefore;

@@ -1,4 +1,4 @@
-import { createContext, probeCapabilities, reclaimContext, releaseContext, releaseWhenRestored, ResourceCounter, type GLContext } from './gl/context.ts';
+import { createContext, isSoftwareRenderer, probeCapabilities, reclaimContext, releaseContext, releaseWhenRestored, ResourceCounter, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { GLState } from './gl/state.ts';
@@ -59,7 +59,8 @@ export class GpuBundle {
   private sizeDirty = true;
   /** The real-time loop's render scale, relative to the quality's own (src/governor.ts). */
   private scaleFactor = 1;
-  readonly params: SimParams;
+  /** The sim's parameters; its size changes only by resizeSim ('auto' quality). */
+  params: SimParams;
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
   constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, x = 0, z = 0) {
@@ -98,7 +99,8 @@ export class GpuBundle {
   /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
   private build(): void {
     try {
-      this.timer = new GpuTimer(this.ctx);
+      // No timer queries in software rendering: figures not usable, and a cost to each frame.
+      this.timer = new GpuTimer(this.ctx, !isSoftwareRenderer(this.canvas.ownerDocument));
       this.tri = new FullscreenTriangle(this.ctx);
       this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
       this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri);
@@ -169,6 +171,26 @@ export class GpuBundle {
     this.timer.begin('sim');
     this.sim.step(x, z, headingRad, prev.x, prev.z, prev.headingRad);
     this.timer.end();
+  }
+
+  /**
+   * Replaces the water with a calm one of `size` cells a side around (x, z), the rest kept:
+   * 'auto' quality's step down when the first frames show the machine cannot run the sim
+   * (src/app.ts). The old water's copy is of another size, so it is dropped.
+   */
+  resizeSim(size: number, x: number, z: number): void {
+    if (size === this.params.size) return;
+    this.params = defaultSimParams(size);
+    this.copy = null;
+    clearTimeout(this.copyTimer);
+    this.copyTimer = undefined;
+    if (!this.built) return;
+    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
+    this.sim.dispose();
+    this.sim = sim;
+    this.renderer.surface = sim.view;
+    if (this.hull) sim.hull = this.hull;
+    sim.reset(x, z);
   }
 
   /** After a batch of steps: starts a copy of the water when one is due (see COPY_STEPS). */

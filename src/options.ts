@@ -16,7 +16,15 @@ export interface ResolvedOptions {
   waves: 'dispersive' | 'springs';
   /** What the chosen quality means, resolved once here and passed down. */
   profile: QualityProfile;
+  /**
+   * Quality 'auto' with no simSize given: the first real-time frames may halve the sim, down
+   * to AUTO_MIN_SIM_SIZE, where they show the machine cannot run it (src/app.ts).
+   */
+  autoSim: boolean;
 }
+
+/** The smallest sim 'auto' steps down to: 64 m of water at 0.5 m cells. */
+export const AUTO_MIN_SIM_SIZE = 128;
 
 /**
  * Everything a quality setting changes, in one table: the rest of the code reads a profile and
@@ -62,7 +70,7 @@ type Kind =
   | { type: 'bool' }
   | { type: 'url' };
 
-type OptionName = Exclude<keyof ResolvedOptions, 'profile'>;
+type OptionName = Exclude<keyof ResolvedOptions, 'profile' | 'autoSim'>;
 
 const SCHEMA: Record<OptionName, Kind> = {
   clock: { type: 'enum', values: ['realtime', 'manual'] },
@@ -126,7 +134,7 @@ function coerce(name: OptionName, value: unknown, fromText: boolean): unknown {
 }
 
 /** Options while being resolved: quality may still be 'auto'. */
-type Draft = Omit<ResolvedOptions, 'quality' | 'profile'> & { quality: ResolvedOptions['quality'] | 'auto' };
+type Draft = Omit<ResolvedOptions, 'quality' | 'profile' | 'autoSim'> & { quality: ResolvedOptions['quality'] | 'auto' };
 
 function defaults(): Draft {
   return {
@@ -145,10 +153,12 @@ function defaults(): Draft {
 
 function finish(draft: Draft, simSizeGiven: boolean, softwareRenderer: () => boolean): ResolvedOptions {
   // A software renderer takes 5–7 times as long for a 'medium' frame as for a 'low' one
-  // (BENCHMARKS.md): 'auto' picks what the machine can draw at a usable rate.
+  // (BENCHMARKS.md): 'auto' starts from what the renderer's name says the machine can draw
+  // (the context's antialias attribute depends on it), and the first real-time frames then
+  // step the sim down where even that is too dear (autoSim).
   const quality = draft.quality === 'auto' ? (softwareRenderer() ? 'low' : 'medium') : draft.quality;
   const profile = QUALITY_PROFILES[quality];
-  const out: ResolvedOptions = { ...draft, quality, profile };
+  const out: ResolvedOptions = { ...draft, quality, profile, autoSim: draft.quality === 'auto' && !simSizeGiven };
   if (!simSizeGiven) out.simSize = profile.simSize;
   return out;
 }

@@ -37,7 +37,8 @@ export class Renderer {
   private readonly viewProjEye = mat4.create();
   private readonly zero = new Float32Array(3);
   private readonly up = new Float32Array([0, 1, 0]);
-  private readonly surface: WaterSurface;
+  /** The sim's surface texture; replaced when 'auto' halves the sim (GpuBundle.resizeSim). */
+  surface: WaterSurface;
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
 

@@ -13,6 +13,7 @@ export interface BindingEvents {
 
 /** How often the HUD's read-out is redrawn while the real-time loop runs (ms). */
 const HUD_INTERVAL_MS = 200;
+const NOT_SLOWED = { timeScale: 1, slowed: false };
 
 /**
  * Everything a Wakefield hangs on the page: the controls (keyboard, pointer, touch), the HUD,
@@ -32,7 +33,7 @@ export class DomBindings {
   private readonly off: (() => void)[] = [];
   private disposed = false;
   private readonly canvas: HTMLCanvasElement;
-  private readonly hudData: HudData = { speedMps: 0, throttle: 0, headingRad: 0, camera: 'chase', fps: 0 };
+  private readonly hudData: HudData = { speedMps: 0, throttle: 0, headingRad: 0, camera: 'chase', fps: 0, timeScale: 1, slowed: false };
   /** The canvas's own inline opacity, put back when a lost context returns. */
   private opacityBeforeLoss = '';
   private lostShown = false;
@@ -79,7 +80,7 @@ export class DomBindings {
    * After a frame: the help toggles the world counted, the read-out (a few times a second is
    * all it needs; `always` for manual-clock frames), and the touch lever's place.
    */
-  frame(boat: { speedMps: number; throttle: number; headingRad: number }, camera: HudData['camera'], fps: number, helpToggles: number, always: boolean): void {
+  frame(boat: { speedMps: number; throttle: number; headingRad: number }, camera: HudData['camera'], fps: number, helpToggles: number, always: boolean, time: { timeScale: number; slowed: boolean } = NOT_SLOWED): void {
     if (this.hud) {
       for (let i = 0; i < helpToggles; i++) this.hud.toggleHelp();
       const now = performance.now();
@@ -91,6 +92,8 @@ export class DomBindings {
         d.headingRad = boat.headingRad;
         d.camera = camera;
         d.fps = fps;
+        d.timeScale = time.timeScale;
+        d.slowed = time.slowed;
         this.hud.update(d);
       }
     }

@@ -15,6 +15,9 @@ export interface HudData {
   headingRad: number;
   camera: 'first' | 'chase';
   fps: number;
+  /** The real-time loop's simulation speed (1: real time), and whether it ran slow at all. */
+  timeScale: number;
+  slowed: boolean;
 }
 
 export const CONTROLS_HELP: [string, string][] = [
@@ -115,7 +118,9 @@ export class Hud {
       `throttle ${Math.round(d.throttle * 100).toString().padStart(4)}%\n` +
       `heading  ${Math.round(deg).toString().padStart(3, '0')}°\n` +
       `camera   ${d.camera === 'first' ? 'first person' : 'chase'}\n` +
-      `${d.fps > 0 ? d.fps.toFixed(0) : '–'} fps`;
+      `${d.fps > 0 ? d.fps.toFixed(0) : '–'} fps` +
+      // The policy of src/governor.ts at work, so slow motion is never unexplained.
+      (d.slowed ? `  slow motion${d.timeScale < 1 ? ` ×${d.timeScale.toFixed(2)}` : ''}` : '');
     if (text !== this.lastText) {
       this.lines.textContent = text;
       this.lastText = text;
