@@ -33,14 +33,14 @@ export const MIN_SCALE = 0.5;
  * (the step cap may already have slowed it).
  */
 export const TIME_STEP = 0.85;
-/** One step of it up: larger, so that from its floor it is back at 1 within about 2 s. */
+/** One step of it up: larger, so that from its floor it is back at 1 within about 1.5 s. */
 export const TIME_STEP_UP = 1 / 0.75;
 /**
- * The slowest the simulation is let run: a tenth of real time. That low because a step that
- * alone takes longer than a frame (the dispersive 256² step: 25-45 ms here, docs/performance.md)
- * must run in fewer than every other frame for the page to hold 15 fps on a busy machine.
+ * The slowest the simulation is let run: a quarter of real time, slow motion that still reads
+ * as motion. Where even that cannot hold the frame rate, 'auto' quality halves the sim in the
+ * first seconds (src/app.ts), and otherwise the frame rate gives.
  */
-export const MIN_TIME_SCALE = 0.1;
+export const MIN_TIME_SCALE = 0.25;
 /** The render scale snaps to these steps (from 1 by SCALE_STEP), so the buffer size is reused. */
 const SCALE_LEVELS = levels(1, SCALE_STEP, MIN_SCALE);
 
@@ -83,8 +83,9 @@ export class FrameGovernor {
    */
   frame(frameMs: number, steps: number, stepSeconds: number): boolean {
     if (!Number.isFinite(frameMs) || frameMs <= 0) return false;
-    // A frame of seconds (a tab back from the background, a debugger) says nothing of the load.
-    if (frameMs > 1000) {
+    // A frame of many seconds (a debugger, a laptop's lid) says nothing of the load; a hidden
+    // page stops the loop, and a start counts no time, so a background tab never gives one.
+    if (frameMs > 5000) {
       this.windowMs = this.windowFrames = this.windowSteps = 0;
       return false;
     }

@@ -135,7 +135,9 @@ test.describe('foundation', () => {
     expect(r.last).toBeLessThanOrEqual(3);
     expect(r.steps / r.frames, 'steps per frame').toBeLessThanOrEqual(3);
     expect(r.slowed).toBe(true);
-    expect(r.scale).toBe(0.75);
+    // The governor (src/governor.ts) gives up resolution first: down to half of medium's 0.75.
+    expect(r.scale).toBeLessThan(0.75);
+    expect(r.scale).toBeGreaterThanOrEqual(0.375);
   });
 
   test('the canvas follows the window size, capped pixel ratio, at the quality scale', async ({ page, open }) => {

@@ -67,7 +67,7 @@ test('fast frames take back the time scale first, then the render scale: full wi
 test('one hitch, or a frame of seconds (a background tab), changes nothing', () => {
   const g = new FrameGovernor();
   run(g, 1000 / 60, 1);
-  g.frame(5000, 0, STEP_SECONDS);
+  g.frame(8000, 0, STEP_SECONDS);
   g.frame(120, 1, STEP_SECONDS);
   run(g, 1000 / 60, 1);
   expect(g.scale).toBe(1);

@@ -1,0 +1,120 @@
+import { spawn, type ChildProcess } from 'node:child_process';
+import { loadavg } from 'node:os';
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures.ts';
+
+/**
+ * The real-time loop's policy on a busy machine (issue 16; src/governor.ts): two processes spin
+ * on this machine's two cores (CDP's CPU throttling would slow only the page's JavaScript, not
+ * the software GPU). These check the policy, not speed: the speed goals live in the bench
+ * (BENCHMARKS.md), since other work on the machine moves every figure.
+ */
+
+/** Two processes that spin until killed. */
+function spinners(): ChildProcess[] {
+  return [0, 1].map(() => spawn(process.execPath, ['-e', 'for(;;){}'], { stdio: 'ignore' }));
+}
+
+interface Window_ {
+  fps: number;
+  frames: number;
+  maxSteps: number;
+  stepsPerFrame: number;
+  renderScale: number;
+  timeScale: number;
+  slowed: boolean;
+}
+
+/** `ms` of the page's own frames: frame rate, most steps in a frame, the policy's state at the end. */
+async function watch(page: Page, ms: number): Promise<Window_> {
+  return page.evaluate(async (ms) => {
+    const wf = window.wakefield!;
+    let frames = 0;
+    let steps = 0;
+    let maxSteps = 0;
+    let last = wf.stats.frames;
+    const t0 = performance.now();
+    await new Promise<void>((done) => {
+      const tick = () => {
+        const s = wf.stats;
+        if (s.frames !== last) {
+          last = s.frames;
+          frames++;
+          steps += s.stepsLastFrame;
+          maxSteps = Math.max(maxSteps, s.stepsLastFrame);
+        }
+        if (performance.now() - t0 < ms) requestAnimationFrame(tick);
+        else done();
+      };
+      requestAnimationFrame(tick);
+    });
+    const s = wf.stats;
+    return { fps: (frames * 1000) / (performance.now() - t0), frames, maxSteps, stepsPerFrame: steps / Math.max(1, frames), renderScale: s.renderScale, timeScale: s.timeScale, slowed: s.slowed };
+  }, ms);
+}
+
+/** Polls every 250 ms until `ok` or `ms` pass; returns how long it took (Infinity: never). */
+async function within(page: Page, ms: number, ok: (s: { renderScale: number; timeScale: number }) => boolean): Promise<number> {
+  const t0 = Date.now();
+  while (Date.now() - t0 < ms) {
+    const s = await page.evaluate(() => window.wakefield!.stats);
+    if (ok(s)) return Date.now() - t0;
+    await page.waitForTimeout(250);
+  }
+  return Infinity;
+}
+
+test.describe('real-time loop under load', () => {
+  test.describe.configure({ mode: 'serial' });
+  // Spinners on both cores: nothing else of this file may run beside it.
+  test.setTimeout(120_000);
+
+  test('the default page at 1280×720 holds 15 fps on a busy machine, at most three steps a frame, says so, and comes back', async ({ page, open }) => {
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await open({ hud: false });
+    await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1, rudder: 0.3 }));
+    // Settled on the machine as it is (its own load included), then what it holds.
+    await page.waitForTimeout(4000);
+    const before = await watch(page, 2000);
+    const load = spinners();
+    let busy: Window_;
+    try {
+      await page.waitForTimeout(5000);
+      busy = await watch(page, 4000);
+    } finally {
+      for (const p of load) p.kill();
+    }
+    const back = await within(page, 10_000, (s) => s.renderScale >= before.renderScale * 0.99 && s.timeScale >= before.timeScale * 0.99);
+    const after = await watch(page, 1000);
+    console.log(`load ${loadavg()[0].toFixed(2)}; before ${JSON.stringify(before)}; busy ${JSON.stringify(busy)}; back in ${back} ms; after ${JSON.stringify(after)}`);
+    expect(busy.fps, 'fps while busy').toBeGreaterThanOrEqual(15);
+    expect(busy.maxSteps, 'most steps in a frame').toBeLessThanOrEqual(3);
+    // The policy at work, and stats says so: a lower render scale, and time slowed.
+    expect(busy.renderScale).toBeLessThan(0.5);
+    expect(busy.slowed).toBe(true);
+    expect(busy.timeScale).toBeLessThan(1);
+    expect(back, 'ms until back where it was before the load').toBeLessThan(10_000);
+  });
+
+  test('a page that holds full quality when the machine is free gives it up under load and is back within 10 s', async ({ page, open }) => {
+    // Small, with the springs' cheap step: on this machine it runs at full quality when idle.
+    await page.setViewportSize({ width: 480, height: 270 });
+    await open({ hud: false, quality: 'low', waves: 'springs' });
+    await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1, rudder: 0.3 }));
+    const full = (s: { renderScale: number; timeScale: number }) => s.renderScale === 0.5 && s.timeScale === 1;
+    expect(await within(page, 15_000, full), 'full quality on the free machine').toBeLessThan(15_000);
+    const load = spinners();
+    let busy: Window_;
+    try {
+      await page.waitForTimeout(4000);
+      busy = await watch(page, 2000);
+    } finally {
+      for (const p of load) p.kill();
+    }
+    const back = await within(page, 10_000, full);
+    console.log(`load ${loadavg()[0].toFixed(2)}; busy ${JSON.stringify(busy)}; back in ${back} ms`);
+    expect(busy.renderScale < 0.5 || busy.timeScale < 1, 'something given up under load').toBe(true);
+    expect(busy.maxSteps).toBeLessThanOrEqual(3);
+    expect(back, 'ms until full quality again').toBeLessThan(10_000);
+  });
+});
