@@ -4,8 +4,10 @@
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
+import { benchGap, benchRealtime } from './bench-realtime.mjs';
 
 const gpu = process.env.WAKEFIELD_BENCH_GPU === '1';
 const args = gpu
@@ -14,12 +16,18 @@ const args = gpu
      '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-precise-memory-info'];
 // The heap is read after a forced collection, so what it shows is what stays, not garbage.
 args.push('--js-flags=--expose-gc');
-// WAKEFIELD_BENCH_ONLY=frame,sim,heap,size runs only those parts.
-const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,waves,sim,heap,size').split(','));
+// WAKEFIELD_BENCH_ONLY=frame,realtime,gap,waves,sim,heap,size runs only those parts.
+const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,realtime,gap,waves,sim,heap,size').split(','));
 // WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
 const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || 'low,medium,high').split(',');
-// WAKEFIELD_BENCH_PORT picks the preview port, so benches of two checkouts can run side by side.
+// WAKEFIELD_BENCH_PORT picks the preview port, so benches of two checkouts can run side by side;
+// the port after it serves the optional copy of three.js's example (scripts/bench-realtime.mjs).
 const port = Number(process.env.WAKEFIELD_BENCH_PORT || 4179);
+// WAKEFIELD_BENCH_RT_QUALITIES: the real-time part's pages ('auto' is the default page).
+const rtQualities = (process.env.WAKEFIELD_BENCH_RT_QUALITIES || 'auto,low,medium,high').split(',');
+// WAKEFIELD_BENCH_RT_REPS: its rounds (each page a 2 s settle and a 3 s window a round).
+const rtReps = Number(process.env.WAKEFIELD_BENCH_RT_REPS || 3);
+const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
 // vite's own entry, run by this node: killing it then really stops the server (npx would
 // leave its child running, and Vite refuses a second preview server for the same project).
 const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: ['ignore', 'ignore', 'pipe'] });
@@ -37,7 +45,9 @@ async function waitForServer() {
   throw new Error(`vite preview did not answer on port ${port} within 20 s\n${serverErr}`);
 }
 const rows = [];
+// Every row carries the machine's load (1-minute average): this machine is shared.
 const emit = (r) => {
+  r.load = +loadavg()[0].toFixed(2);
   rows.push(r);
   console.log(JSON.stringify(r));
 };
@@ -45,7 +55,7 @@ const pct = (a, p) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.f
 
 try {
   await waitForServer();
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args });
+  const browser = await chromium.launch({ executablePath, args });
   // Counts per frame by wrapping the context's methods before the page runs. The same wrapping
   // can leave one pass's draws out (window.__skipPass = 'sea' | 'sky' | 'boat' | 'sim' |
   // 'surface'): programs are told apart by a uniform only that pass's program has, so the page
@@ -233,6 +243,10 @@ try {
     await page.close();
   }
   await browser.close();
+  // The page as a user gets it (issue 16): its own rAF loop, in browsers of their own (one with
+  // the frame-rate cap lifted, one with the browser's 60 Hz), then where its frame's time goes.
+  if (only.has('realtime')) await benchRealtime({ chromium, executablePath, args, port, emit, qualities: rtQualities, threePort: port + 1, reps: rtReps });
+  if (only.has('gap')) await benchGap({ chromium, executablePath, args, port, emit });
   if (only.has('size')) {
   // The page's JS: the scripts and module preloads index.html names; and the library.
   const html = readFileSync('dist/index.html', 'utf8');
@@ -252,6 +266,12 @@ try {
     }
     if (r.kind === 'sim') console.log(`| sim step ${r.size}², ${r.waves} | ${r.msPerStep} ms (${(r.cellUpdatesPerS / 1e6).toFixed(1)} M cells/s) |`);
     if (r.kind === 'waves') console.log(`| frame ${r.quality} ${r.viewport}, springs vs dispersive (alternating) | ${r.springsMs} ms vs ${r.dispersiveMs} ms: ×${r.ratio} |`);
+    if (r.kind === 'realtime' && r.note) console.log(`| real-time, ${r.page} | ${r.note} |`);
+    else if (r.kind === 'realtime') {
+      const wf = r.page === 'wakefield' ? `; ${r.stepsPerFrame} steps a frame (at most ${r.maxSteps}), render scale ${r.renderScale}, time scale ${r.timeScale}, slowed ${Math.round(r.slowedShare * 100)} % of frames` : '';
+      console.log(`| real-time ${r.page}${r.page === 'wakefield' ? ` ${r.quality}${r.quality === 'auto' ? ` (→ ${r.resolved})` : ''}` : ''} ${r.viewport}, ${r.cap} | median ${r.medianMs} ms, p95 ${r.p95Ms} ms, ${r.fps} fps${wf}; load ${r.load} |`);
+    }
+    if (r.kind === 'gap') console.log(`| real-time gap, default page ${r.viewport} (buffer ${r.buffer}) | loop ${r.loopMs} ms (mean ${r.loopMeanMs}) at ${r.stepsPerFrame} steps; step ${r.stepMs} + render ${r.renderMs} + present ${r.presentMs} → predicted ${r.predictedMs}, gap ${r.gapMs}; 1 step + render in rAF ${r.rafStepMs} ms, of it copy ${r.copyMs}, timer queries ${r.timersMs}, HUD ${r.hudMs}, all three ${r.allThreeMs}; load ${r.load} |`);
     if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
     if (r.kind === 'size') console.log(`| JS | page ${r.jsKB} KB raw, ${r.jsGzipKB} KB gzipped; library ${r.libKB} KB, ${r.libGzipKB} KB gzipped |`);
   }
