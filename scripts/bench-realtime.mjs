@@ -75,14 +75,15 @@ function realtimeHook() {
 }
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-const median = (a) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
+// A window with fewer than two frames (a frame of seconds on a loaded machine) has no interval: left out.
+const median = (a) => { const s = a.filter(Number.isFinite).sort((x, y) => x - y); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
 const mean = (a) => a.reduce((x, y) => x + y, 0) / Math.max(1, a.length);
-const p95 = (a) => { const s = [...a].sort((x, y) => x - y); return s.length ? s[Math.min(s.length - 1, Math.floor(s.length * 0.95))] : NaN; };
+const p95 = (a) => { const s = a.filter(Number.isFinite).sort((x, y) => x - y); return s.length ? s[Math.min(s.length - 1, Math.floor(s.length * 0.95))] : NaN; };
 
 async function openPage(browser, url, [w, h], wakefield) {
   const page = await browser.newPage({ viewport: { width: w, height: h } });
   await page.addInitScript(realtimeHook);
-  await page.goto(url);
+  await page.goto(url, { timeout: 300000 });
   if (wakefield) {
     await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
     const state = await page.evaluate(() => document.documentElement.dataset.state);
