@@ -5,7 +5,7 @@ import { Listeners, NOTICE_FADE_MS, Notices } from './listeners.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { progressNotice } from './model/load.ts';
-import { resolveOptions, type ResolvedOptions } from './options.ts';
+import { AUTO_MIN_SIM_SIZE, resolveOptions, type ResolvedOptions } from './options.ts';
 import type { BoatInput, BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
 import { canvasArg, stepCount } from './validate.ts';
@@ -15,6 +15,10 @@ import { WindSea } from './sea/wind-sea.ts';
 import { geoWavelengthM } from './render/sea.ts';
 import { coordinateArg } from './validate.ts';
 
+/** How often (real-time seconds) 'auto' judges the sim's size, and for how long from the start. */
+const AUTO_JUDGE_S = 3;
+const AUTO_WINDOW_S = 12;
+
 /**
  * One Wakefield on one canvas: the public API (docs/architecture.md has the contract), wiring
  * the world (boat, camera, controls), the GPU bundle (sim and renderer), the page bindings and
@@ -22,7 +26,14 @@ import { coordinateArg } from './validate.ts';
  */
 export class Wakefield {
   readonly ready: Promise<void>;
-  readonly options: Readonly<ResolvedOptions>;
+  /** The options resolved; 'auto' may halve simSize after the first real-time frames. */
+  get options(): Readonly<ResolvedOptions> {
+    return this.resolved;
+  }
+  private resolved: ResolvedOptions;
+  /** Real-time seconds since 'auto' last judged the sim's size (AUTO_JUDGE_S), and in all. */
+  private autoJudgeS = 0;
+  private autoRunS = 0;
   readonly canvas: HTMLCanvasElement;
   private readonly world = new World();
   private readonly gpu: GpuBundle;
@@ -32,10 +43,12 @@ export class Wakefield {
   private readonly pose = createBoatPose();
   private readonly notices = new Notices();
   private readonly errors = new Listeners<unknown>();
-  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
+  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, timeScale: 1, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
   /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
   private wantRunning = false;
   private readonly fps = new FpsMeter();
+  /** What the HUD is told of the loop's policy (src/governor.ts), reused each frame. */
+  private readonly slowState = { timeScale: 1, slowed: false };
   private destroyed = false;
   private failure: unknown = null;
   /** The open sea's waves (CPU fields; the GPU draws the same numbers). */
@@ -53,11 +66,11 @@ export class Wakefield {
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
     this.canvas = canvasArg(canvas);
-    this.options = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
+    this.resolved = resolveOptions(options, () => isSoftwareRenderer(canvas.ownerDocument));
     this.world.camera.mode = this.options.camera;
     this.windSea = new WindSea({ windMps: this.options.wind, windFromDeg: this.options.windFromDeg, seed: this.options.seed, geoWavelengthM: geoWavelengthM(this.options.profile) });
     this.gpu = new GpuBundle(canvas, this.options, createScene(this.options.seed), this.notices, this.windSea, this.world.boat.x, this.world.boat.z);
-    this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha) => this.renderFrame(alpha), error: (e) => this.fail(e) });
+    this.loop = new Loop({ step: (n) => this.runSteps(n), render: (alpha, frameSeconds) => this.realtimeFrame(alpha, frameSeconds), rescale: (scale) => this.gpu.setRenderScale(scale), error: (e) => this.fail(e) });
     this.dom = new DomBindings(canvas, this.options, () => this.world.camera.mode === 'first', {
       resized: () => this.handleResize(),
       visibility: () => this.updateRunning(),
@@ -209,7 +222,8 @@ export class Wakefield {
   get stats(): Stats {
     const s = this.gpu.fillStats(this.statsState);
     s.stepsLastFrame = this.loop.clock.lastSteps;
-    s.slowed = this.loop.clock.slowed;
+    s.timeScale = this.loop.running ? this.loop.governor.timeScale : 1;
+    s.slowed = this.loop.clock.slowed || s.timeScale < 1;
     return { ...s, gpuPassMs: { ...s.gpuPassMs } };
   }
 
@@ -261,6 +275,33 @@ export class Wakefield {
     }
   }
 
+  private realtimeFrame(alpha: number, frameSeconds: number): void {
+    this.renderFrame(alpha);
+    if (this.resolved.autoSim) this.judgeAuto(frameSeconds);
+  }
+
+  /**
+   * Quality 'auto' measured (issue 16): every AUTO_JUDGE_S of real-time frames within the first
+   * AUTO_WINDOW_S, if the governor had to slow the simulation below half of real time (the
+   * render scale is given up first, so it is at its floor), the machine cannot run this sim:
+   * it is halved (the water calm again, early in the drive), down to AUTO_MIN_SIM_SIZE. Later
+   * slowness is a busy machine, not this one, and the governor alone answers it.
+   */
+  private judgeAuto(frameSeconds: number): void {
+    this.autoJudgeS += frameSeconds;
+    this.autoRunS += frameSeconds;
+    if (this.autoRunS > AUTO_WINDOW_S) {
+      this.resolved = { ...this.resolved, autoSim: false };
+      return;
+    }
+    if (this.autoJudgeS < AUTO_JUDGE_S) return;
+    this.autoJudgeS = 0;
+    const size = this.resolved.simSize / 2;
+    if (this.loop.governor.timeScale >= 0.5 || size < AUTO_MIN_SIM_SIZE || this.gpu.lost) return;
+    this.gpu.resizeSim(size, this.world.boat.x, this.world.boat.z);
+    this.resolved = { ...this.resolved, simSize: size, autoSim: size / 2 >= AUTO_MIN_SIM_SIZE };
+  }
+
   private renderFrame(alpha: number): void {
     if (this.destroyed || this.gpu.lost) return;
     const { world, statsState: s } = this;
@@ -269,7 +310,9 @@ export class Wakefield {
     this.windSea.update(s.simSteps * STEP_SECONDS, true);
     this.gpu.render(world.camera, this.pose, follow, s.simSteps * STEP_SECONDS);
     const manual = this.options.clock === 'manual';
-    this.dom.frame(world.boat, world.camera.mode, s.fps, world.drive.helpToggles, manual);
+    this.slowState.timeScale = this.loop.running ? this.loop.governor.timeScale : 1;
+    this.slowState.slowed = this.loop.running && (this.loop.clock.slowed || this.slowState.timeScale < 1);
+    this.dom.frame(world.boat, world.camera.mode, s.fps, world.drive.helpToggles, manual, this.slowState);
     world.drive.helpToggles = 0;
     s.frames++;
     if (!manual) s.fps = this.fps.frame(performance.now());

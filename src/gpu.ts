@@ -1,4 +1,4 @@
-import { createContext, probeCapabilities, reclaimContext, releaseContext, releaseWhenRestored, ResourceCounter, type GLContext } from './gl/context.ts';
+import { createContext, isSoftwareRenderer, probeCapabilities, reclaimContext, releaseContext, releaseWhenRestored, ResourceCounter, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
 import { GLState } from './gl/state.ts';
@@ -59,7 +59,10 @@ export class GpuBundle {
   /** Whether the GL parts exist (not before a reclaimed context returns, nor after a loss). */
   private built = false;
   private sizeDirty = true;
-  readonly params: SimParams;
+  /** The real-time loop's render scale, relative to the quality's own (src/governor.ts). */
+  private scaleFactor = 1;
+  /** The sim's parameters; its size changes only by resizeSim ('auto' quality). */
+  params: SimParams;
   /** The wind sea the sea draws (its fields live on the CPU; the textures are rebuilt with the rest). */
   private readonly windSea: WindSea;
   /** The wake under the hull as last read (the real-time loop's reads arrive a frame or two late). */
@@ -104,7 +107,8 @@ export class GpuBundle {
   /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
   private build(): void {
     try {
-      this.timer = new GpuTimer(this.ctx);
+      // No timer queries in software rendering: figures not usable, and a cost to each frame.
+      this.timer = new GpuTimer(this.ctx, !isSoftwareRenderer(this.canvas.ownerDocument));
       this.tri = new FullscreenTriangle(this.ctx);
       // Under a wind sea the wake is drawn smoothed from the surface's mip chain (src/render/sea.ts).
       this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.windSea.active);
@@ -206,6 +210,26 @@ export class GpuBundle {
     return this.one[0]!;
   }
 
+  /**
+   * Replaces the water with a calm one of `size` cells a side around (x, z), the rest kept:
+   * 'auto' quality's step down when the first frames show the machine cannot run the sim
+   * (src/app.ts). The old water's copy is of another size, so it is dropped.
+   */
+  resizeSim(size: number, x: number, z: number): void {
+    if (size === this.params.size) return;
+    this.params = defaultSimParams(size);
+    this.copy = null;
+    clearTimeout(this.copyTimer);
+    this.copyTimer = undefined;
+    if (!this.built) return;
+    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.windSea.active);
+    this.sim.dispose();
+    this.sim = sim;
+    this.renderer.surface = sim.view;
+    if (this.hull) sim.hull = this.hull;
+    sim.reset(x, z);
+  }
+
   /** After a batch of steps: starts a copy of the water when one is due (see COPY_STEPS). */
   afterSteps(simSteps: number): void {
     if (this.lost || simSteps - this.copyStep < COPY_STEPS || !this.sim.startCopy()) return;
@@ -245,6 +269,13 @@ export class GpuBundle {
     this.sizeDirty = true;
   }
 
+  /** The drawing buffer at `factor` of the quality's render scale from the next frame on. */
+  setRenderScale(factor: number): void {
+    if (factor === this.scaleFactor) return;
+    this.scaleFactor = factor;
+    this.sizeDirty = true;
+  }
+
   /** Draws one frame: the sim's surface for this frame, then the scene. */
   render(camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
     this.applySize();
@@ -257,7 +288,7 @@ export class GpuBundle {
     if (!this.sizeDirty) return;
     this.sizeDirty = false;
     const dpr = Math.min(globalThis.devicePixelRatio || 1, MAX_PIXEL_RATIO);
-    const scale = this.options.profile.renderScale;
+    const scale = this.options.profile.renderScale * this.scaleFactor;
     const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr * scale));
     const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr * scale));
     if (this.canvas.width !== w) this.canvas.width = w;
@@ -267,7 +298,7 @@ export class GpuBundle {
   /** Writes what the GPU side knows into `s`: live objects, triangles, size, pass times. */
   fillStats(s: Stats): Stats {
     s.liveObjects = this.ctx.resources.live();
-    s.renderScale = this.options.profile.renderScale;
+    s.renderScale = this.options.profile.renderScale * this.scaleFactor;
     s.seaTriangles = this.built ? this.renderer.sea.selection.triangles : 0;
     s.width = this.canvas.width;
     s.height = this.canvas.height;
