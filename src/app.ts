@@ -61,7 +61,7 @@ export class Wakefield {
       sea.update(this.stepTimeS);
       for (let i = 0; i < n; i++) out[i] = sea.heightAt(xs[i]!, zs[i]!);
     } else out.fill(0, 0, n);
-    this.gpu.addWakeUnderHull(xs, zs, n, out, this.options.clock === 'manual');
+    this.gpu.addWakeUnderHull(n, out);
   };
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
@@ -255,13 +255,20 @@ export class Wakefield {
   private runSteps(n: number): void {
     const { world, gpu } = this;
     const input = this.dom.controls ? this.dom.controls.state : this.input;
+    const probes = world.boat.probeX.length;
+    if (n > 0) gpu.takeHullSample(probes, this.options.clock === 'manual');
     for (let i = 0; i < n; i++) {
       this.stepTimeS = (this.statsState.simSteps + 1) * STEP_SECONDS;
       world.step(input, STEP_SECONDS, this.sampleWater);
       this.statsState.simSteps++;
       if (!gpu.lost) gpu.step(world.boat.x, world.boat.z, world.boat.headingRad, world.prev);
     }
-    if (n > 0) gpu.afterSteps(this.statsState.simSteps);
+    if (n > 0) {
+      // The wake under the hull where it is now, for the next batch (without waiting).
+      world.boat.placeProbes();
+      gpu.sampleHull(world.boat.probeX, world.boat.probeZ, probes);
+      gpu.afterSteps(this.statsState.simSteps);
+    }
   }
 
   private handleResize(): void {

@@ -183,21 +183,30 @@ export class GpuBundle {
   }
 
   /**
-   * The wake's height (m) at the hull's probe points, added into `out`. `wait`: sample the
-   * water as it is now and wait for the answer (the manual clock: the same calls, the same
-   * numbers). Otherwise the last sample to have arrived, and a new one started: the real-time
-   * loop never waits for the GPU, and the wake it feels is a frame or two old. Nothing while
-   * the context is lost.
+   * The wake's height (m) at the hull's probe points, added into `out`: the sample started
+   * after the last batch of steps (`sampleHull`), so no step waits for the GPU and every step
+   * of a batch feels the same wake. Nothing while the context is lost.
    */
-  addWakeUnderHull(xs: Float64Array, zs: Float64Array, n: number, out: Float64Array, wait: boolean): void {
+  addWakeUnderHull(n: number, out: Float64Array): void {
     if (this.lost || !this.built) return;
-    const w = this.hullWake;
-    if (wait) this.sim.heightsNow(xs, zs, n, w);
-    else {
-      this.sim.pollHeights(w, n);
-      this.sim.startHeights(xs, zs, n);
-    }
-    for (let i = 0; i < n; i++) out[i] = out[i]! + w[i]!;
+    for (let i = 0; i < n; i++) out[i] = out[i]! + this.hullWake[i]!;
+  }
+
+  /**
+   * Before a batch of steps: takes the sample of the wake under the hull started after the last
+   * batch. The real-time loop takes it if it has arrived (else the one before stands: a frame
+   * or two old); the manual clock always takes it (the buffer read waits for the copy, which
+   * was finished long ago in practice), so the same calls give the same numbers.
+   */
+  takeHullSample(n: number, manual: boolean): void {
+    if (this.lost || !this.built) return;
+    this.sim.pollHeights(this.hullWake, n, manual);
+  }
+
+  /** After a batch of steps: samples the wake under the hull's probe points, without waiting. */
+  sampleHull(xs: Float64Array, zs: Float64Array, n: number): void {
+    if (this.lost || !this.built) return;
+    this.sim.startHeights(xs, zs, n);
   }
 
   /** The wake's height (m) at a world point as the sea draws it, waiting for the GPU; 0 while lost. */

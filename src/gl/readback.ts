@@ -70,11 +70,14 @@ export class AsyncReadback {
    * Takes the copy into `into` (width×height×4 floats) if the GPU has finished it.
    * @returns whether `into` now holds a finished copy.
    */
-  poll(into: Float32Array): boolean {
+  poll(into: Float32Array, wait = false): boolean {
     if (!this.fence || !this.buffer) return false;
     const { gl } = this.ctx;
+    // `wait`: take it even before the fence is seen to pass (the buffer read then waits for the
+    // GPU to finish the copy; a fence's status only changes between tasks, so within one task
+    // it would never be seen to). For a copy started a task or a batch of steps ago.
     const status = gl.getSyncParameter(this.fence, gl.SYNC_STATUS);
-    if (status !== gl.SIGNALED) return false;
+    if (status !== gl.SIGNALED && !wait) return false;
     this.deleteFence();
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
     gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, into, 0, this.width * this.height * 4);

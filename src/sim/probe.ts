@@ -13,10 +13,9 @@ export const PROBE_MAX = 16;
 /**
  * The water's height and vertical velocity at a few points, as the sea draws them (the state
  * sampled bilinearly and faded over the absorbing band): one row of PROBE_MAX texels drawn by
- * shaders/sim-probe.frag, then read back. `read()` waits for the GPU (the manual clock and
- * `seaHeightAt`, where an answer is wanted now and the same calls must give the same numbers);
- * `start()`/`poll()` never stall a frame (a pixel-pack buffer and a fence: the real-time loop's
- * wake under the hull, a frame or two old).
+ * shaders/sim-probe.frag, then read back. `read()` waits for the GPU (`seaHeightAt`, where an
+ * answer is wanted now); `start()`/`poll()` go through a pixel-pack buffer and a fence and never
+ * read pixels synchronously (the wake under the hull, sampled after each batch of steps).
  */
 export class WaterProbe {
   /** Height, velocity, 0, 0 per point, from the last read or poll. */
@@ -100,9 +99,12 @@ export class WaterProbe {
     return this.readback.start(this.fb);
   }
 
-  /** Takes a started sample into `values` once the GPU has made it; whether it did. */
-  poll(): boolean {
-    return this.readback.poll(this.values);
+  /**
+   * Takes a started sample into `values` once the GPU has made it; whether it did. `wait`: take
+   * it now whatever the fence says (no readPixels: the buffer read waits for the copy).
+   */
+  poll(wait = false): boolean {
+    return this.readback.poll(this.values, wait);
   }
 
   /** Forgets a sample on its way (the water it sampled was replaced). */

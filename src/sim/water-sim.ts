@@ -349,9 +349,12 @@ export class WaterSim {
     return this.probe.start(this.state.read.texture.handle, this.probeX, this.probeZ, n);
   }
 
-  /** The heights `startHeights` asked for, into `out`, once the GPU has them; whether it had. */
-  pollHeights(out: Float64Array | Float32Array, count: number): boolean {
-    if (!this.probe.poll()) return false;
+  /**
+   * The heights `startHeights` asked for, into `out`, once the GPU has them; whether it had.
+   * `wait`: take them now, whatever the fence says (see WaterProbe.poll).
+   */
+  pollHeights(out: Float64Array | Float32Array, count: number, wait = false): boolean {
+    if (!this.probe.poll(wait)) return false;
     const v = this.probe.values;
     for (let i = 0; i < Math.min(count, PROBE_MAX); i++) out[i] = v[i * 4]!;
     return true;

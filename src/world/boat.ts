@@ -74,13 +74,19 @@ export class Boat implements BoatState {
   set(state: unknown): void {
     // The water's fields are taken and ignored, so a state read from `boat` can be given back
     // whole (<wake-field> does on a rebuild); they must still be numbers.
-    const s = objectArg<BoatState>('setBoat', 'state', state, [...BOAT_FIELDS, ...BOAT_READ_ONLY]);
-    for (const field of BOAT_READ_ONLY) {
-      const v = s[field];
-      if (v !== undefined && (typeof v !== 'number' || !Number.isFinite(v))) {
-        throw new TypeError(`setBoat: ${field} is read-only (the water decides it) and, when given back, must be a finite number (got ${describeValue(v)}).`);
+    let given = state;
+    if (state !== null && typeof state === 'object' && !Array.isArray(state)) {
+      const rest: Record<string, unknown> = { ...(state as Record<string, unknown>) };
+      for (const field of BOAT_READ_ONLY) {
+        const v = rest[field];
+        if (v !== undefined && (typeof v !== 'number' || !Number.isFinite(v))) {
+          throw new TypeError(`setBoat: ${field} is read-only (the water decides it) and, when given back, must be a finite number (got ${describeValue(v)}).`);
+        }
+        delete rest[field];
       }
+      given = rest;
     }
+    const s = objectArg<BoatState>('setBoat', 'state', given, BOAT_FIELDS);
     const next: BoatState = this.public();
     for (const field of BOAT_FIELDS) {
       const v = s[field];

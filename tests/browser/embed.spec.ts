@@ -43,7 +43,10 @@ test.describe('embedding', () => {
     await page.keyboard.type('sssddd');
     await page.evaluate(() => (document.getElementById('right') as El).wakefield!.step(30));
     expect((await page.evaluate(() => (document.getElementById('right') as El).wakefield!.boat)).throttle).toBe(0);
-    await expect(page.locator('article')).toHaveScreenshot('embed-article.png', { maxDiffPixelRatio: 0.05 });
+    // The two elements, not the article around them: the host's text is in whatever serif the
+    // machine has, which is not what this test is about.
+    await expect(page.locator('#left')).toHaveScreenshot('embed-left.png', { maxDiffPixelRatio: 0.05 });
+    await expect(page.locator('#right')).toHaveScreenshot('embed-right.png', { maxDiffPixelRatio: 0.05 });
   });
 
   test('removing the element frees every GL object, listener and timer', async ({ page }) => {
@@ -126,7 +129,8 @@ test.describe('embedding', () => {
         rebuilt: first !== second && second !== third,
         maxH, maxDiff,
         sameOrigin: kept.originX === before.originX && kept.originZ === before.originZ,
-        boatSame: JSON.stringify(boatAfter) === JSON.stringify(boat),
+        // What was set carries over; heave, pitch and roll are the new water's to decide.
+        boatSame: (['x', 'z', 'headingRad', 'speedMps', 'throttle', 'rudder'] as const).every((k) => boatAfter[k] === boat[k]),
         onwardFinite: onward.height.every(Number.isFinite),
         calmSize: calm.size,
         calmMax: calm.height.reduce((m, h) => Math.max(m, Math.abs(h)), 0),
