@@ -35,6 +35,7 @@ uniform vec4 uCascade[4];
 uniform int uGeoCascades;
 uniform vec2 uLod;           // the grid's finest spacing (m), and spacing per metre of distance
 uniform float uWakeLod;      // the surface's mip level the wake is drawn from (src/render/sea.ts)
+uniform sampler2D uSurfaceDrawn; // the same texture through a trilinear sampler object (its mips)
 out vec2 vRest;              // where the surface point rests before the chop, relative to the origin
 #endif
 
@@ -91,11 +92,10 @@ void main() {
   vec2 uv = ((pos - uSimOffset) / uSimCell + 0.5) / uSimSize;
   float fade = simFade(uv);
 #if WIND_SEA
-  float wakeLod = uWakeLod;
+  float h = sea + (fade > 0.0 ? textureLod(uSurfaceDrawn, uv, uWakeLod).r * fade : 0.0);
 #else
-  float wakeLod = 0.0;
+  float h = fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0;
 #endif
-  float h = sea + (fade > 0.0 ? textureLod(uSurface, uv, wakeLod).r * fade : 0.0);
   vPos = vec3(pos.x, h, pos.y);
   vSimUv = uv;
   vSimFade = fade;

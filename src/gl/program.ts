@@ -156,6 +156,17 @@ export class Program {
     return this;
   }
 
+  /**
+   * Binds a sampler object (or null: the texture's own parameters) to the unit of sampler
+   * uniform `name`, which `texture()` must have bound first. Unbind it after the draw: the unit
+   * is shared with other programs.
+   */
+  samplerObject(name: string, sampler: WebGLSampler | null): this {
+    const unit = this.samplerUnits.get(name);
+    if (unit !== undefined) this.ctx.gl.bindSampler(unit, sampler);
+    return this;
+  }
+
   /** Binds a texture to a sampler uniform; each sampler gets a fixed unit, assigned on first use. */
   texture(name: string, target: number, texture: WebGLTexture | null): this {
     const { gl } = this.ctx;

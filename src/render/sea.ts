@@ -194,6 +194,7 @@ export class SeaRenderer {
         // One level finer than the vertex spacing: geometry waves are ≥ 8 spacings long.
         k[i * 4 + 3] = Math.log2(c.cellM) + 1;
       });
+      p.texture('uSurfaceDrawn', gl.TEXTURE_2D, surface.texture).samplerObject('uSurfaceDrawn', surface.drawnSampler);
       p.vec4v('uCascade', k)
         .texture('uSeaDisp', gl.TEXTURE_2D_ARRAY, this.seaTextures.disp!.handle)
         .texture('uSeaSlope', gl.TEXTURE_2D_ARRAY, this.seaTextures.slope!.handle);
@@ -213,6 +214,7 @@ export class SeaRenderer {
       gl.drawElements(gl.TRIANGLES, sel.splitIndexCount, gl.UNSIGNED_SHORT, 0);
     }
     gl.bindVertexArray(null);
+    if (this.windSea.active) p.samplerObject('uSurfaceDrawn', null);
   }
 
   dispose(): void {

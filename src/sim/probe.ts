@@ -30,6 +30,7 @@ export class WaterProbe {
   private readonly drawnProgram: Program;
   private readonly readback: AsyncReadback;
   private readonly points = new Float32Array(PROBE_MAX * 2);
+  private readonly scratch = new Float32Array(PROBE_MAX * 4);
 
   constructor(ctx: GLContext, tri: FullscreenTriangle, edgeCells: number) {
     this.ctx = ctx;
@@ -59,7 +60,7 @@ export class WaterProbe {
   }
 
   /** Sets the points (texel coordinates of `state`, at most PROBE_MAX) and draws their samples. */
-  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod = -1): void {
+  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod = -1, sampler: WebGLSampler | null = null): void {
     const { gl } = this.ctx;
     const n = Math.min(count, PROBE_MAX);
     for (let i = 0; i < PROBE_MAX; i++) {
@@ -68,8 +69,9 @@ export class WaterProbe {
     }
     this.ctx.state.apply(this.pass);
     if (lod < 0) this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
-    else this.drawnProgram.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points).float('uLod', lod);
+    else this.drawnProgram.use().texture('uState', gl.TEXTURE_2D, state).samplerObject('uState', sampler).vec2v('uPoints', this.points).float('uLod', lod);
     this.tri.draw();
+    if (lod >= 0) this.drawnProgram.samplerObject('uState', null);
   }
 
   /** Samples now and waits for the answer (into `values`). */
@@ -78,13 +80,13 @@ export class WaterProbe {
   }
 
   /** Samples the surface texture at mip level `lod`, filtered as the sea's vertices sample it, and waits. */
-  readDrawn(surface: WebGLTexture | null, lod: number, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
-    return this.readNow(surface, xs, zs, count, lod);
+  readDrawn(surface: WebGLTexture | null, sampler: WebGLSampler | null, lod: number, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
+    return this.readNow(surface, xs, zs, count, lod, sampler);
   }
 
-  private readNow(texture: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number): Float32Array {
+  private readNow(texture: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number, sampler: WebGLSampler | null = null): Float32Array {
     const { gl } = this.ctx;
-    this.draw(texture, xs, zs, count, lod);
+    this.draw(texture, xs, zs, count, lod, sampler);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fb.handle);
     gl.readPixels(0, 0, PROBE_MAX, 1, gl.RGBA, gl.FLOAT, this.values);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
@@ -107,9 +109,13 @@ export class WaterProbe {
     return this.readback.poll(this.values, wait);
   }
 
-  /** Forgets a sample on its way (the water it sampled was replaced). */
+  /**
+   * Forgets a sample on its way (the water it sampled was replaced). Its 256 bytes are read and
+   * dropped rather than left: a pixel-pack buffer written twice without a read between makes
+   * the browser warn on the console.
+   */
   cancel(): void {
-    this.readback.cancel();
+    if (this.readback.pending) this.readback.poll(this.scratch, true);
   }
 
   dispose(): void {

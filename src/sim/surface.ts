@@ -13,4 +13,10 @@ export interface WaterSurface {
   readonly size: number;
   /** Cells over which the sim calms the water at its border (the sponge band). */
   readonly edgeCells: number;
+  /**
+   * With a mip chain (under a wind sea): a sampler object that reads it trilinearly, for the
+   * smoothed wake the sea's vertices draw; the texture itself samples level 0 bilinearly (the
+   * fragments' fast path). Null without.
+   */
+  readonly drawnSampler: WebGLSampler | null;
 }

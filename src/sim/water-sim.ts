@@ -101,6 +101,7 @@ export class WaterSim {
 
   /** Whether the surface texture keeps mip levels (the sea draws the wake smoothed: see `surfaceMips`). */
   private readonly surfaceMips: boolean;
+  private drawnSampler: WebGLSampler | null = null;
 
   /**
    * `surfaceMips`: the surface texture gets its mip chain each frame, so the sea can draw the
@@ -130,6 +131,20 @@ export class WaterSim {
       filter: gl.LINEAR,
       mipmaps: surfaceMips,
     });
+    if (surfaceMips) {
+      // The texture samples level 0 bilinearly (what the fragments want, and software rendering's
+      // fast path); the mip levels are read through this sampler object only.
+      gl.bindTexture(gl.TEXTURE_2D, this.surface.handle);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      const sampler = gl.createSampler();
+      gl.samplerParameteri(sampler, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+      gl.samplerParameteri(sampler, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+      gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+      gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      this.drawnSampler = sampler;
+      ctx.resources.add('sampler');
+    }
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
     this.surfacePass = { target: this.surfaceFb, depth: false };
     this.stepper =
@@ -153,6 +168,7 @@ export class WaterSim {
       cellSizeM: params.cellSizeM,
       size: params.size,
       edgeCells: params.spongeCells,
+      drawnSampler: this.drawnSampler,
     };
     this.setConstantUniforms();
     this.clear();
@@ -339,7 +355,7 @@ export class WaterSim {
   heightsDrawn(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number, out: Float64Array | Float32Array): void {
     this.updateSurface();
     const n = this.toProbe(xs, zs, count);
-    const v = this.probe.readDrawn(this.surface.handle, lod, this.probeX, this.probeZ, n);
+    const v = this.probe.readDrawn(this.surface.handle, this.drawnSampler, lod, this.probeX, this.probeZ, n);
     for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
   }
 
@@ -363,6 +379,11 @@ export class WaterSim {
   dispose(): void {
     this.copy.dispose();
     this.probe.dispose();
+    if (this.drawnSampler) {
+      this.ctx.gl.deleteSampler(this.drawnSampler);
+      this.drawnSampler = null;
+      this.ctx.resources.remove('sampler');
+    }
     this.state.dispose();
     this.surfaceFb.dispose();
     this.surface.dispose();

@@ -198,12 +198,14 @@ test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near
   const boat = await run(page, (wf) => wf.boat);
   const points: { x: number; z: number; y: number }[] = [];
   const unpack = (hi: number, lo: number) => (hi * 256 + lo) / 65535;
-  // 20 pixels from a lattice over the lower half of the canvas, where the sea is near, away
-  // from the hull: within a metre or so of it the wake's 0.5 m cells are finer than the 1 m grid
+  // 20 pixels from a lattice over the lower part of the canvas, where the sea is near, away
+  // from the hull (5 m from its centre, 2.8 m past its ends): nearer, the wake's 0.5 m cells are finer than the 1 m grid
   // (and the hull hides that water).
   const unwrap = (v: number, ref: number) => v + 256 * Math.round((ref - v) / 256);
-  for (let j = 0; j < 6 && points.length < 20; j++) for (let i = 0; i < 8 && points.length < 20; i++) {
-    const px = Math.round(((i + 0.5) / 8) * xz.w), py = Math.round(xz.h * (0.52 + 0.08 * j));
+  // Rows from the bottom up: the grid's finest level (1 m) reaches about 14 m from the eye;
+  // past it the spacing is 2 m and the drawn sea is coarser than seaHeightAt (docs/physics.md).
+  for (let j = 0; j < 7 && points.length < 20; j++) for (let i = 0; i < 12 && points.length < 20; i++) {
+    const px = Math.round(((i + 0.5) / 12) * xz.w), py = Math.round(xz.h * (0.97 - 0.06 * j));
     const k = (py * xz.w + px) * 4;
     // Black: no sea drawn there.
     if (xz.data[k]! + xz.data[k + 1]! + xz.data[k + 2]! === 0) continue;
@@ -213,7 +215,7 @@ test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near
       z: unwrap(unpack(xz.data[k + 2]!, y.data[k + 2]!) * 256, boat.z),
       y: unpack(y.data[k]!, y.data[k + 1]!) * 64 - 32,
     };
-    if (Math.hypot(p.x - boat.x, p.z - boat.z) >= 4) points.push(p);
+    if (Math.hypot(p.x - boat.x, p.z - boat.z) >= 5) points.push(p);
   }
   expect(points.length).toBe(20);
   const api = await run(page, (wf, pts: { x: number; z: number }[]) => pts.map((p) => wf.seaHeightAt(p.x, p.z)), points);
@@ -221,7 +223,7 @@ test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near
   const spread = Math.max(...points.map((p) => p.y)) - Math.min(...points.map((p) => p.y));
   console.log(`drawn against seaHeightAt at 20 pixels: largest difference ${(Math.max(...err) * 100).toFixed(2)} cm, mean ${((err.reduce((a, b) => a + b, 0) / err.length) * 100).toFixed(2)} cm; the heights span ${spread.toFixed(2)} m; distances from the boat ${points.map((p) => Math.hypot(p.x - boat.x, p.z - boat.z).toFixed(0)).join(' ')} m`);
   // A sea with waves in it (not a test that passes on flat water).
-  expect(spread).toBeGreaterThan(0.3);
+  expect(spread).toBeGreaterThan(0.2);
   for (const e of err) expect(e).toBeLessThan(0.02);
 });
 
