@@ -160,84 +160,56 @@ try {
       await page.close();
     }
   }
-  // The two wave modes' 'low' frame at 1280×720 (issue 14's cost bound), as peers in one run:
-  // both pages open, rounds of frames alternating between them, so the machine's drift falls
-  // on both alike.
+  // Peers in one run: the 'low' frame at 1280×720 of several page variants (URL parameters),
+  // all open, rounds of frames alternating between them, so the machine's drift falls on all
+  // alike. The boat runs. @returns the median frame (ms) per variant.
+  const peers = async (variants) => {
+    const pages = {};
+    for (const [name, params] of Object.entries(variants)) {
+      const page = (pages[name] = await browser.newPage({ viewport: { width: 1280, height: 720 } }));
+      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&${params}`);
+      await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
+      await page.evaluate(() => {
+        const wf = window.wakefield;
+        wf.setBoat({ throttle: 1, rudder: 0.3 });
+        wf.step(60);
+      });
+    }
+    const ms = Object.fromEntries(Object.keys(variants).map((k) => [k, []]));
+    for (let round = 0; round < 6; round++) {
+      for (const name of Object.keys(variants)) {
+        const r = await pages[name].evaluate(() => {
+          const wf = window.wakefield;
+          const gl = wf.canvas.getContext('webgl2');
+          const px = new Uint8Array(4);
+          const out = [];
+          for (let i = 0; i < 6; i++) {
+            const t = performance.now();
+            wf.step(1);
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+            out.push(performance.now() - t);
+          }
+          return out.slice(1);
+        });
+        ms[name].push(...r);
+      }
+    }
+    for (const p of Object.values(pages)) await p.close();
+    return Object.fromEntries(Object.entries(ms).map(([k, v]) => [k, pct(v, 0.5)]));
+  };
+  // The two wave modes (issue 14's cost bound: dispersive at most 1.3× springs), on a glassy
+  // sea: the bound is the wave solver's, not the wind sea's.
   if (only.has('waves')) {
-    const pages = {};
-    for (const waves of ['springs', 'dispersive']) {
-      const page = (pages[waves] = await browser.newPage({ viewport: { width: 1280, height: 720 } }));
-      // On a glassy sea: the bound is the wave solver's, not the wind sea's (that is `wind`).
-      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&wind=0&waves=${waves}`);
-      await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
-      await page.evaluate(() => {
-        const wf = window.wakefield;
-        wf.setBoat({ throttle: 1, rudder: 0.3 });
-        wf.step(60);
-      });
-    }
-    const ms = { springs: [], dispersive: [] };
-    for (let round = 0; round < 6; round++) {
-      for (const waves of ['springs', 'dispersive']) {
-        const r = await pages[waves].evaluate(() => {
-          const wf = window.wakefield;
-          const gl = wf.canvas.getContext('webgl2');
-          const px = new Uint8Array(4);
-          const out = [];
-          for (let i = 0; i < 6; i++) {
-            const t = performance.now();
-            wf.step(1);
-            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-            out.push(performance.now() - t);
-          }
-          return out.slice(1);
-        });
-        ms[waves].push(...r);
-      }
-    }
-    for (const p of Object.values(pages)) await p.close();
-    const s = pct(ms.springs, 0.5), d = pct(ms.dispersive, 0.5);
-    emit({ kind: 'waves', viewport: '1280x720', quality: 'low', springsMs: +s.toFixed(1), dispersiveMs: +d.toFixed(1), ratio: +(d / s).toFixed(2) });
+    const m = await peers({ springs: 'wind=0&waves=springs', dispersive: 'wind=0&waves=dispersive' });
+    emit({ kind: 'waves', viewport: '1280x720', quality: 'low', springsMs: +m.springs.toFixed(1), dispersiveMs: +m.dispersive.toFixed(1), ratio: +(m.dispersive / m.springs).toFixed(2) });
   }
-  // The 'low' frame at 1280×720 with a glassy sea, the default wind and a gale (issue 15's cost
-  // bound: wind 5 at most 1.25× wind 0), as peers in one run like the waves above. The boat
-  // runs, so the wind sea's fields are made each step and uploaded each frame.
+  // A glassy sea, the default wind and a gale (issue 15's cost bound: wind 5 at most 1.25×
+  // wind 0): the wind sea's fields are made each step and uploaded each frame.
   if (only.has('wind')) {
-    const winds = [0, 5, 15];
-    const pages = {};
-    for (const wind of winds) {
-      const page = (pages[wind] = await browser.newPage({ viewport: { width: 1280, height: 720 } }));
-      await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&wind=${wind}`);
-      await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });
-      await page.evaluate(() => {
-        const wf = window.wakefield;
-        wf.setBoat({ throttle: 1, rudder: 0.3 });
-        wf.step(60);
-      });
-    }
-    const ms = Object.fromEntries(winds.map((w) => [w, []]));
-    for (let round = 0; round < 6; round++) {
-      for (const wind of winds) {
-        const r = await pages[wind].evaluate(() => {
-          const wf = window.wakefield;
-          const gl = wf.canvas.getContext('webgl2');
-          const px = new Uint8Array(4);
-          const out = [];
-          for (let i = 0; i < 6; i++) {
-            const t = performance.now();
-            wf.step(1);
-            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-            out.push(performance.now() - t);
-          }
-          return out.slice(1);
-        });
-        ms[wind].push(...r);
-      }
-    }
-    for (const p of Object.values(pages)) await p.close();
-    const m = Object.fromEntries(winds.map((w) => [w, pct(ms[w], 0.5)]));
-    emit({ kind: 'wind', viewport: '1280x720', quality: 'low', wind0Ms: +m[0].toFixed(1), wind5Ms: +m[5].toFixed(1), wind15Ms: +m[15].toFixed(1), ratio5: +(m[5] / m[0]).toFixed(2), ratio15: +(m[15] / m[0]).toFixed(2) });
+    const m = await peers({ w0: 'wind=0', w5: 'wind=5', w15: 'wind=15' });
+    emit({ kind: 'wind', viewport: '1280x720', quality: 'low', wind0Ms: +m.w0.toFixed(1), wind5Ms: +m.w5.toFixed(1), wind15Ms: +m.w15.toFixed(1), ratio5: +(m.w5 / m.w0).toFixed(2), ratio15: +(m.w15 / m.w0).toFixed(2) });
   }
+
   for (const [size, waves] of only.has('sim') ? [256, 512, 1024].flatMap((n) => [[n, 'springs'], [n, 'dispersive']]) : []) {
     const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
     await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&simSize=${size}&waves=${waves}`);
