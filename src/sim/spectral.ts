@@ -84,13 +84,18 @@ export class SpectralStepper implements WaveStepper {
   /** The forcing draw's scissor box in the first row pass's texels, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
 
-  constructor(ctx: GLContext, p: SimParams, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>) {
+  /**
+   * `maxFusedLog`: the most radix-2 stages one pass fuses (3: eight outputs). WaterSim lowers it
+   * when a GPU refuses so many RGBA32F outputs (128 bytes a pixel is past some GPUs' limit).
+   * @throws {FramebufferError} when a pass's target is refused (nothing it made is left).
+   */
+  constructor(ctx: GLContext, p: SimParams, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>, maxFusedLog = 3) {
     this.ctx = ctx;
     this.tri = tri;
     const m = (this.fftSize = fftSize(p.size));
     const bits = Math.round(Math.log2(m));
     if (bits < 3) throw new Error(`The dispersive step needs an FFT grid of at least 8 cells a side, not ${m}.`);
-    const maxLog = Math.min(3, Math.floor(Math.log2(ctx.caps.maxDrawBuffers)));
+    const maxLog = Math.max(1, Math.min(maxFusedLog, Math.floor(Math.log2(ctx.caps.maxDrawBuffers))));
     const rowLogs = splitStages(bits, maxLog);
     const colLogs = splitStages(bits - 1, maxLog);
     const vert = SHADERS.fullscreenVert;
@@ -124,39 +129,47 @@ export class SpectralStepper implements WaveStepper {
       this.programs.push(prog);
       return prog;
     };
-    // Forward: rows (the first from real space), then columns (the first from the rows' last).
-    let from: Work | null = null;
-    let stage = 0;
-    let inR = 1;
-    for (const [axis, logs] of [[0, rowLogs], [1, colLogs]] as const) {
-      stage = 0;
-      logs.forEach((log, i) => {
-        const src = from === null ? 0 : i === 0 ? 2 : 1;
-        const defines = { AXIS: axis, INVERSE: 0, LOG_R: log, SRC: src, IN_R: inR };
-        const to = target(axis, 1 << log, from);
-        this.forward.push({ program: program(defines), forcing: src === 0 ? program({ ...defines, FORCING: 1 }) : null, stage, from, to });
-        from = to;
-        stage += log;
-        inR = 1 << log;
-      });
-    }
-    this.spectrumIn = from!;
-    this.spectrumOut = target(1, 2, from);
-    // Inverse: the same passes in reverse order, columns (the first from the spectral pass's
-    // two-layer output), then rows (the first from the columns' last).
-    from = this.spectrumOut;
-    inR = 2;
-    for (const [axis, logs] of [[1, colLogs], [0, rowLogs]] as const) {
-      stage = logs.reduce((a, b) => a + b, 0);
-      for (let i = logs.length - 1; i >= 0; i--) {
-        const log = logs[i]!;
-        stage -= log;
-        const src = axis === 0 && i === logs.length - 1 ? 2 : 1;
-        const to = target(axis, 1 << log, from);
-        this.inverse.push({ program: program({ AXIS: axis, INVERSE: 1, LOG_R: log, SRC: src, IN_R: inR }), forcing: null, stage, from, to });
-        from = to;
-        inR = 1 << log;
+    // The passes and their targets. A refused target (a GPU that takes fewer RGBA32F outputs
+    // than it advertises draw buffers) frees what was made, so the caller can try fewer.
+    try {
+      // Forward: rows (the first from real space), then columns (the first from the rows' last).
+      let from: Work | null = null;
+      let stage = 0;
+      let inR = 1;
+      for (const [axis, logs] of [[0, rowLogs], [1, colLogs]] as const) {
+        stage = 0;
+        logs.forEach((log, i) => {
+          const src = from === null ? 0 : i === 0 ? 2 : 1;
+          const defines = { AXIS: axis, INVERSE: 0, LOG_R: log, SRC: src, IN_R: inR };
+          const to = target(axis, 1 << log, from);
+          this.forward.push({ program: program(defines), forcing: src === 0 ? program({ ...defines, FORCING: 1 }) : null, stage, from, to });
+          from = to;
+          stage += log;
+          inR = 1 << log;
+        });
       }
+      this.spectrumIn = from!;
+      this.spectrumOut = target(1, 2, from);
+      // Inverse: the same passes in reverse order, columns (the first from the spectral pass's
+      // two-layer output), then rows (the first from the columns' last).
+      from = this.spectrumOut;
+      inR = 2;
+      for (const [axis, logs] of [[1, colLogs], [0, rowLogs]] as const) {
+        stage = logs.reduce((a, b) => a + b, 0);
+        for (let i = logs.length - 1; i >= 0; i--) {
+          const log = logs[i]!;
+          stage -= log;
+          const src = axis === 0 && i === logs.length - 1 ? 2 : 1;
+          const to = target(axis, 1 << log, from);
+          this.inverse.push({ program: program({ AXIS: axis, INVERSE: 1, LOG_R: log, SRC: src, IN_R: inR }), forcing: null, stage, from, to });
+          from = to;
+          inR = 1 << log;
+        }
+      }
+    } catch (e) {
+      for (const w of this.works) w.dispose();
+      for (const prog of this.programs) prog.dispose();
+      throw e;
     }
     const rr = 1 << rowLogs[rowLogs.length - 1]!;
     this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS, defines: { FFT_M: m, RC: 1 << colLogs[colLogs.length - 1]! } });

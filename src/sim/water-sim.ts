@@ -1,5 +1,6 @@
 import type { GLContext } from '../gl/context.ts';
 import { Framebuffer } from '../gl/framebuffer.ts';
+import { FramebufferError } from '../errors.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { PingPong } from '../gl/ping-pong.ts';
 import { Program } from '../gl/program.ts';
@@ -24,6 +25,21 @@ const STATE_BOUNDS = {
   MAX_HEIGHT_M: SNAPSHOT_RANGES.height.max.toFixed(1),
   MAX_SPEED_MPS: SNAPSHOT_RANGES.velocity.max.toFixed(1),
 };
+
+/**
+ * The dispersive stepper with as many FFT stages fused a pass as this GPU takes: eight RGBA32F
+ * outputs (128 bytes a pixel) where it can, else four, else two; the same maths either way
+ * (src/sim/spectral.ts), only more passes.
+ */
+function spectralStepper(ctx: GLContext, params: SimParams, tri: FullscreenTriangle): SpectralStepper {
+  for (let fused = 3; ; fused--) {
+    try {
+      return new SpectralStepper(ctx, params, tri, STATE_BOUNDS, fused);
+    } catch (e) {
+      if (!(e instanceof FramebufferError) || fused <= 1) throw e;
+    }
+  }
+}
 
 /** A state target: the texture and the framebuffer that writes it. */
 class StateTarget implements StepTarget {
@@ -149,7 +165,7 @@ export class WaterSim {
     this.surfacePass = { target: this.surfaceFb, depth: false };
     this.stepper =
       waves === 'dispersive'
-        ? new SpectralStepper(ctx, params, tri, STATE_BOUNDS)
+        ? spectralStepper(ctx, params, tri)
         : new LocalStepper(ctx, params, tri, operator, displacementKernel(params.displacementSigmaCells), STATE_BOUNDS);
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks: CHUNKS });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
