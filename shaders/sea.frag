@@ -3,8 +3,9 @@
 // texture; mostly the sky's reflection weighted by Fresnel, a slight diffuse body colour, the
 // sun's glint, foam where the spray passes a threshold, and haze toward the horizon (its colour
 // and amount come per vertex). No branches: software rendering (SwiftShader) runs both sides of
-// a branch anyway, so work is saved only by not doing it. Every fragment makes four taps: the
-// sim's surface, two detail layers and the sky's reflection.
+// a branch anyway, so work is saved only by not doing it. On a glassy sea every fragment makes
+// four taps: the sim's surface, two detail layers and the sky's reflection; under a wind sea
+// (WIND_SEA 1) the drifting detail layer gives way to one tap per cascade (two to four).
 precision highp float;
 
 #include "tonemap.glsl"
