@@ -68,6 +68,8 @@ export class GpuBundle {
   /** The wake under the hull as last read (the real-time loop's reads arrive a frame or two late). */
   private readonly hullWake = new Float64Array(16);
   private readonly one = new Float64Array(1);
+  private readonly oneX = new Float64Array(1);
+  private readonly oneZ = new Float64Array(1);
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
   constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, windSea: WindSea, x = 0, z = 0) {
@@ -213,9 +215,11 @@ export class GpuBundle {
   wakeAt(x: number, z: number): number {
     if (this.lost || !this.built) return 0;
     this.one[0] = 0;
+    this.oneX[0] = x;
+    this.oneZ[0] = z;
     // As drawn: under a wind sea from the surface's mip level the sea's vertices use.
-    if (this.windSea.active) this.sim.heightsDrawn([x], [z], 1, drawnWakeLod(this.options.profile, this.params.cellSizeM), this.one);
-    else this.sim.heightsNow([x], [z], 1, this.one);
+    if (this.windSea.active) this.sim.heightsDrawn(this.oneX, this.oneZ, 1, drawnWakeLod(this.options.profile, this.params.cellSizeM), this.one);
+    else this.sim.heightsNow(this.oneX, this.oneZ, 1, this.one);
     return this.one[0]!;
   }
 

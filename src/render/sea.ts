@@ -186,14 +186,16 @@ export class SeaRenderer {
       this.seaTextures.update(this.windSea);
       // Each tile's texel (0,0) centre lies at world (0, 0): the origin's place in the tile, in doubles.
       const k = this.cascadeUniform;
-      this.windSea.cascades.forEach((c, i) => {
+      const cascades = this.windSea.cascades;
+      for (let i = 0; i < cascades.length; i++) {
+        const c = cascades[i]!;
         const half = 0.5 / c.n;
         k[i * 4] = (((ox / c.tileM) % 1) + 1) % 1 + half;
         k[i * 4 + 1] = (((oz / c.tileM) % 1) + 1) % 1 + half;
         k[i * 4 + 2] = 1 / c.tileM;
         // One level finer than the vertex spacing: geometry waves are ≥ 8 spacings long.
         k[i * 4 + 3] = Math.log2(c.cellM) + 1;
-      });
+      }
       p.texture('uSurfaceDrawn', gl.TEXTURE_2D, surface.texture).samplerObject('uSurfaceDrawn', surface.drawnSampler);
       p.vec4v('uCascade', k)
         .texture('uSeaDisp', gl.TEXTURE_2D_ARRAY, this.seaTextures.disp!.handle)
