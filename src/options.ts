@@ -52,9 +52,11 @@ export interface QualityProfile {
    */
   readonly seaPatch: number;
   /**
-   * The same with a wind sea (wind > 0): the grid then carries waves at least 8 of its finest
-   * spacings long as geometry (docs/physics.md, "The wind sea"), 8 m at 'low' with 1 m between
-   * vertices, and `seaHeightAt` matches the drawn surface near the eye.
+   * The same with a wind sea (wind > 0): the grid then carries waves at least 4 of its finest
+   * spacings long as geometry (`geoWavelengthM` in src/render/sea.ts), 8 m at 'low' (2 m
+   * between vertices) and 4 m above it, and `seaHeightAt` matches the drawn surface near the
+   * eye. Shorter waves only shade. 'low' keeps the calm grid: at 1 m the sea's vertices cost
+   * 8 ms a frame here whatever the resolution (BENCHMARKS.md, "The wind sea's cost").
    */
   readonly seaPatchWind: number;
   /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
@@ -63,7 +65,7 @@ export interface QualityProfile {
 }
 
 export const QUALITY_PROFILES: Readonly<Record<QualityProfile['name'], QualityProfile>> = {
-  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaPatchWind: 8, seaTriangleBudget: 6000, seaTriangleBudgetWind: 24000 },
+  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaPatchWind: 4, seaTriangleBudget: 6000, seaTriangleBudgetWind: 6000 },
   medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000 },
   high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000 },
 };

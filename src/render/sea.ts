@@ -40,12 +40,17 @@ export function drawnWakeLod(profile: QualityProfile, simCellM: number): number 
 }
 
 /**
- * The shortest wave (m) the sea grid draws as geometry: 8 of its finest spacings, where a
- * piecewise-linear surface is within 8 % of the wave's amplitude. Shorter waves only shade.
+ * The shortest wave (m) the sea grid draws as geometry: 4 of its finest spacings, and never
+ * under 4 m (8 m at 'low', 4 m above it). Between two vertices a piecewise-linear surface
+ * then misses at most 1 − cos(π/4) ≈ 29 % of such a wave's amplitude, a few millimetres for
+ * the short waves' amplitudes (seaHeightAt against the drawn surface is measured in
+ * tests/browser/wind-sea.spec.ts); longer waves come closer. Shorter waves only shade. Fewer
+ * would leave the height without the waves that set its period and the boat's roll (at 16 m,
+ * wind 8's zero up-crossing period came out 20 % long and the roll half of what it is).
  */
 export function geoWavelengthM(profile: QualityProfile): number {
   const cfg = seaGridConfig(profile.seaPatchWind);
-  return (8 * cfg.leafSizeM) / cfg.patch;
+  return Math.max(4, (4 * cfg.leafSizeM) / cfg.patch);
 }
 
 export class SeaRenderer {
@@ -193,7 +198,7 @@ export class SeaRenderer {
         k[i * 4] = (((ox / c.tileM) % 1) + 1) % 1 + half;
         k[i * 4 + 1] = (((oz / c.tileM) % 1) + 1) % 1 + half;
         k[i * 4 + 2] = 1 / c.tileM;
-        // One level finer than the vertex spacing: geometry waves are ≥ 8 spacings long.
+        // One level finer than the vertex spacing: geometry waves are ≥ 4 spacings long.
         k[i * 4 + 3] = Math.log2(c.cellM) + 1;
       }
       p.texture('uSurfaceDrawn', gl.TEXTURE_2D, surface.texture).samplerObject('uSurfaceDrawn', surface.drawnSampler);
