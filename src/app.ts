@@ -2,6 +2,7 @@ import { isSoftwareRenderer } from './gl/context.ts';
 import { GpuBundle } from './gpu.ts';
 import { createInputState } from './input/input-state.ts';
 import { Listeners, NOTICE_FADE_MS, Notices } from './listeners.ts';
+import { SLOW_MS } from './governor.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { progressNotice } from './model/load.ts';
@@ -100,6 +101,14 @@ export class Wakefield {
     }
     // Lost while the model loaded: the restore draws the first frame.
     if (!this.gpu.lost) this.renderFrame(1);
+    if (this.options.clock === 'realtime' && this.resolved.autoSim) {
+      try {
+        this.chooseSimSize();
+      } catch (e) {
+        this.fail(e);
+        throw e;
+      }
+    }
     if (this.options.clock === 'realtime') this.start();
   }
 
@@ -279,6 +288,44 @@ export class Wakefield {
       this.renderFrame(1);
     } catch (e) {
       this.fail(e);
+    }
+  }
+
+  /**
+   * Quality 'auto' measured before the first real-time frame (issue 16): the sim's steps are
+   * timed here, after their shaders compiled, and the size kept is the largest whose two steps
+   * (what a 30 fps frame runs) take at most half of the frame's time. A software renderer
+   * starts from AUTO_MIN_SIM_SIZE and tries the profile's size only where the measure says it
+   * fits (a sim twice the size is about 4.5 times the work); a GPU starts from the profile's
+   * size and halves it while it does not fit. Every size tried compiles its shaders now, while
+   * the page still says it is loading: in software rendering that takes seconds, and done in
+   * the drive it froze the picture (judgeAuto still steps down later if the frames say so).
+   */
+  private chooseSimSize(): void {
+    const { boat } = this.world;
+    const fits = (msPerStep: number): boolean => 2 * msPerStep <= SLOW_MS / 2;
+    const resize = (size: number): void => {
+      this.gpu.resizeSim(size, boat.x, boat.z);
+      this.resolved = { ...this.resolved, simSize: size, autoSim: size / 2 >= AUTO_MIN_SIM_SIZE };
+    };
+    const full = this.resolved.simSize;
+    if (isSoftwareRenderer(this.canvas.ownerDocument) && full > AUTO_MIN_SIM_SIZE) {
+      resize(AUTO_MIN_SIM_SIZE);
+      const ms = this.gpu.measureStep(boat.x, boat.z, boat.headingRad);
+      let size = AUTO_MIN_SIM_SIZE;
+      let predicted = ms;
+      while (size < full && fits(predicted * 4.5)) {
+        size *= 2;
+        predicted *= 4.5;
+      }
+      if (size === AUTO_MIN_SIM_SIZE) return;
+      resize(size);
+    }
+    for (;;) {
+      const ms = this.gpu.measureStep(boat.x, boat.z, boat.headingRad);
+      const size = this.resolved.simSize / 2;
+      if (fits(ms) || size < AUTO_MIN_SIM_SIZE || this.gpu.lost) return;
+      resize(size);
     }
   }
 

@@ -7,12 +7,14 @@
  * - Frames are judged over windows of about WINDOW_MS of wall time (their mean interval), so one
  *   hitch (a collection, a shader compile) changes nothing.
  * - A window slower than SLOW_MS: the render scale steps down by SCALE_STEP, to MIN_SCALE of the
- *   quality's own; at its floor, the time scale (simulated seconds per wall-clock second) steps
- *   down instead, to MIN_TIME_SCALE. Fewer steps a frame is what makes a frame cheaper when the
- *   step is the dear part (docs/performance.md). A window slower than twice SLOW_MS does both,
- *   two scale steps at once.
- * - A window faster than FAST_MS: the time scale steps back up first (the simulation at its own
- *   speed matters more than sharpness), then the render scale, each to 1.
+ *   quality's own. At its floor, a window slower than TIME_SLOW_MS (20 fps) steps the time scale
+ *   (simulated seconds per wall-clock second) down, to MIN_TIME_SCALE: fewer steps a frame is
+ *   what makes a frame cheaper when the step is the dear part (docs/performance.md), but slow
+ *   motion is a loss the user sees at once, so between 20 and 30 fps the sim keeps its speed.
+ *   A window slower than twice SLOW_MS (15 fps) does both, two scale steps at once.
+ * - A window faster than TIME_FAST_MS (25 fps) steps the time scale back up (the simulation at
+ *   its own speed matters more than sharpness); once it is 1, a window faster than FAST_MS
+ *   takes back the render scale, to 1.
  * - With the manual clock there is no governor: step(n) and its pictures are exact.
  */
 
@@ -22,12 +24,16 @@ export const TARGET_FRAME_MS = 1000 / 30;
 export const SLOW_MS = TARGET_FRAME_MS;
 /** A window faster than this takes something back: headroom for the step up to fit in. */
 export const FAST_MS = TARGET_FRAME_MS * 0.7;
+/** At the render scale's floor, a window slower than this slows the simulation: 20 fps. */
+export const TIME_SLOW_MS = 1000 / 20;
+/** A window faster than this speeds a slowed simulation back up: 25 fps. */
+export const TIME_FAST_MS = 1000 / 25;
 /** Wall time a judgement is made over. */
 export const WINDOW_MS = 250;
 /** One step of the render scale (pixels ×0.72 down, ×1.38 up). */
 export const SCALE_STEP = 0.85;
-/** The lowest render scale, relative to the quality's own (half the resolution on each axis). */
-export const MIN_SCALE = 0.5;
+/** The lowest render scale, relative to the quality's own (about a third of the resolution on each axis). */
+export const MIN_SCALE = 0.35;
 /**
  * One step of the time scale down, from the rate the simulation really ran at in the window
  * (the step cap may already have slowed it).
@@ -98,17 +104,20 @@ export class FrameGovernor {
     this.windowMs = this.windowFrames = this.windowSteps = 0;
     this.lastWindowMs = mean;
     const scaleBefore = this.scaleLevel;
+    const floor = SCALE_LEVELS.length - 1;
     if (mean > 2 * SLOW_MS) {
       // Far too slow (a dear step, a loaded machine): both at once, or the frames' own slowness
       // makes the way down take seconds.
-      this.scaleLevel = Math.min(SCALE_LEVELS.length - 1, this.scaleLevel + 2);
+      this.scaleLevel = Math.min(floor, this.scaleLevel + 2);
       this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
-    } else if (mean > SLOW_MS) {
-      if (this.scaleLevel < SCALE_LEVELS.length - 1) this.scaleLevel++;
-      else this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
-    } else if (mean < FAST_MS) {
-      if (this.time < 1) this.time = Math.min(1, this.time * TIME_STEP_UP);
-      else if (this.scaleLevel > 0) this.scaleLevel--;
+    } else if (mean > SLOW_MS && this.scaleLevel < floor) {
+      this.scaleLevel++;
+    } else if (mean > TIME_SLOW_MS) {
+      this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
+    } else if (this.time < 1) {
+      if (mean < TIME_FAST_MS) this.time = Math.min(1, this.time * TIME_STEP_UP);
+    } else if (mean < FAST_MS && this.scaleLevel > 0) {
+      this.scaleLevel--;
     }
     return this.scaleLevel !== scaleBefore;
   }

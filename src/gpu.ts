@@ -224,6 +224,34 @@ export class GpuBundle {
   }
 
   /**
+   * Wall-clock ms one sim step takes here, measured before the page shows its first real-time
+   * frame ('auto' quality, src/app.ts): one step first, waited for, so the renderer's shader
+   * compiles (seconds in software rendering) are not counted and are done before the drive
+   * starts, then the mean of `n` steps, waited for. The water is calm again afterwards.
+   * NaN while the context is lost.
+   */
+  measureStep(x: number, z: number, headingRad: number, n = 3): number {
+    if (this.lost || !this.built) return NaN;
+    const pose = { x, z, headingRad };
+    const { gl } = this.ctx;
+    const px = new Uint8Array(4);
+    const wait = (): void => {
+      // A read-back waits for every command before it: the surest finish WebGL has.
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      this.ctx.state.forget();
+    };
+    this.step(x, z, headingRad, pose);
+    wait();
+    const t0 = performance.now();
+    for (let i = 0; i < n; i++) this.step(x, z, headingRad, pose);
+    wait();
+    const ms = (performance.now() - t0) / n;
+    this.sim.reset(x, z);
+    return ms;
+  }
+
+  /**
    * Replaces the water with a calm one of `size` cells a side around (x, z), the rest kept:
    * 'auto' quality's step down when the first frames show the machine cannot run the sim
    * (src/app.ts). The old water's copy is of another size, so it is dropped.

@@ -23,6 +23,9 @@ interface Window_ {
   renderScale: number;
   timeScale: number;
   slowed: boolean;
+  /** The lowest render and time scale any frame of the window had. */
+  minRenderScale: number;
+  minTimeScale: number;
 }
 
 /** `ms` of the page's own frames: frame rate, most steps in a frame, the policy's state at the end. */
@@ -33,6 +36,8 @@ async function watch(page: Page, ms: number): Promise<Window_> {
     let steps = 0;
     let maxSteps = 0;
     let last = wf.stats.frames;
+    let minRenderScale = Infinity;
+    let minTimeScale = Infinity;
     const t0 = performance.now();
     await new Promise<void>((done) => {
       const tick = () => {
@@ -42,6 +47,8 @@ async function watch(page: Page, ms: number): Promise<Window_> {
           frames++;
           steps += s.stepsLastFrame;
           maxSteps = Math.max(maxSteps, s.stepsLastFrame);
+          minRenderScale = Math.min(minRenderScale, s.renderScale);
+          minTimeScale = Math.min(minTimeScale, s.timeScale);
         }
         if (performance.now() - t0 < ms) requestAnimationFrame(tick);
         else done();
@@ -49,7 +56,7 @@ async function watch(page: Page, ms: number): Promise<Window_> {
       requestAnimationFrame(tick);
     });
     const s = wf.stats;
-    return { fps: (frames * 1000) / (performance.now() - t0), frames, maxSteps, stepsPerFrame: steps / Math.max(1, frames), renderScale: s.renderScale, timeScale: s.timeScale, slowed: s.slowed };
+    return { fps: (frames * 1000) / (performance.now() - t0), frames, maxSteps, stepsPerFrame: steps / Math.max(1, frames), renderScale: s.renderScale, timeScale: s.timeScale, slowed: s.slowed, minRenderScale, minTimeScale };
   }, ms);
 }
 
@@ -73,8 +80,11 @@ test.describe('real-time loop under load', () => {
     await page.setViewportSize({ width: 1280, height: 720 });
     await open({ hud: false });
     await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1, rudder: 0.3 }));
-    // Settled on the machine as it is (its own load included), then what it holds.
-    await page.waitForTimeout(4000);
+    // Settled on the machine as it is (its own load included), past the seconds in which 'auto'
+    // may still halve the sim (src/app.ts): a machine that turns busy mid-drive. What it holds
+    // then is the worst any frame of two seconds had, since the policy moves about its target.
+    await page.waitForFunction(() => !window.wakefield!.options.autoSim, null, { timeout: 30_000 });
+    await page.waitForTimeout(6000);
     const before = await watch(page, 2000);
     const load = spinners();
     let busy: Window_;
@@ -84,15 +94,18 @@ test.describe('real-time loop under load', () => {
     } finally {
       for (const p of load) p.kill();
     }
-    const back = await within(page, 10_000, (s) => s.renderScale >= before.renderScale * 0.99 && s.timeScale >= before.timeScale * 0.99);
+    const back = await within(page, 10_000, (s) => s.renderScale >= before.minRenderScale * 0.99 && s.timeScale >= before.minTimeScale * 0.99);
     const after = await watch(page, 1000);
     console.log(`load ${loadavg()[0].toFixed(2)}; before ${JSON.stringify(before)}; busy ${JSON.stringify(busy)}; back in ${back} ms; after ${JSON.stringify(after)}`);
     expect(busy.fps, 'fps while busy').toBeGreaterThanOrEqual(15);
     expect(busy.maxSteps, 'most steps in a frame').toBeLessThanOrEqual(3);
-    // The policy at work, and stats says so: a lower render scale, and time slowed.
+    // The policy at work, and stats says so: a lower render scale, and below 20 fps time slowed
+    // (src/governor.ts: between 20 and 30 fps the simulation keeps its speed).
     expect(busy.renderScale).toBeLessThan(0.5);
-    expect(busy.slowed).toBe(true);
-    expect(busy.timeScale).toBeLessThan(1);
+    if (busy.fps < 20) {
+      expect(busy.slowed).toBe(true);
+      expect(busy.timeScale).toBeLessThan(1);
+    }
     expect(back, 'ms until back where it was before the load').toBeLessThan(10_000);
   });
 

@@ -1,5 +1,5 @@
 import { test, expect } from '@playwright/test';
-import { FAST_MS, FrameGovernor, MIN_SCALE, MIN_TIME_SCALE, SLOW_MS, WINDOW_MS } from '../../src/governor.ts';
+import { FAST_MS, FrameGovernor, MIN_SCALE, MIN_TIME_SCALE, SLOW_MS, TIME_FAST_MS, TIME_SLOW_MS, WINDOW_MS } from '../../src/governor.ts';
 import { STEP_SECONDS } from '../../src/loop.ts';
 
 /** Feeds `seconds` of frames of `ms` each, `steps` steps a frame; returns the scales seen after each. */
@@ -23,7 +23,8 @@ test('frames that hold 30 fps give nothing up', () => {
 
 test('slow frames lower the render scale first, then the time scale, to their floors and no further', () => {
   const g = new FrameGovernor();
-  const seen = run(g, SLOW_MS * 1.5, 20);
+  // 17 fps: slower than 20, not yet twice too slow.
+  const seen = run(g, (TIME_SLOW_MS + 2 * SLOW_MS) / 2, 20);
   const firstTime = seen.findIndex((s) => s.time < 1);
   expect(firstTime).toBeGreaterThan(0);
   expect(seen[firstTime - 1].scale).toBe(MIN_SCALE);
@@ -31,6 +32,23 @@ test('slow frames lower the render scale first, then the time scale, to their fl
   expect(g.timeScale).toBe(MIN_TIME_SCALE);
   expect(g.reduced).toBe(true);
   expect(Math.min(...seen.map((s) => s.scale))).toBe(MIN_SCALE);
+});
+
+test('between 20 and 30 fps only the render scale gives: the simulation keeps its own speed', () => {
+  const g = new FrameGovernor();
+  run(g, (SLOW_MS + TIME_SLOW_MS) / 2, 20);
+  expect(g.scale).toBe(MIN_SCALE);
+  expect(g.timeScale).toBe(1);
+});
+
+test('a slowed simulation takes its speed back above 25 fps, before any sharpness', () => {
+  const g = new FrameGovernor();
+  run(g, 200, 10, 3);
+  expect(g.timeScale).toBe(MIN_TIME_SCALE);
+  // 27 fps: fast enough for the sim's speed, not for the render scale.
+  run(g, (TIME_FAST_MS + SLOW_MS) / 2, 5);
+  expect(g.timeScale).toBe(1);
+  expect(g.scale).toBe(MIN_SCALE);
 });
 
 test('far too slow frames give up both at once, within a second or two', () => {
