@@ -1,4 +1,5 @@
 import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
+import { MIN_SCALE } from '../../src/governor.ts';
 
 test.describe('foundation', () => {
   test('the sky, looking up toward the sun', async ({ page, open }) => {
@@ -135,9 +136,9 @@ test.describe('foundation', () => {
     expect(r.last).toBeLessThanOrEqual(3);
     expect(r.steps / r.frames, 'steps per frame').toBeLessThanOrEqual(3);
     expect(r.slowed).toBe(true);
-    // The governor (src/governor.ts) gives up resolution first: down to half of medium's 0.75.
+    // The governor (src/governor.ts) gives up resolution first: down to MIN_SCALE of medium's 0.75.
     expect(r.scale).toBeLessThan(0.75);
-    expect(r.scale).toBeGreaterThanOrEqual(0.375);
+    expect(r.scale).toBeGreaterThanOrEqual(0.75 * MIN_SCALE - 1e-9);
   });
 
   test('the canvas follows the window size, capped pixel ratio, at the quality scale', async ({ page, open }) => {
