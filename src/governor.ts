@@ -15,6 +15,15 @@
  * - A window faster than TIME_FAST_MS (25 fps) steps the time scale back up (the simulation at
  *   its own speed matters more than sharpness); once it is 1, a window faster than FAST_MS
  *   takes back the render scale, to 1.
+ * - A step down of the render scale that did not make the window after next (the next one has
+ *   the buffer's reallocation in it) at least 1 − NO_GAIN faster is taken back, and the scale stays at or above that level for LEARN_WINDOWS windows: where
+ *   the frame's cost does not follow its pixels (a software renderer whose vertices, steps and
+ *   presenting cost the same at any size), a blurrier picture buys nothing, and the time scale
+ *   answers instead. After that the scale may try again, since the load may have changed.
+ *   The other way, while frames hold between 20 fps and the rate that takes sharpness back, it
+ *   tries one step sharper every PROBE_WINDOWS windows and keeps it if frames got under 5 %
+ *   slower: the scale settles where the pixels begin to cost, not wherever the start-up's slow
+ *   frames (shader compiles) left it.
  * - With the manual clock there is no governor: step(n) and its pictures are exact.
  */
 
@@ -28,6 +37,12 @@ export const FAST_MS = TARGET_FRAME_MS * 0.7;
 export const TIME_SLOW_MS = 1000 / 20;
 /** A window faster than this speeds a slowed simulation back up: 25 fps. */
 export const TIME_FAST_MS = 1000 / 25;
+/** A step down of the render scale must make frames at least this much faster to be kept (×). */
+export const NO_GAIN = 0.95;
+/** Windows (of WINDOW_MS) a scale that bought nothing stays refused: 5 s. */
+export const LEARN_WINDOWS = 20;
+/** Windows between tries of a sharper scale while frames hold 20–43 fps: 2 s. */
+export const PROBE_WINDOWS = 8;
 /** Wall time a judgement is made over. */
 export const WINDOW_MS = 250;
 /** One step of the render scale (pixels ×0.72 down, ×1.38 up). */
@@ -66,6 +81,16 @@ export class FrameGovernor {
   private windowSteps = 0;
   /** Mean frame interval of the last finished window (ms), 0 before one. */
   lastWindowMs = 0;
+  /** The lowest scale level allowed now (a level below it bought nothing), and for how long. */
+  private floorLevel = SCALE_LEVELS.length - 1;
+  private floorWindows = 0;
+  /** The window mean before the last step down of the scale, to judge it by; 0: none pending. */
+  private downFromMs = 0;
+  /** The window after a step down is let pass (its first frame reallocates the buffer). */
+  private settling = false;
+  /** The window mean before a try of one step sharper; 0: none pending. Windows to the next try. */
+  private upFromMs = 0;
+  private probeWait = PROBE_WINDOWS;
 
   /** The render scale relative to the quality's own (MIN_SCALE..1). */
   get scale(): number {
@@ -104,20 +129,55 @@ export class FrameGovernor {
     this.windowMs = this.windowFrames = this.windowSteps = 0;
     this.lastWindowMs = mean;
     const scaleBefore = this.scaleLevel;
-    const floor = SCALE_LEVELS.length - 1;
+    if (this.floorWindows > 0 && --this.floorWindows === 0) this.floorLevel = SCALE_LEVELS.length - 1;
+    if (this.probeWait > 0) this.probeWait--;
+    if (this.settling) {
+      this.settling = false;
+      return false;
+    }
+    if (this.downFromMs > 0) {
+      const from = this.downFromMs;
+      this.downFromMs = 0;
+      if (mean > from * NO_GAIN) {
+        // The smaller picture was not faster: back up, and no lower for a while.
+        this.scaleLevel = Math.max(0, this.scaleLevel - 1);
+        this.floorLevel = this.scaleLevel;
+        this.floorWindows = LEARN_WINDOWS;
+        return this.scaleLevel !== scaleBefore;
+      }
+    }
+    if (this.upFromMs > 0) {
+      const from = this.upFromMs;
+      this.upFromMs = 0;
+      if (mean > from / NO_GAIN) {
+        // The sharper picture was dearer: back down, and no new try for a while.
+        this.scaleLevel = Math.min(SCALE_LEVELS.length - 1, this.scaleLevel + 1);
+        this.probeWait = LEARN_WINDOWS;
+        return this.scaleLevel !== scaleBefore;
+      }
+      this.probeWait = PROBE_WINDOWS;
+    }
+    const floor = this.floorLevel;
     if (mean > 2 * SLOW_MS) {
       // Far too slow (a dear step, a loaded machine): both at once, or the frames' own slowness
       // makes the way down take seconds.
-      this.scaleLevel = Math.min(floor, this.scaleLevel + 2);
+      const to = Math.max(this.scaleLevel, Math.min(floor, this.scaleLevel + 2));
+      if (to !== this.scaleLevel) this.stepDown(to, mean);
       this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
     } else if (mean > SLOW_MS && this.scaleLevel < floor) {
-      this.scaleLevel++;
+      this.stepDown(this.scaleLevel + 1, mean);
     } else if (mean > TIME_SLOW_MS) {
       this.time = Math.max(MIN_TIME_SCALE, Math.min(this.time, ran) * TIME_STEP);
     } else if (this.time < 1) {
       if (mean < TIME_FAST_MS) this.time = Math.min(1, this.time * TIME_STEP_UP);
     } else if (mean < FAST_MS && this.scaleLevel > 0) {
       this.scaleLevel--;
+    } else if (this.scaleLevel > 0 && this.probeWait === 0) {
+      // Slower than the frame rate that takes sharpness back, but no slower than 20 fps: try
+      // one step sharper, kept if it costs under 5 % (the pixels are not what costs).
+      this.scaleLevel--;
+      this.upFromMs = mean;
+      this.settling = true;
     }
     return this.scaleLevel !== scaleBefore;
   }
@@ -128,5 +188,17 @@ export class FrameGovernor {
     this.time = 1;
     this.windowMs = this.windowFrames = this.windowSteps = 0;
     this.lastWindowMs = 0;
+    this.floorLevel = SCALE_LEVELS.length - 1;
+    this.floorWindows = 0;
+    this.downFromMs = 0;
+    this.settling = false;
+    this.upFromMs = 0;
+    this.probeWait = PROBE_WINDOWS;
+  }
+
+  private stepDown(level: number, mean: number): void {
+    this.scaleLevel = level;
+    this.downFromMs = mean;
+    this.settling = true;
   }
 }

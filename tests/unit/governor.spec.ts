@@ -2,12 +2,20 @@ import { test, expect } from '@playwright/test';
 import { FAST_MS, FrameGovernor, MIN_SCALE, MIN_TIME_SCALE, SLOW_MS, TIME_FAST_MS, TIME_SLOW_MS, WINDOW_MS } from '../../src/governor.ts';
 import { STEP_SECONDS } from '../../src/loop.ts';
 
-/** Feeds `seconds` of frames of `ms` each, `steps` steps a frame; returns the scales seen after each. */
-function run(g: FrameGovernor, ms: number, seconds: number, steps = 1): { scale: number; time: number }[] {
+/** A loaded machine's frame, most of it the pixels': 230 ms at full scale, 55 at the floor. */
+const PIXEL_BOUND = (s: number): number => 30 + 200 * s * s;
+
+/**
+ * Feeds `seconds` of frames of `ms` each (or of what `ms` says for the scale now: a frame whose
+ * cost follows its pixels), `steps` steps a frame; returns the scales seen after each.
+ */
+function run(g: FrameGovernor, ms: number | ((scale: number) => number), seconds: number, steps = 1): { scale: number; time: number }[] {
   const seen = [];
-  for (let t = 0; t < seconds * 1000; t += ms) {
-    g.frame(ms, steps, STEP_SECONDS);
+  for (let t = 0; t < seconds * 1000; ) {
+    const dt = typeof ms === 'number' ? ms : ms(g.scale);
+    g.frame(dt, steps, STEP_SECONDS);
     seen.push({ scale: g.scale, time: g.timeScale });
+    t += dt;
   }
   return seen;
 }
@@ -21,39 +29,56 @@ test('frames that hold 30 fps give nothing up', () => {
   expect(g.reduced).toBe(false);
 });
 
-test('slow frames lower the render scale first, then the time scale, to their floors and no further', () => {
+test('slow frames lower the render scale while each step pays, and no lower', () => {
   const g = new FrameGovernor();
-  // 17 fps: slower than 20, not yet twice too slow.
-  const seen = run(g, (TIME_SLOW_MS + 2 * SLOW_MS) / 2, 20);
-  const firstTime = seen.findIndex((s) => s.time < 1);
-  expect(firstTime).toBeGreaterThan(0);
-  expect(seen[firstTime - 1].scale).toBe(MIN_SCALE);
-  expect(g.scale).toBe(MIN_SCALE);
+  // 65 ms at full scale, 25 of them the pixels': each step down pays less, and below about
+  // half the scale a step buys under 5 %.
+  run(g, (s) => 40 + 25 * s * s, 20);
+  expect(g.scale).toBeLessThan(0.7);
+  expect(g.scale).toBeGreaterThan(MIN_SCALE);
+  // Still faster than 20 fps: the simulation keeps its speed.
+  expect(g.timeScale).toBe(1);
+});
+
+test('a frame that does not follow its pixels keeps its sharpness; below 20 fps the time gives', () => {
+  const g = new FrameGovernor();
+  const seen = run(g, 60, 30);
   expect(g.timeScale).toBe(MIN_TIME_SCALE);
-  expect(g.reduced).toBe(true);
-  expect(Math.min(...seen.map((s) => s.scale))).toBe(MIN_SCALE);
+  // It tries a smaller picture now and then (the load may change), and takes it back at once.
+  const smaller = seen.filter((s) => s.scale < 1).length / seen.length;
+  expect(smaller).toBeLessThan(0.25);
+  expect(Math.min(...seen.map((s) => s.scale))).toBeGreaterThan(0.8);
 });
 
 test('between 20 and 30 fps only the render scale gives: the simulation keeps its own speed', () => {
   const g = new FrameGovernor();
-  run(g, (SLOW_MS + TIME_SLOW_MS) / 2, 20);
-  expect(g.scale).toBe(MIN_SCALE);
-  expect(g.timeScale).toBe(1);
+  // 42 ms (24 fps) at full scale, pixel-bound: the scale comes down to 30 fps; the time stays.
+  const seen = run(g, (s) => 10 + 32 * s * s, 20);
+  // Mostly one step down (33 ms); now and then a try of full sharpness, taken back.
+  expect(seen.filter((x) => x.scale < 1).length / seen.length).toBeGreaterThan(0.6);
+  expect(seen.every((x) => x.time === 1)).toBe(true);
+  // A frame of 24 fps that smaller pictures do not speed up: nothing is kept given up.
+  const h = new FrameGovernor();
+  run(h, (SLOW_MS + TIME_SLOW_MS) / 2, 10);
+  expect(h.timeScale).toBe(1);
 });
 
 test('a slowed simulation takes its speed back above 25 fps, before any sharpness', () => {
   const g = new FrameGovernor();
-  run(g, 200, 10, 3);
+  run(g, PIXEL_BOUND, 10, 3);
   expect(g.timeScale).toBe(MIN_TIME_SCALE);
-  // 27 fps: fast enough for the sim's speed, not for the render scale.
-  run(g, (TIME_FAST_MS + SLOW_MS) / 2, 5);
+  // 27 fps, whatever the scale: fast enough for the sim's speed; sharpness only by tries, and
+  // only once the speed is back.
+  const seen = run(g, (TIME_FAST_MS + SLOW_MS) / 2, 5);
   expect(g.timeScale).toBe(1);
-  expect(g.scale).toBe(MIN_SCALE);
+  const sharper = seen.findIndex((x) => x.scale > MIN_SCALE);
+  expect(sharper).toBeGreaterThan(0);
+  expect(seen.slice(0, sharper + 1).every((x, i) => i < sharper || x.time === 1)).toBe(true);
 });
 
 test('far too slow frames give up both at once, within a second or two', () => {
   const g = new FrameGovernor();
-  run(g, 150, 1.5, 3);
+  run(g, (s) => 20 + 150 * s * s, 1.5, 3);
   expect(g.scale).toBeLessThan(0.75);
   expect(g.timeScale).toBeLessThan(1);
 });
@@ -69,7 +94,7 @@ test('the time scale steps down from the rate the simulation really ran at', () 
 
 test('fast frames take back the time scale first, then the render scale: full within 10 s', () => {
   const g = new FrameGovernor();
-  run(g, 200, 10, 3);
+  run(g, PIXEL_BOUND, 10, 3);
   expect(g.scale).toBe(MIN_SCALE);
   expect(g.timeScale).toBe(MIN_TIME_SCALE);
   const seen = run(g, 1000 / 60, 10);
