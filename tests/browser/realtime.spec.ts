@@ -76,6 +76,38 @@ test.describe('real-time loop under load', () => {
   // Spinners on both cores: nothing else of this file may run beside it.
   test.setTimeout(120_000);
 
+  test("'auto' chooses its sim before ready: the drive never freezes for a new sim's shaders", async ({ page, open }) => {
+    // A new sim's first step compiles its shaders, about 3 s in software rendering; 'auto' used
+    // to halve the sim 3 s into the drive, and the picture froze (src/app.ts, chooseSimSize).
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await open({ hud: false });
+    const r = await page.evaluate(async () => {
+      const wf = window.wakefield!;
+      const size = wf.options.simSize;
+      wf.setBoat({ throttle: 1, rudder: 0.3 });
+      let last = performance.now();
+      let longest = 0;
+      let frames = 0;
+      const t0 = last;
+      await new Promise<void>((done) => {
+        const tick = () => {
+          const now = performance.now();
+          longest = Math.max(longest, now - last);
+          last = now;
+          frames++;
+          if (now - t0 < 8000) requestAnimationFrame(tick);
+          else done();
+        };
+        requestAnimationFrame(tick);
+      });
+      return { sizeAtReady: size, sizeAfter: wf.options.simSize, longest, frames };
+    });
+    console.log(`'auto' at ready: sim ${r.sizeAtReady}², after 8 s ${r.sizeAfter}²; longest frame ${r.longest.toFixed(0)} ms of ${r.frames}`);
+    // The size chosen at ready is the one the drive keeps (on this machine 128², the floor).
+    expect(r.sizeAfter).toBe(r.sizeAtReady);
+    expect(r.longest, 'the longest frame of the first 8 s (ms)').toBeLessThan(1000);
+  });
+
   test('the default page at 1280×720 holds 15 fps on a busy machine, at most three steps a frame, says so, and comes back', async ({ page, open }) => {
     await page.setViewportSize({ width: 1280, height: 720 });
     await open({ hud: false });
