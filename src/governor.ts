@@ -16,8 +16,9 @@
  *   its own speed matters more than sharpness); once it is 1, a window faster than FAST_MS
  *   takes back the render scale, to 1.
  * - A step down of the render scale that did not make the window after next (the next one has
- *   the buffer's reallocation in it) at least 1 − NO_GAIN faster is taken back, and the scale stays at or above that level for LEARN_WINDOWS windows: where
- *   the frame's cost does not follow its pixels (a software renderer whose vertices, steps and
+ *   the buffer's reallocation in it) at least 1 − NO_GAIN faster is taken back by one step, and
+ *   the scale stays at or above that level for LEARN_WINDOWS windows: where the frame's cost
+ *   does not follow its pixels (a software renderer whose vertices, steps and
  *   presenting cost the same at any size), a blurrier picture buys nothing, and the time scale
  *   answers instead. After that the scale may try again, since the load may have changed.
  *   The other way, while frames hold between 20 fps and the rate that takes sharpness back, it
@@ -47,7 +48,7 @@ export const PROBE_WINDOWS = 8;
 export const WINDOW_MS = 250;
 /** One step of the render scale (pixels ×0.72 down, ×1.38 up). */
 export const SCALE_STEP = 0.85;
-/** The lowest render scale, relative to the quality's own (about a third of the resolution on each axis). */
+/** The lowest render scale, relative to the quality's own (about a third of each axis). */
 export const MIN_SCALE = 0.35;
 /**
  * One step of the time scale down, from the rate the simulation really ran at in the window
