@@ -2,10 +2,10 @@
 // The sea's shading: normals from the simulation per fragment plus fine ripples from the detail
 // texture; mostly the sky's reflection weighted by Fresnel, a slight diffuse body colour, the
 // sun's glint, foam where the spray passes a threshold, and haze toward the horizon (its colour
-// and amount come per vertex). No branches: software rendering (SwiftShader) runs both sides of
-// a branch anyway, so work is saved only by not doing it. On a glassy sea every fragment makes
-// four taps: the sim's surface, two detail layers and the sky's reflection; under a wind sea
-// (WIND_SEA 1) the drifting detail layer gives way to one tap per cascade (two to four).
+// and amount come per vertex). Every fragment makes four taps (software rendering pays per tap,
+// docs/performance.md): the sim's surface, two detail layers and the sky's reflection on a
+// glassy sea; under a wind sea (WIND_SEA 1) the drifting detail layer gives way to one tap of
+// the finest cascades' sum, the longer cascades' slopes coming per vertex (src/render/sea.ts).
 precision highp float;
 
 #include "tonemap.glsl"
@@ -22,12 +22,20 @@ uniform float uDetailTileM;  // metres per detail tile; the render origin is a w
 uniform float uTime;         // simulation seconds
 uniform float uFoamThreshold;
 #if WIND_SEA
-// The wind sea's slopes and whitecaps per cascade (sea.vert has the layout of uCascade).
+// The wind sea's slopes and whitecaps (src/render/sea.ts): the longest cascades' per vertex
+// (vWindSlope), cascades uVertexCascades…uCascades−1 with a tap each (sea.vert has the layout
+// of uCascade), and the finest one or two in one tap of their sum (uSeaSum: its tile's place
+// and 1 / tile in uSum, as uCascade's).
 uniform highp sampler2DArray uSeaSlope;
 uniform vec4 uCascade[4];
+uniform highp int uVertexCascades;  // highp: sea.vert declares it too (ints are highp there)
 uniform int uCascades;
+uniform sampler2D uSeaSum;    // bytes: 127 is zero, 0 and 254 ∓uSumRange (slopes, compression)
+uniform vec4 uSum;
+uniform vec2 uSumRange;
 uniform vec2 uWhitecap;      // the summed compression where whitecaps start, and where they are full
 in vec2 vRest;
+in vec3 vWindSlope;
 #endif
 
 in vec3 vPos;
@@ -79,14 +87,15 @@ void main() {
   // The wind sea's slopes from every cascade (mip-mapped: far away, averaged), and whitecaps
   // where their summed compression nears a fold (src/sea/wind-sea.ts); the still fine layer
   // adds the ripples shorter than any cascade.
-  float squeeze = 0.0;
+  vec3 ws = vWindSlope + (texture(uSeaSum, uSum.xy + vRest * uSum.z).xyz * (255.0 / 127.0) - 1.0) * uSumRange.xxy;
   for (int c = 0; c < 4; c++) {
     if (c >= uCascades) break;
+    if (c < uVertexCascades) continue;
     vec4 k = uCascade[c];
-    vec3 s = texture(uSeaSlope, vec3(k.xy + vRest * k.z, float(c))).xyz;
-    slope += s.xy;
-    squeeze += s.z;
+    ws += texture(uSeaSlope, vec3(k.xy + vRest * k.z, float(c))).xyz;
   }
+  slope += ws.xy;
+  float squeeze = ws.z;
   whitecap = smoothstep(uWhitecap.x, uWhitecap.y, squeeze);
   slope += (fine.rg * 2.0 - 1.0) * 0.05;
 #else

@@ -31,12 +31,15 @@ uniform float uSimEdgeCells; // cells over which the sim calms its border (its s
 // The wind sea's cascades: layer c of uSeaDisp holds (Dx, h, Dz) over a tile; uCascade[c] is
 // (u, v of the render origin in the tile, 1 / tile (1/m), log2 of the tile's cell (m)).
 uniform highp sampler2DArray uSeaDisp;
+uniform highp sampler2DArray uSeaSlope;  // (∂h/∂x, ∂h/∂z, compression, 0), as sea.frag reads it
 uniform vec4 uCascade[4];
 uniform int uGeoCascades;
+uniform int uVertexCascades;  // the first cascades, whose waves are long enough to shade per vertex
 uniform vec2 uLod;           // the grid's finest spacing (m), and spacing per metre of distance
 uniform float uWakeLod;      // the surface's mip level the wake is drawn from (src/render/sea.ts)
 uniform sampler2D uSurfaceDrawn; // the same texture through a trilinear sampler object (its mips)
 out vec2 vRest;              // where the surface point rests before the chop, relative to the origin
+out vec3 vWindSlope;         // the long cascades' slopes and compression (src/render/sea.ts)
 #endif
 
 uniform sampler2D uSkyDome;  // the sky's upper hemisphere (sky-dome.glsl)
@@ -81,11 +84,18 @@ void main() {
   // full tile (the surface seaHeightAt reads), farther its waves averaged, not aliased.
   float lodSpacing = max(uLod.x, distance(vec3(pos.x, 0.0, pos.y), uEyeRel) * uLod.y);
   vec3 d = vec3(0.0);
+  vec3 ws = vec3(0.0);
   for (int c = 0; c < 4; c++) {
-    if (c >= uGeoCascades) break;
+    if (c >= uGeoCascades && c >= uVertexCascades) break;
     vec4 k = uCascade[c];
-    d += textureLod(uSeaDisp, vec3(k.xy + pos * k.z, float(c)), max(0.0, log2(lodSpacing) - k.w)).xyz;
+    vec3 uvl = vec3(k.xy + pos * k.z, float(c));
+    float lod = max(0.0, log2(lodSpacing) - k.w);
+    if (c < uGeoCascades) d += textureLod(uSeaDisp, uvl, lod).xyz;
+    // The longest waves' slopes, at their geometry's level: one filtered tap per vertex instead
+    // of one per fragment (a software renderer pays about 4 ms a frame for each, sea.frag).
+    if (c < uVertexCascades) ws += textureLod(uSeaSlope, uvl, lod).xyz;
   }
+  vWindSlope = ws;
   pos += d.xz;
   sea = d.y;
 #endif

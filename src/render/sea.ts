@@ -12,6 +12,7 @@ import type { Scene } from '../world/scene.ts';
 import { makeDetailTexels } from './detail-texture.ts';
 import { WHITECAP_RAMP, whitecapThreshold, type WindSea } from '../sea/wind-sea.ts';
 import { WindSeaTextures } from './wind-sea-textures.ts';
+import { vertexSlopeCascades } from './wind-sea-shading.ts';
 import { createSelection, patchIndices, seaGridConfig, selectSea, type SeaGridConfig, type SeaSelection } from './sea-grid.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 
@@ -75,6 +76,7 @@ export class SeaRenderer {
   private readonly windSea: WindSea;
   private readonly seaTextures: WindSeaTextures;
   private readonly cascadeUniform = new Float32Array(16);
+  private readonly sumUniform = new Float32Array(4);
 
   private readonly debugSurface: number;
 
@@ -127,7 +129,10 @@ export class SeaRenderer {
       mipmaps: 'nearest-level',
       data: makeDetailTexels(DETAIL_SIZE, seed),
     });
-    this.seaTextures = new WindSeaTextures(ctx, windSea);
+    // Cascades 0…v−1 shade per vertex, v…sumFrom−1 with a tap each per fragment (none at wind
+    // 5 and up), and the finest one or two in one tap of their sum.
+    const vertexCascades = vertexSlopeCascades(windSea, this.cfg);
+    this.seaTextures = new WindSeaTextures(ctx, windSea, Math.max(vertexCascades, windSea.cascades.length - 2));
     this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS, defines: { WIND_SEA: windSea.active ? 1 : 0, MAX_SPLIT_NODES: this.cfg.maxSplitNodes, DEBUG_SURFACE: debugSurface } });
     const p = this.program.use();
     const leafSpacing = this.cfg.leafSizeM / n;
@@ -135,7 +140,8 @@ export class SeaRenderer {
     // factor × leaf size) leaf spacings (sea-grid.ts): the finest that level can be.
     p.vec2('uLod', leafSpacing, leafSpacing / (this.cfg.morphStart * this.cfg.rangeFactor * this.cfg.leafSizeM))
       .float('uWakeLod', wakeLod)
-      .int('uCascades', windSea.cascades.length)
+      .int('uVertexCascades', vertexCascades)
+      .int('uCascades', this.seaTextures.sumFrom)
       .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length)
       .vec2('uWhitecap', whitecapThreshold(windSea.spec.windMps), whitecapThreshold(windSea.spec.windMps) + WHITECAP_RAMP);
     p.float('uPatch', n)
@@ -174,6 +180,8 @@ export class SeaRenderer {
     mat4.multiply(this.viewProjRel, view.proj, this.viewRel);
 
     const d = surface;
+    // Its uploads and the sum's pass first: that pass binds its own target and program.
+    if (this.windSea.active) this.seaTextures.update(this.windSea);
     this.ctx.state.apply(SEA_PASS);
     const p = this.program.use();
     p.mat4('uViewProjRel', this.viewProjRel)
@@ -188,7 +196,6 @@ export class SeaRenderer {
       .texture('uSkyDome', gl.TEXTURE_2D, skyDome);
     if (this.debugSurface) p.vec2('uOriginMod', ((ox % 256) + 256) % 256, ((oz % 256) + 256) % 256);
     if (this.windSea.active) {
-      this.seaTextures.update(this.windSea);
       // Each tile's texel (0,0) centre lies at world (0, 0): the origin's place in the tile, in doubles.
       const k = this.cascadeUniform;
       const cascades = this.windSea.cascades;
@@ -201,10 +208,20 @@ export class SeaRenderer {
         // One level finer than the vertex spacing: geometry waves are ≥ 4 spacings long.
         k[i * 4 + 3] = Math.log2(c.cellM) + 1;
       }
+      // The sum's tile is its first cascade's, its texel (0,0) centre at world (0, 0) too.
+      const sumTile = cascades[this.seaTextures.sumFrom]!.tileM;
+      const sumHalf = 0.5 / this.seaTextures.sum!.width;
+      const u = this.sumUniform;
+      u[0] = (((ox / sumTile) % 1) + 1) % 1 + sumHalf;
+      u[1] = (((oz / sumTile) % 1) + 1) % 1 + sumHalf;
+      u[2] = 1 / sumTile;
       p.texture('uSurfaceDrawn', gl.TEXTURE_2D, surface.texture).samplerObject('uSurfaceDrawn', surface.drawnSampler);
       p.vec4v('uCascade', k)
         .texture('uSeaDisp', gl.TEXTURE_2D_ARRAY, this.seaTextures.disp!.handle)
-        .texture('uSeaSlope', gl.TEXTURE_2D_ARRAY, this.seaTextures.slope!.handle);
+        .texture('uSeaSlope', gl.TEXTURE_2D_ARRAY, this.seaTextures.slope!.handle)
+        .vec4v('uSum', u)
+        .vec2('uSumRange', this.seaTextures.sumRange[0]!, this.seaTextures.sumRange[1]!)
+        .texture('uSeaSum', gl.TEXTURE_2D, this.seaTextures.sum!.handle);
     }
 
     if (sel.nodeCount > 0) {

@@ -40,6 +40,13 @@ export const CASCADE_CELLS = 64;
 const CELLS_PER_SHORTEST = 4;
 /** Each cascade's tile is the next larger one's over this (not a simple ratio: tiles never line up). */
 export const TILE_RATIO = 4.3;
+/**
+ * But the finest tile is exactly the one before it over this: the two then repeat together
+ * every larger tile, and the sea's fragments read both from one texture of their sum
+ * (src/render/wind-sea-textures.ts, one filtered tap instead of two). The larger cascades,
+ * of other ratios, keep the whole from repeating.
+ */
+export const FINEST_RATIO = 4;
 /** The largest tile is this many peak wavelengths: the peak then falls on the boundary between the two largest cascades. */
 const TOP_TILE_PEAKS = 16;
 /** Cascades stop once one reaches waves this short (m), or at MAX_CASCADES. */
@@ -120,6 +127,7 @@ export function cascadeTiles(windMps: number): number[] {
   while (tiles.length < MAX_CASCADES && tiles[tiles.length - 1]! / (CASCADE_CELLS / CELLS_PER_SHORTEST) > SHORTEST_M) {
     tiles.push(tiles[tiles.length - 1]! / TILE_RATIO);
   }
+  if (tiles.length > 1) tiles[tiles.length - 1] = tiles[tiles.length - 2]! / FINEST_RATIO;
   return tiles;
 }
 
@@ -128,6 +136,8 @@ export class Cascade {
   readonly tileM: number;
   readonly n: number;
   readonly cellM: number;
+  /** Its shortest wavelength (m). */
+  readonly shortestM: number;
   /** Whether any of its waves are drawn as geometry (else it only shades). */
   readonly geometry: boolean;
   /** Active modes: grid index, kx, kz, ω, the two travelling components (A e^{−iωt} + B e^{iωt}). */
@@ -166,6 +176,7 @@ export class Cascade {
     this.tileM = tileM;
     this.n = n;
     this.cellM = tileM / n;
+    this.shortestM = (2 * Math.PI) / kHi;
     const dk = (2 * Math.PI) / tileM;
     const rnd = mulberry32(seed);
     // Amplitude and phase of every wave vector on the grid, Nyquist lines left out (they have

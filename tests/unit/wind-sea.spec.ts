@@ -1,6 +1,10 @@
 import { test, expect } from '@playwright/test';
 import { Fft2 } from '../../src/sea/fft.ts';
-import { cascadeTiles, GRAVITY, pmPeak, WindSea, windToward } from '../../src/sea/wind-sea.ts';
+import { cascadeTiles, FINEST_RATIO, GRAVITY, pmPeak, WindSea, windToward } from '../../src/sea/wind-sea.ts';
+import { sumFinest } from '../../src/render/wind-sea-textures.ts';
+import { VERTEX_SLOPE_SPACINGS, vertexSlopeCascades } from '../../src/render/wind-sea-shading.ts';
+import { seaGridConfig } from '../../src/render/sea-grid.ts';
+import { QUALITY_PROFILES } from '../../src/options.ts';
 
 // The wind sea's statistics against Pierson–Moskowitz's closed forms (docs/physics.md, "The
 // wind sea"): Hs ≈ 0.21·U²/g, Tp ≈ 0.73·U, Tz ≈ 0.71·Tp. Bounds as issue 15 sets them (±20 %).
@@ -51,11 +55,16 @@ test('wind 0 is no sea at all; the compass is as the options say', () => {
   expect(Math.abs(z90)).toBeLessThan(1e-9);
 });
 
-test('the cascades: largest tile 16 peak wavelengths, each 4.3 times the next, at most four', () => {
+test('the cascades: largest tile 16 peak wavelengths, each 4.3 times the next but the finest exactly 4, at most four', () => {
   expect(cascadeTiles(0)).toEqual([]);
-  const t8 = cascadeTiles(8);
-  expect(t8[0]).toBeCloseTo(16 * pmPeak(8).wavelengthM, 6);
-  for (let i = 1; i < t8.length; i++) expect(t8[i - 1]! / t8[i]!).toBeCloseTo(4.3, 9);
+  for (const u of [3, 5, 8, 15, 25]) {
+    const t = cascadeTiles(u);
+    expect(t[0]).toBeCloseTo(16 * pmPeak(u).wavelengthM, 6);
+    expect(t.length).toBeGreaterThanOrEqual(2);
+    for (let i = 1; i < t.length - 1; i++) expect(t[i - 1]! / t[i]!).toBeCloseTo(4.3, 9);
+    // Exactly: the sum texture of the two finest repeats with the larger of them.
+    expect(t[t.length - 2]! / t[t.length - 1]!).toBe(4);
+  }
   expect(cascadeTiles(25).length).toBe(4);
 });
 
@@ -140,4 +149,52 @@ test('the same seed gives the same sea; another seed another', () => {
   a.update(4); b.update(4); c.update(4);
   expect(a.heightAt(10, 20)).toBe(b.heightAt(10, 20));
   expect(a.heightAt(10, 20)).not.toBe(c.heightAt(10, 20));
+});
+
+// The sea's fragments read the finest two cascades' slopes from one texture of their sum
+// (src/render/wind-sea-textures.ts): texel p of the sum is the larger tile bilinearly at world
+// p·L/(4n) plus the finer tile's texel p mod n, as bytes over the stated range.
+test('the sum of the two finest cascades: each texel the larger tile blended plus the finer, within a byte', () => {
+  const s = sea(5);
+  s.update(3.25, true);
+  const [coarse, fine] = s.cascades.slice(-2) as [typeof s.cascades[0], typeof s.cascades[0]];
+  expect(coarse.tileM / fine.tileM).toBe(FINEST_RATIO);
+  const n = coarse.n, size = n * FINEST_RATIO;
+  const range = (ch: number[]) => [coarse, fine].reduce((a, c) => a + Math.max(...Array.from({ length: n * n }, (_, p) => Math.max(...ch.map((k) => Math.abs(c.slope[p * 4 + k]!))))), 0);
+  const slopeRange = range([0, 1]), squeezeRange = range([2]);
+  const bytes = sumFinest(coarse.slope, fine.slope, n, slopeRange, squeezeRange, new Uint8Array(size * size * 4));
+  let worst = 0;
+  for (let j = 0; j < size; j += 7) {
+    for (let i = 0; i < size; i += 5) {
+      // World (x, z) of the texel, in the larger tile's cells: between cells ⌊u⌋ and ⌊u⌋ + 1.
+      const u = i / FINEST_RATIO, v = j / FINEST_RATIO;
+      const i0 = Math.floor(u), j0 = Math.floor(v), fu = u - i0, fv = v - j0;
+      const at = (ii: number, jj: number, ch: number) => coarse.slope[(((jj % n) * n) + (ii % n)) * 4 + ch]!;
+      for (let ch = 0; ch < 3; ch++) {
+        const big = (at(i0, j0, ch) * (1 - fu) + at(i0 + 1, j0, ch) * fu) * (1 - fv) + (at(i0, j0 + 1, ch) * (1 - fu) + at(i0 + 1, j0 + 1, ch) * fu) * fv;
+        const want = big + fine.slope[((j % n) * n + (i % n)) * 4 + ch]!;
+        const r = ch < 2 ? slopeRange : squeezeRange;
+        const got = ((bytes[(j * size + i) * 4 + ch]! - 127) / 127) * r;
+        // Half a byte's step, and float32's rounding.
+        worst = Math.max(worst, Math.abs(got - want) / (r / 254));
+      }
+    }
+  }
+  expect(worst).toBeLessThanOrEqual(1.001);
+  // The slopes are resolved: a byte's step is well under the field's spread.
+  expect(slopeRange / 127).toBeLessThan(0.01);
+});
+
+test('which cascades shade per vertex on the 2 m grid: those whose shortest wave is 6 spacings or more, never the finest', () => {
+  const cfg = seaGridConfig(QUALITY_PROFILES.low.seaPatchWind);
+  const spacing = cfg.leafSizeM / cfg.patch;
+  expect(spacing).toBe(2);
+  for (const u of [1, 3, 5, 8, 15, 25]) {
+    const s = sea(u);
+    const v = vertexSlopeCascades(s, cfg);
+    expect(v).toBeLessThan(Math.max(1, s.cascades.length));
+    s.cascades.forEach((c, i) => expect(i < v).toBe(c.shortestM >= VERTEX_SLOPE_SPACINGS * spacing && i < s.cascades.length - 1));
+  }
+  expect(vertexSlopeCascades(sea(5), cfg)).toBe(1);
+  expect(vertexSlopeCascades(sea(8), cfg)).toBe(2);
 });
