@@ -129,8 +129,8 @@ export class SeaRenderer {
       mipmaps: 'nearest-level',
       data: makeDetailTexels(DETAIL_SIZE, seed),
     });
-    // Cascades 0…v−1 shade per vertex, v…sumFrom−1 with a tap each per fragment (none at wind
-    // 5 and up), and the finest one or two in one tap of their sum.
+    // Cascades 0…v−1 shade per vertex, v…sumFrom−1 with a tap each per fragment (none from
+    // wind 4 up), and the finest one or two in one tap of their sum.
     const vertexCascades = vertexSlopeCascades(windSea, this.cfg);
     this.seaTextures = new WindSeaTextures(ctx, windSea, Math.max(vertexCascades, windSea.cascades.length - 2));
     this.program = new Program(ctx, { vert: SHADERS.seaVert, frag: SHADERS.seaFrag, chunks: CHUNKS, defines: { WIND_SEA: windSea.active ? 1 : 0, MAX_SPLIT_NODES: this.cfg.maxSplitNodes, DEBUG_SURFACE: debugSurface } });
@@ -180,7 +180,7 @@ export class SeaRenderer {
     mat4.multiply(this.viewProjRel, view.proj, this.viewRel);
 
     const d = surface;
-    // Its uploads and the sum's pass first: that pass binds its own target and program.
+    // The wind sea's uploads first: they bind textures of their own.
     if (this.windSea.active) this.seaTextures.update(this.windSea);
     this.ctx.state.apply(SEA_PASS);
     const p = this.program.use();
