@@ -87,9 +87,9 @@ export class WindSeaTextures {
     // The range: the two fields' bounds added (the bilinear blend stays within the larger's).
     const ranges = this.sumRange;
     ranges[0] = ranges[1] = 1e-6;
-    for (const c of fine ? [coarse, fine] : [coarse]) {
+    for (let layer = this.sumFrom; layer < sea.cascades.length; layer++) {
       let sm = 0, cm = 0;
-      const f = c.slope;
+      const f = sea.cascades[layer]!.slope;
       for (let p = 0; p < f.length; p += 4) {
         const x = Math.abs(f[p]!), z = Math.abs(f[p + 1]!), q = Math.abs(f[p + 2]!);
         if (x > sm) sm = x;
