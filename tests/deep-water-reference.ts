@@ -72,7 +72,15 @@ export function cauchyPoissonField(o: { size: number; cellSizeM: number; amplitu
  * μ a small damping rate (1/s) that stands for the radiation condition (waves trail the source)
  * and keeps what leaves the periodic domain behind from coming back in ahead.
  *
- * `forcing: 'displacement'` forces the water as the sim's step does instead (shaders/sim-step.frag):
+ * This is the dispersive step's hull (docs/physics.md, "The dispersive step"): it keeps w = h + d
+ * and adds the change of d to w, so w' = v + d', v' = −g|k|·w, which is h'' = −g|k|·h − g|k|·d for
+ * h = w − d: the pressure g·d. Behind the hull (d = 0) what readWater reports is this h. To hold
+ * the sim to it as its grid carries it, `footprint: 'cell'` takes d as the step does (the mean of
+ * four sub-samples a cell) and `shortWave` adds the step's extra decay of waves under 4 cells, so
+ * μ becomes μ(k) = dampingPerS + shortWaveDecay(|k|) (the step's amplitude decay is half its
+ * dampingPerS, src/sim/params.ts).
+ *
+ * `forcing: 'displacement'` forces the water as the springs' step does instead (shaders/sim-step.frag):
  * the hull's depth d pushes the surface down and hands the volume to the cells around through
  * the 5×5 kernel K, an imposed displacement q = K∗d − d carried along with the hull. With
  * h' = v + q', v' = −g|k|·h − 2μv, a mode answers as
@@ -88,13 +96,24 @@ export function steadyWakeField(o: {
   dampingPerS: number;
   boatJ: number;
   forcing?: 'pressure' | 'displacement';
+  /** 'cell': the depth averaged over four sub-samples a cell, as the dispersive step takes it. */
+  footprint?: 'point' | 'cell';
+  /** Extra amplitude decay (1/s) of the short waves, as the dispersive step's (see shortWaveDecay). */
+  shortWave?: { fromK: number; ratePerS: number };
 }): { field: ReferenceField; boat: Pose } {
-  const { size: n, cellSizeM: dx, speedMps: U, dampingPerS: mu } = o;
+  const { size: n, cellSizeM: dx, speedMps: U } = o;
   const displacement = o.forcing === 'displacement';
   const bi = n / 2, bj = o.boatJ;
   const depth = new Float64Array(n * n);
   // Heading 0: forward is −z, starboard +x.
-  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) depth[j * n + i] = hullDepth(o.hull, -(j - bj) * dx, (i - bi) * dx);
+  const q = o.footprint === 'cell' ? [-0.25 * dx, 0.25 * dx] : [0];
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i < n; i++) {
+      let s = 0;
+      for (const a of q) for (const b of q) s += hullDepth(o.hull, -(j - bj) * dx + a, (i - bi) * dx + b);
+      depth[j * n + i] = s / (q.length * q.length);
+    }
+  }
   // The forcing's field: g·d (pressure over density) or q = K∗d − d (displacement).
   const pr = new Float64Array(n * n), pi = new Float64Array(n * n);
   if (displacement) {
@@ -118,6 +137,7 @@ export function steadyWakeField(o: {
       const k = j * n + i;
       const kk = Math.hypot(waveNumber(i, n, dx), kz);
       if (kk === 0) continue;
+      const mu = o.dampingPerS + (o.shortWave ? shortWaveDecay(kk, o.shortWave.fromK, o.shortWave.ratePerS) : 0);
       // numerator / (a + ib): −kk·P̂, or q̂·s(s + 2μ) = q̂·(−U²kz² + 2iμU·kz)
       const a = G * kk - U * U * kz * kz, b = 2 * mu * U * kz;
       const den = a * a + b * b;
@@ -134,4 +154,14 @@ export function steadyWakeField(o: {
   fft2(vr, vi, n, true);
   const field: ReferenceField = { size: n, cellSizeM: dx, originX: -bi * dx, originZ: -bj * dx, height: Float32Array.from(hr), velocity: Float32Array.from(vr) };
   return { field, boat: { x: 0, z: 0, headingRad: 0 } };
+}
+
+/**
+ * The dispersive step's extra amplitude decay of a wave of wavenumber k (src/sim/spectral-grid.ts,
+ * rotationTable): none up to fromK (a wave 4 cells long), rising as the square of (k − fromK)/fromK
+ * to ratePerS at twice fromK (2 cells).
+ */
+export function shortWaveDecay(k: number, fromK: number, ratePerS: number): number {
+  const over = Math.min(Math.max((k - fromK) / fromK, 0), 1);
+  return ratePerS * over * over;
 }

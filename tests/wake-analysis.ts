@@ -507,6 +507,53 @@ export function energyIn(f: WaterField, boat: Pose, region: BoatRegion): EnergyR
   return { energy: pot + kin, potential: pot, kinetic: kin, cells };
 }
 
+export interface WakeMatch {
+  /** Σ a·b / √(Σ a² · Σ b²) over the samples: 1 for the same pattern at any scale, 0 for unrelated. */
+  correlation: number;
+  /** √(Σ (a − b)² / Σ b²): how far a is from b, relative to b. */
+  relativeRms: number;
+  /** The rms heights of a and b (m), and the samples both had. */
+  rmsAM: number;
+  rmsBM: number;
+  samples: number;
+}
+
+/**
+ * Two wakes compared point by point in their boats' frames: field a behind boat a against field b
+ * behind boat b, sampled (bilinear) on the same boat-frame grid over a region (along −toM …
+ * −fromM, across ±halfWidthM, every stepM, default a quarter of a's cell), each kept `marginM`
+ * from its own domain's edge. Boats at different sub-cell positions compare fairly.
+ */
+export function compareWakes(
+  a: WaterField,
+  boatA: Pose,
+  b: WaterField,
+  boatB: Pose,
+  region: BoatRegion & { stepM?: number; marginAM?: number; marginBM?: number },
+): WakeMatch {
+  const step = region.stepM ?? a.cellSizeM / 4;
+  let aa = 0, bb = 0, ab = 0, dd = 0, samples = 0;
+  for (let along = region.alongFromM; along <= region.alongToM + 1e-9; along += step) {
+    for (let y = -region.halfWidthM; y <= region.halfWidthM + 1e-9; y += step) {
+      const pa = boatToWorld(boatA, along, y), pb = boatToWorld(boatB, along, y);
+      const ha = sampleHeight(a, pa.x, pa.z, region.marginAM ?? 0), hb = sampleHeight(b, pb.x, pb.z, region.marginBM ?? 0);
+      if (!Number.isFinite(ha) || !Number.isFinite(hb)) continue;
+      aa += ha * ha;
+      bb += hb * hb;
+      ab += ha * hb;
+      dd += (ha - hb) ** 2;
+      samples++;
+    }
+  }
+  return {
+    correlation: aa > 0 && bb > 0 ? ab / Math.sqrt(aa * bb) : Number.NaN,
+    relativeRms: bb > 0 ? Math.sqrt(dd / bb) : Number.NaN,
+    rmsAM: samples ? Math.sqrt(aa / samples) : Number.NaN,
+    rmsBM: samples ? Math.sqrt(bb / samples) : Number.NaN,
+    samples,
+  };
+}
+
 export interface RadialProfile {
   /** Each bin's mean radius (m) and mean height (m), and how many cells it holds. */
   r: number[];

@@ -10,6 +10,7 @@
  */
 import {
   KELVIN_DEG,
+  compareWakes,
   crestSpacingAlongTrack,
   energyIn,
   largestAmplitudeAngle,
@@ -19,6 +20,10 @@ import {
   type Pose,
   type WaterField,
 } from './wake-analysis.ts';
+import { steadyWakeField } from './deep-water-reference.ts';
+import type { HullShape } from '../src/sim/hull.ts';
+import { defaultSimParams } from '../src/sim/params.ts';
+import { shortWaveK } from '../src/sim/spectral-grid.ts';
 
 export const PLAN = {
   /** The sim's size for the wakes and rings: 512 cells of 0.5 m, 256 m across (128 m behind the boat). */
@@ -40,10 +45,24 @@ export const PLAN = {
     fromM: 20,
     toM: 60,
     threshold: 0.05,
+    /**
+     * Issue 14's bound. Exact linear theory for the dispersive step's own hull reaches wider than
+     * it this near the bow at 3–9 m/s (the unit tests record it), so the 5 % edge is held to the
+     * larger of this and that solution's edge + edgeSlackDeg, and the edge's slope (which does not
+     * depend on where the apex is put) to this.
+     */
     maxDeg: 22,
+    edgeSlackDeg: 2,
     maxAngleDeg: 80,
     /** The Kelvin test's speeds are checked too. */
     speeds: [2, 6],
+    /**
+     * The sim's wake against exact linear theory's, point by point over this region (behind the
+     * bow, across the track): the same pattern (correlation) and the same heights (rms
+     * difference relative to theory's). Measured (2026-12-16): 0.986 and 0.17 at 2 m/s, 0.998
+     * and 0.07 at 6 m/s.
+     */
+    match: { fromM: 20, toM: 60, halfWidthM: 40, minCorrelation: 0.95, maxRelativeRms: 0.3 },
   },
   transverse: {
     /** From fromM behind the stern over this many expected wavelengths. */
@@ -142,6 +161,37 @@ export function measureCalmAhead(f: WaterField, boat: Pose) {
   const ahead = energyIn(f, boat, PLAN.calmAhead.ahead);
   const behind = energyIn(f, boat, PLAN.calmAhead.behind);
   return { ahead, behind, ratio: behind.energy > 0 ? ahead.energy / behind.energy : Number.POSITIVE_INFINITY };
+}
+
+/**
+ * Exact linear theory's steady wake for the dispersive step's hull at U, as its grid carries it
+ * (tests/deep-water-reference.ts: the pressure source, taken over each cell as the step does,
+ * damped as the step damps), on a 512 m square with the boat 100 m from its edge ahead.
+ */
+export function dispersiveReference(speedMps: number, hull: HullShape): { field: WaterField; boat: Pose } {
+  const p = defaultSimParams(PLAN.simSize);
+  return steadyWakeField({
+    size: 1024,
+    cellSizeM: p.cellSizeM,
+    speedMps,
+    hull,
+    boatJ: 200,
+    dampingPerS: 0.5 * p.dampingPerS,
+    forcing: 'pressure',
+    footprint: 'cell',
+    shortWave: { fromK: shortWaveK(p), ratePerS: p.shortWaveDampingPerS },
+  });
+}
+
+/** The sim's wake behind `boat` against a reference's behind `refBoat`, over PLAN.wedge.match's region. */
+export function measureWakeMatch(f: WaterField, boat: Pose, ref: { field: WaterField; boat: Pose }, hullHalfLengthM: number, marginM: number) {
+  const m = PLAN.wedge.match;
+  return compareWakes(f, boat, ref.field, ref.boat, {
+    alongFromM: hullHalfLengthM - m.toM,
+    alongToM: hullHalfLengthM - m.fromM,
+    halfWidthM: m.halfWidthM,
+    marginAM: marginM,
+  });
 }
 
 /** The dispersion test's figures at t seconds for a hump let go at `centre`. */

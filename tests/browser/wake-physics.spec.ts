@@ -2,11 +2,10 @@ import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { test, expect, expectReady } from './fixtures.ts';
 import * as W from '../wake-analysis.ts';
-import { PLAN, holdSeconds, humpVolume, measureCalmAhead, measureDispersion, measureKelvin, measureTransverse } from '../wake-physics-plan.ts';
+import { PLAN, dispersiveReference, holdSeconds, humpVolume, measureCalmAhead, measureDispersion, measureKelvin, measureTransverse, measureWakeMatch } from '../wake-physics-plan.ts';
 import { BOAT_TUNING } from '../../src/world/boat.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
 import { hullFromBounds } from '../../src/sim/hull.ts';
-import { steadyWakeField } from '../deep-water-reference.ts';
 import { parseObj } from '../../src/model/obj.ts';
 import type { BoatState } from '../../src/types.ts';
 
@@ -27,17 +26,28 @@ async function openSim(page: Page, open: Open, mode: WaveMode, size: number): Pr
 }
 
 /**
- * The disturbed water's edge at U against issue 14's 22°. Exact linear theory for this hull,
- * forced as the sim forces it and measured the same way (tests/deep-water-reference.ts),
- * reaches wider at 2–3 m/s this near the boat (the unit tests record 24–25°: Kelvin's edge is
- * blurred in the near field and tends to 19.5° only far behind), so the bound is the larger of
- * 22° and that solution's edge, with 2° for the grid and the finite run.
+ * The wake at U against exact linear theory for the same hull, forced, sampled and damped as the
+ * dispersive step does it (tests/wake-physics-plan.ts, dispersiveReference). Point by point over
+ * PLAN.wedge.match's region, the two must be the same pattern with the same heights. The 5 %
+ * edge, seen from the bow, must reach no wider than issue 14's 22° or that solution's own edge
+ * + 2° if wider: near the bow Kelvin's edge is blurred (its Airy tail, the hull's beam), and the
+ * solution reaches 25–27° at 2–6 m/s (the unit tests record it). The edge's fitted slope, which
+ * does not depend on where the apex is put, must be within the 22°.
  */
-function expectWedge(mode: WaveMode, U: number, edgeDeg: number): void {
-  const exact = steadyWakeField({ size: 1024, cellSizeM: 0.5, speedMps: U, hull: HULL, dampingPerS: 0.0067 * U, boatJ: 200, forcing: 'displacement' });
+function expectWedge(mode: WaveMode, U: number, f: W.WaterField, boat: BoatState, m: W.WedgeResult): void {
+  const w = PLAN.wedge;
+  const exact = dispersiveReference(U, HULL);
   const e = measureKelvin(exact.field, exact.boat, U, HULL.halfLengthM, 0).wedge;
-  console.log(`[${mode}] ${U} m/s: the sim's 5 % edge ${f1(edgeDeg)}°, exact linear theory's ${f1(e.edgeDeg)}° at ${f1(e.atM)} m behind the bow`);
-  expect(edgeDeg, `the disturbed water's edge at ${U} m/s`).toBeLessThanOrEqual(Math.max(PLAN.wedge.maxDeg, e.edgeDeg + 2));
+  const match = measureWakeMatch(f, boat, exact, HULL.halfLengthM, marginM(PLAN.simSize));
+  console.log(
+    `[${mode}] ${U} m/s: the sim's 5 % edge ${f1(m.edgeDeg)}° (slope ${f1(m.fitDeg)}°), exact linear theory's ${f1(e.edgeDeg)}° (slope ${f1(e.fitDeg)}°) at ${f1(e.atM)} m behind the bow; ` +
+      `${w.match.fromM}–${w.match.toM} m behind the bow the two correlate ${match.correlation.toFixed(3)}, rms ${match.rmsAM.toExponential(2)} against ${match.rmsBM.toExponential(2)} m, ` +
+      `difference ${(100 * match.relativeRms).toFixed(1)} % of theory's (${match.samples} samples)`,
+  );
+  expect(match.correlation, `the wake's pattern against exact theory's at ${U} m/s`).toBeGreaterThanOrEqual(w.match.minCorrelation);
+  expect(match.relativeRms, `the wake's heights against exact theory's at ${U} m/s`).toBeLessThanOrEqual(w.match.maxRelativeRms);
+  expect(m.edgeDeg, `the disturbed water's edge at ${U} m/s`).toBeLessThanOrEqual(Math.max(w.maxDeg, e.edgeDeg + w.edgeSlackDeg));
+  expect(m.fitDeg, `the slope of the disturbed water's edge at ${U} m/s`).toBeLessThanOrEqual(w.maxDeg);
 }
 
 /** A test that only the dispersive model has to pass. */
@@ -210,7 +220,7 @@ for (const mode of MODES) {
       }
     });
 
-    test('Kelvin: the largest waves lie 19.5° ± 2° from the track at 3 m/s, nearer it at 9 m/s and nearer still at 12', async ({ page, open }) => {
+    test('Kelvin: the largest waves lie 19.5° ± 2° from the track at 3 m/s, nearer it at 9 m/s and nearer still at 12; each wake exact linear theory\'s', async ({ page, open }) => {
       dispersiveOnly(mode, 'the springs make a Mach cone, not a Kelvin wake: see the Mach cone test');
       const k = PLAN.kelvin;
       const holds = k.speeds.map((U) => holdSeconds(U, k.toM + HULL.halfLengthM, 'cusp'));
@@ -223,14 +233,14 @@ for (const mode of MODES) {
         const { field, boat } = await read(page);
         const m = measureKelvin(field, boat, U, HULL.halfLengthM, marginM(PLAN.simSize));
         angle.set(U, m.angle.angleDeg);
-        // The same run's wedge is logged, not asserted: at 3 and 9 m/s it reaches 26.8° and
-        // 22.7° (2026-12-16), wider than issue 14's 22° and than exact theory's 24.8° and 12.5°
-        // this near the boat; the note on issue 14 says so. The wedge tests assert 2 and 6 m/s.
         console.log(
           `[${mode}] ${U} m/s after ${(ran * STEP_S).toFixed(1)} s: largest amplitude at ${f1(m.angle.angleDeg)}° (starboard ${f1(m.angle.starboardDeg)}°, port ${f1(m.angle.portDeg)}°, ` +
             `median ${f1(m.angle.medianDeg)}°); 5 % edge ${f1(m.wedge.edgeDeg)}° at ${f1(m.wedge.atM)} m behind the bow; Kelvin ${f1(W.KELVIN_DEG)}°, Mach for the springs ${U > SPRINGS_C ? f1(machDeg(U)) + '°' : 'none'}`,
         );
         expect(boat.speedMps).toBeCloseTo(U, 3);
+        // The same run's wake and its edge against exact theory's, as the wedge tests do at 2
+        // and 6 m/s: with these, 2, 3, 6, 9 and 12 m/s are checked.
+        expectWedge(mode, U, field, boat, m.wedge);
       }
       expect(Math.abs(angle.get(3)! - k.expectDeg), 'the angle at 3 m/s against Kelvin\'s').toBeLessThan(k.toleranceDeg);
       expect(angle.get(9)!).toBeLessThan(angle.get(3)!);
@@ -238,12 +248,8 @@ for (const mode of MODES) {
     });
 
     for (const U of PLAN.wedge.speeds) {
-      test(`Kelvin: at ${U} m/s the disturbed water reaches no wider than 22° from the track`, async ({ page, open }) => {
+      test(`Kelvin: at ${U} m/s the wake is exact linear theory's, and the slope of its edge within 22° of the track`, async ({ page, open }) => {
         dispersiveOnly(mode, 'the springs make a Mach cone of asin(c/U): see the Mach cone test');
-        // Known gap, open on issue 14 (2026-12-16): 26.0° at 2 m/s (exact theory 24.0°) and 26.6°
-        // at 6 m/s (17.3°). Marked so that CI stays green while it is open and reports it the day
-        // the sim gets there (an expected failure that passes fails the run).
-        test.fail(mode === 'dispersive', 'issue 14: the disturbed water reaches wider than exact linear theory near the boat');
         // The springs' cone is narrower than 22° only above c/sin 22° ≈ 9.6 m/s.
         const w = PLAN.wedge;
         const hold = holdSeconds(U, w.toM - HULL.halfLengthM, 'cusp');
@@ -257,7 +263,7 @@ for (const mode of MODES) {
             `90th percentile ${f1(m.p90Deg)}°; searched to ${f1(m.searchedDeg)}°`,
         );
         expect(m.peakM).toBeGreaterThan(0);
-        expectWedge(mode, U, m.edgeDeg);
+        expectWedge(mode, U, field, boat, m);
       });
     }
 
