@@ -36,8 +36,11 @@ uniform vec4 uCascade[4];
 uniform int uGeoCascades;
 uniform int uVertexCascades;  // the first cascades, whose waves are long enough to shade per vertex
 uniform vec2 uLod;           // the grid's finest spacing (m), and spacing per metre of distance
-uniform float uWakeLod;      // the surface's mip level the wake is drawn from (src/render/sea.ts)
-uniform sampler2D uSurfaceDrawn; // the same texture through a trilinear sampler object (its mips)
+// The wake smoothed to the grid's spacing (src/sim/drawn-wake.ts): two box-filtered levels of
+// the surface's height, blended by uWakeBlend, as a trilinear tap at drawnWakeLod would give it.
+uniform sampler2D uWakeFine;
+uniform sampler2D uWakeCoarse;
+uniform float uWakeBlend;
 out vec2 vRest;              // where the surface point rests before the chop, relative to the origin
 out vec3 vWindSlope;         // the long cascades' slopes and compression (src/render/sea.ts)
 #endif
@@ -102,7 +105,7 @@ void main() {
   vec2 uv = ((pos - uSimOffset) / uSimCell + 0.5) / uSimSize;
   float fade = simFade(uv);
 #if WIND_SEA
-  float h = sea + (fade > 0.0 ? textureLod(uSurfaceDrawn, uv, uWakeLod).r * fade : 0.0);
+  float h = sea + (fade > 0.0 ? mix(textureLod(uWakeFine, uv, 0.0).r, textureLod(uWakeCoarse, uv, 0.0).r, uWakeBlend) * fade : 0.0);
 #else
   float h = fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0;
 #endif

@@ -7,13 +7,16 @@
 precision highp float;
 precision highp int;
 
-// DRAWN 1: uState is the surface texture instead (R height), sampled at mip level uLod with
-// its own filtering, as the sea's vertices sample it under a wind sea (shaders/sea.vert).
+// DRAWN 1: uState and uCoarse are the drawn wake instead (src/sim/drawn-wake.ts, R height),
+// blended by uBlend, as the sea's vertices sample it under a wind sea (shaders/sea.vert); uCells
+// is the domain's size in cells.
 uniform highp sampler2D uState;
 uniform vec2 uPoints[16];
 uniform float uEdgeCells;
 #if DRAWN
-uniform float uLod;
+uniform highp sampler2D uCoarse;
+uniform float uBlend;
+uniform float uCells;
 #endif
 
 out vec4 outProbe;
@@ -24,17 +27,18 @@ vec2 hv(ivec2 p, ivec2 n) {
 
 void main() {
   int i = int(gl_FragCoord.x);
-  ivec2 n = textureSize(uState, 0);
   vec2 p = uPoints[i];
 #if DRAWN
   {
-    vec2 uv = (p + 0.5) / vec2(n);
-    vec2 e = min(uv, 1.0 - uv) * vec2(n);
+    vec2 uv = (p + 0.5) / uCells;
+    vec2 e = min(uv, 1.0 - uv) * uCells;
     float fade = smoothstep(0.0, uEdgeCells, min(e.x, e.y));
-    outProbe = vec4(textureLod(uState, uv, uLod).r * fade, 0.0, 0.0, 0.0);
+    float h = mix(textureLod(uState, uv, 0.0).r, textureLod(uCoarse, uv, 0.0).r, uBlend);
+    outProbe = vec4(h * fade, 0.0, 0.0, 0.0);
     return;
   }
 #endif
+  ivec2 n = textureSize(uState, 0);
   vec2 f = floor(p);
   vec2 t = p - f;
   ivec2 q = ivec2(f);

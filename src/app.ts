@@ -268,9 +268,14 @@ export class Wakefield {
     if (n > 0) gpu.takeHullSample(probes, this.options.clock === 'manual');
     for (let i = 0; i < n; i++) {
       this.stepTimeS = (this.statsState.simSteps + 1) * STEP_SECONDS;
-      world.step(input, STEP_SECONDS, this.sampleWater);
-      this.statsState.simSteps++;
+      // The wake's step needs only where the boat went, so it is sent to the GPU before the
+      // boat rides: the wind sea's fields under the hull are made on the CPU while the GPU runs
+      // it, the same numbers as in the other order (docs/performance.md, "The drawn wake, and
+      // the wind sea's CPU work beside the sim").
+      world.move(input, STEP_SECONDS);
       if (!gpu.lost) gpu.step(world.boat.x, world.boat.z, world.boat.headingRad, world.prev);
+      world.ride(STEP_SECONDS, this.sampleWater);
+      this.statsState.simSteps++;
     }
     if (n > 0) {
       // The wake under the hull where it is now, for the next batch (without waiting).

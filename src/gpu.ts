@@ -107,13 +107,18 @@ export class GpuBundle {
 
 
   /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
+  /** Under a wind sea, the surface's mip level the sea's vertices draw the wake at; else null. */
+  private drawnLod(): number | null {
+    return this.windSea.active ? drawnWakeLod(this.options.profile, this.params.cellSizeM) : null;
+  }
+
   private build(): void {
     try {
       // No timer queries in software rendering: figures not usable, and a cost to each frame.
       this.timer = new GpuTimer(this.ctx, !isSoftwareRenderer(this.canvas.ownerDocument));
       this.tri = new FullscreenTriangle(this.ctx);
-      // Under a wind sea the wake is drawn smoothed from the surface's mip chain (src/render/sea.ts).
-      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.windSea.active);
+      // Under a wind sea the wake is drawn smoothed (src/sim/drawn-wake.ts, src/render/sea.ts).
+      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.drawnLod());
       this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri, this.windSea);
       if (this.mesh) this.renderer.setBoatMesh(this.mesh);
       if (this.hull) this.sim.hull = this.hull;
@@ -182,6 +187,9 @@ export class GpuBundle {
     this.timer.begin('sim');
     this.sim.step(x, z, headingRad, prev.x, prev.z, prev.headingRad);
     this.timer.end();
+    // Sent now, the step runs on the GPU while the CPU makes the wind sea under the hull (the
+    // caller's next work); unflushed, it would wait in the command buffer for the batch's end.
+    if (this.windSea.active) this.ctx.gl.flush();
   }
 
   /**
@@ -217,9 +225,8 @@ export class GpuBundle {
     this.one[0] = 0;
     this.oneX[0] = x;
     this.oneZ[0] = z;
-    // As drawn: under a wind sea from the surface's mip level the sea's vertices use.
-    if (this.windSea.active) this.sim.heightsDrawn(this.oneX, this.oneZ, 1, drawnWakeLod(this.options.profile, this.params.cellSizeM), this.one);
-    else this.sim.heightsNow(this.oneX, this.oneZ, 1, this.one);
+    // As drawn: under a wind sea smoothed as the sea's vertices draw it.
+    this.sim.heightsDrawn(this.oneX, this.oneZ, 1, this.one);
     return this.one[0]!;
   }
 
@@ -263,7 +270,7 @@ export class GpuBundle {
     clearTimeout(this.copyTimer);
     this.copyTimer = undefined;
     if (!this.built) return;
-    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.windSea.active);
+    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.drawnLod());
     this.sim.dispose();
     this.sim = sim;
     this.renderer.surface = sim.view;

@@ -8,6 +8,7 @@ import simStepFrag from '../shaders/sim-step.frag?raw';
 import simSurfaceFrag from '../shaders/sim-surface.frag?raw';
 import simDebugFrag from '../shaders/sim-debug.frag?raw';
 import simProbeFrag from '../shaders/sim-probe.frag?raw';
+import simDrawnFrag from '../shaders/sim-drawn.frag?raw';
 import seaVert from '../shaders/sea.vert?raw';
 import seaFrag from '../shaders/sea.frag?raw';
 import boatVert from '../shaders/boat.vert?raw';
@@ -40,6 +41,7 @@ export const SHADERS = {
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),
   simDebugFrag: file('sim-debug.frag', simDebugFrag),
   simProbeFrag: file('sim-probe.frag', simProbeFrag),
+  simDrawnFrag: file('sim-drawn.frag', simDrawnFrag),
   fftFrag: file('fft.frag', fftFrag),
   spectralRotateFrag: file('spectral-rotate.frag', spectralRotateFrag),
   spectralPostFrag: file('spectral-post.frag', spectralPostFrag),

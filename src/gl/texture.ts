@@ -27,6 +27,7 @@ export function formatName(gl: WebGL2RenderingContext, internalFormat: number): 
     case gl.RGBA16F: return 'RGBA16F';
     case gl.RGBA8: return 'RGBA8';
     case gl.R32F: return 'R32F';
+    case gl.R16F: return 'R16F';
     case gl.RG16F: return 'RG16F';
     case gl.DEPTH_COMPONENT24: return 'DEPTH_COMPONENT24';
     case gl.DEPTH_COMPONENT16: return 'DEPTH_COMPONENT16';

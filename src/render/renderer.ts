@@ -13,7 +13,7 @@ import * as mat4 from '../math/mat4.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import { BoatRenderer } from './boat.ts';
 import type { BoatPose } from '../world/world.ts';
-import { drawnWakeLod, SeaRenderer } from './sea.ts';
+import { SeaRenderer } from './sea.ts';
 import { SkyRenderer } from './sky.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 
@@ -59,7 +59,7 @@ export class Renderer {
     this.sky = new SkyRenderer(ctx, scene, options.profile.skyFaceSize);
     this.windSea = windSea;
     this.debugSurface = options.debug === 'surface-xz' ? 1 : options.debug === 'surface-y' ? 2 : 0;
-    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea, this.debugSurface, windSea.active ? drawnWakeLod(options.profile, surface.cellSizeM) : 0);
+    this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea, this.debugSurface);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
   }
 

@@ -30,10 +30,10 @@ const SEA_PASS: PassState = {};
 const WAKE_MAX_M = 1.5;
 
 /**
- * Under a wind sea, the mip level of the sim's surface texture the wake is drawn from: half a
- * level past the one whose cell is the grid's finest spacing, so the wake's geometry holds the
- * waves the grid can draw and `seaHeightAt` (which samples the same level) is what is drawn;
- * the fragments shade with every cell.
+ * Under a wind sea, the mip level of the sim's surface texture the wake is drawn at (made by
+ * src/sim/drawn-wake.ts): half a level past the one whose cell is the grid's finest spacing, so
+ * the wake's geometry holds the waves the grid can draw and `seaHeightAt` (which samples the
+ * same textures) is what is drawn; the fragments shade with every cell.
  */
 export function drawnWakeLod(profile: QualityProfile, simCellM: number): number {
   const cfg = seaGridConfig(profile.seaPatchWind);
@@ -81,7 +81,7 @@ export class SeaRenderer {
   private readonly debugSurface: number;
 
   /** `debugSurface`: 0 the sea; 1 or 2 its positions (debug=surface-xz, surface-y: src/types.ts). */
-  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea, debugSurface = 0, wakeLod = 0) {
+  constructor(ctx: GLContext, scene: Scene, profile: QualityProfile, seed: number, windSea: WindSea, debugSurface = 0) {
     this.debugSurface = debugSurface;
     this.ctx = ctx;
     this.windSea = windSea;
@@ -139,7 +139,6 @@ export class SeaRenderer {
     // A vertex at distance d lies on a level whose spacing is about d / (morph start × range
     // factor × leaf size) leaf spacings (sea-grid.ts): the finest that level can be.
     p.vec2('uLod', leafSpacing, leafSpacing / (this.cfg.morphStart * this.cfg.rangeFactor * this.cfg.leafSizeM))
-      .float('uWakeLod', wakeLod)
       .int('uVertexCascades', vertexCascades)
       .int('uCascades', this.seaTextures.sumFrom)
       .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length)
@@ -215,7 +214,10 @@ export class SeaRenderer {
       u[0] = (((ox / sumTile) % 1) + 1) % 1 + sumHalf;
       u[1] = (((oz / sumTile) % 1) + 1) % 1 + sumHalf;
       u[2] = 1 / sumTile;
-      p.texture('uSurfaceDrawn', gl.TEXTURE_2D, surface.texture).samplerObject('uSurfaceDrawn', surface.drawnSampler);
+      const drawn = surface.drawn;
+      p.texture('uWakeFine', gl.TEXTURE_2D, drawn ? drawn.fine : null)
+        .texture('uWakeCoarse', gl.TEXTURE_2D, drawn ? drawn.coarse : null)
+        .float('uWakeBlend', drawn ? drawn.blend : 0);
       p.vec4v('uCascade', k)
         .texture('uSeaDisp', gl.TEXTURE_2D_ARRAY, this.seaTextures.disp!.handle)
         .texture('uSeaSlope', gl.TEXTURE_2D_ARRAY, this.seaTextures.slope!.handle)
@@ -238,7 +240,6 @@ export class SeaRenderer {
       gl.drawElements(gl.TRIANGLES, sel.splitIndexCount, gl.UNSIGNED_SHORT, 0);
     }
     gl.bindVertexArray(null);
-    if (this.windSea.active) p.samplerObject('uSurfaceDrawn', null);
   }
 
   dispose(): void {

@@ -6,6 +6,7 @@ import { AsyncReadback } from '../gl/readback.ts';
 import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
+import type { DrawnWakeView } from './drawn-wake.ts';
 
 /** Points one probe draws at most (shaders/sim-probe.frag's uPoints). */
 export const PROBE_MAX = 16;
@@ -26,7 +27,7 @@ export class WaterProbe {
   private readonly fb: Framebuffer;
   private readonly pass: PassState;
   private readonly program: Program;
-  /** The same samples from the surface texture at a mip level (DRAWN 1). */
+  /** The same samples from the drawn wake (DRAWN 1). */
   private readonly drawnProgram: Program;
   private readonly readback: AsyncReadback;
   private readonly points = new Float32Array(PROBE_MAX * 2);
@@ -60,7 +61,7 @@ export class WaterProbe {
   }
 
   /** Sets the points (texel coordinates of `state`, at most PROBE_MAX) and draws their samples. */
-  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod = -1, sampler: WebGLSampler | null = null): void {
+  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, drawn: { view: DrawnWakeView; cells: number } | null = null): void {
     const { gl } = this.ctx;
     const n = Math.min(count, PROBE_MAX);
     for (let i = 0; i < PROBE_MAX; i++) {
@@ -68,25 +69,32 @@ export class WaterProbe {
       this.points[i * 2 + 1] = i < n ? zs[i]! : 0;
     }
     this.ctx.state.apply(this.pass);
-    if (lod < 0) this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
-    else this.drawnProgram.use().texture('uState', gl.TEXTURE_2D, state).samplerObject('uState', sampler).vec2v('uPoints', this.points).float('uLod', lod);
+    if (!drawn) this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
+    else {
+      this.drawnProgram
+        .use()
+        .texture('uState', gl.TEXTURE_2D, drawn.view.fine)
+        .texture('uCoarse', gl.TEXTURE_2D, drawn.view.coarse)
+        .float('uBlend', drawn.view.blend)
+        .float('uCells', drawn.cells)
+        .vec2v('uPoints', this.points);
+    }
     this.tri.draw();
-    if (lod >= 0) this.drawnProgram.samplerObject('uState', null);
   }
 
   /** Samples now and waits for the answer (into `values`). */
   read(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
-    return this.readNow(state, xs, zs, count, -1);
+    return this.readNow(state, xs, zs, count, null);
   }
 
-  /** Samples the surface texture at mip level `lod`, filtered as the sea's vertices sample it, and waits. */
-  readDrawn(surface: WebGLTexture | null, sampler: WebGLSampler | null, lod: number, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
-    return this.readNow(surface, xs, zs, count, lod, sampler);
+  /** Samples the drawn wake of a `cells`-wide domain, as the sea's vertices sample it, and waits. */
+  readDrawn(view: DrawnWakeView, cells: number, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
+    return this.readNow(null, xs, zs, count, { view, cells });
   }
 
-  private readNow(texture: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number, sampler: WebGLSampler | null = null): Float32Array {
+  private readNow(texture: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, drawn: { view: DrawnWakeView; cells: number } | null): Float32Array {
     const { gl } = this.ctx;
-    this.draw(texture, xs, zs, count, lod, sampler);
+    this.draw(texture, xs, zs, count, drawn);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fb.handle);
     gl.readPixels(0, 0, PROBE_MAX, 1, gl.RGBA, gl.FLOAT, this.values);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);

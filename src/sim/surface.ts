@@ -1,3 +1,5 @@
+import type { DrawnWakeView } from './drawn-wake.ts';
+
 /**
  * What the renderer may see of the water: the surface texture the sim writes once a frame and
  * where it lies in the world. Read-only; the renderer never calls into the sim.
@@ -13,10 +15,6 @@ export interface WaterSurface {
   readonly size: number;
   /** Cells over which the sim calms the water at its border (the sponge band). */
   readonly edgeCells: number;
-  /**
-   * With a mip chain (under a wind sea): a sampler object that reads it trilinearly, for the
-   * smoothed wake the sea's vertices draw; the texture itself samples level 0 bilinearly (the
-   * fragments' fast path). Null without.
-   */
-  readonly drawnSampler: WebGLSampler | null;
+  /** Under a wind sea: the wake smoothed as the sea's vertices draw it (src/sim/drawn-wake.ts). Null without. */
+  readonly drawn: DrawnWakeView | null;
 }

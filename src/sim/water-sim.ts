@@ -17,6 +17,7 @@ import { packSnapshot, SNAPSHOT_RANGES, unpackRaw, type RawWater } from './snaps
 import type { WaterSurface } from './surface.ts';
 import { AsyncReadback } from '../gl/readback.ts';
 import { PROBE_MAX, WaterProbe } from './probe.ts';
+import { DrawnWake } from './drawn-wake.ts';
 import type { PassState } from '../gl/state.ts';
 
 
@@ -115,17 +116,16 @@ export class WaterSim {
   private readonly probeX = new Float32Array(PROBE_MAX);
   private readonly probeZ = new Float32Array(PROBE_MAX);
 
-  /** Whether the surface texture keeps mip levels (the sea draws the wake smoothed: see `surfaceMips`). */
-  private readonly surfaceMips: boolean;
-  private drawnSampler: WebGLSampler | null = null;
+  /** The wake smoothed as the sea's vertices draw it under a wind sea (see `drawnLod`); null without. */
+  private readonly drawn: DrawnWake | null;
 
   /**
-   * `surfaceMips`: the surface texture gets its mip chain each frame, so the sea can draw the
-   * wake smoothed to what its grid carries (under a wind sea, src/render/sea.ts) while its
-   * fragments still shade with every cell; `heightsDrawn` reads it the same way.
+   * `drawnLod`: the surface texture's mip level at which the sea draws the wake smoothed to what
+   * its grid carries (under a wind sea, src/render/sea.ts, drawnWakeLod) while its fragments
+   * still shade with every cell; made each frame (src/sim/drawn-wake.ts), and `heightsDrawn`
+   * reads it the same way. null: the sea draws the surface itself.
    */
-  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR, surfaceMips = false) {
-    this.surfaceMips = surfaceMips;
+  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR, drawnLod: number | null = null) {
     validateSimParams(params);
     operator.validate(params);
     this.ctx = ctx;
@@ -145,22 +145,8 @@ export class WaterSim {
       format: gl.RGBA,
       type: gl.HALF_FLOAT,
       filter: gl.LINEAR,
-      mipmaps: surfaceMips,
     });
-    if (surfaceMips) {
-      // The texture samples level 0 bilinearly (what the fragments want, and software rendering's
-      // fast path); the mip levels are read through this sampler object only.
-      gl.bindTexture(gl.TEXTURE_2D, this.surface.handle);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-      gl.bindTexture(gl.TEXTURE_2D, null);
-      const sampler = gl.createSampler();
-      gl.samplerParameteri(sampler, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
-      gl.samplerParameteri(sampler, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-      gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-      gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-      this.drawnSampler = sampler;
-      ctx.resources.add('sampler');
-    }
+    this.drawn = drawnLod === null ? null : new DrawnWake(ctx, tri, params.size, drawnLod);
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
     this.surfacePass = { target: this.surfaceFb, depth: false };
     this.stepper =
@@ -184,7 +170,7 @@ export class WaterSim {
       cellSizeM: params.cellSizeM,
       size: params.size,
       edgeCells: params.spongeCells,
-      drawnSampler: this.drawnSampler,
+      drawn: this.drawn,
     };
     this.setConstantUniforms();
     this.clear();
@@ -244,11 +230,7 @@ export class WaterSim {
     this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
     this.ctx.state.apply(this.surfacePass);
     this.tri.draw();
-    if (this.surfaceMips) {
-      gl.bindTexture(gl.TEXTURE_2D, this.surface.handle);
-      gl.generateMipmap(gl.TEXTURE_2D);
-      gl.bindTexture(gl.TEXTURE_2D, null);
-    }
+    this.drawn?.update(this.surface.handle);
     this.surfaceDirty = false;
   }
 
@@ -365,13 +347,18 @@ export class WaterSim {
   }
 
   /**
-   * The wake's height (m) at world points as the sea's vertices draw it: the surface texture
-   * (as last made) at mip level `lod`, faded over the band; waits for the GPU (seaHeightAt).
+   * The wake's height (m) at world points as the sea's vertices draw it: under a wind sea the
+   * drawn wake (as last made, at its mip level), else the surface; faded over the band; waits for
+   * the GPU (seaHeightAt).
    */
-  heightsDrawn(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, lod: number, out: Float64Array | Float32Array): void {
+  heightsDrawn(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, out: Float64Array | Float32Array): void {
+    if (!this.drawn) {
+      this.heightsNow(xs, zs, count, out);
+      return;
+    }
     this.updateSurface();
     const n = this.toProbe(xs, zs, count);
-    const v = this.probe.readDrawn(this.surface.handle, this.drawnSampler, lod, this.probeX, this.probeZ, n);
+    const v = this.probe.readDrawn(this.drawn, this.params.size, this.probeX, this.probeZ, n);
     for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
   }
 
@@ -395,11 +382,7 @@ export class WaterSim {
   dispose(): void {
     this.copy.dispose();
     this.probe.dispose();
-    if (this.drawnSampler) {
-      this.ctx.gl.deleteSampler(this.drawnSampler);
-      this.drawnSampler = null;
-      this.ctx.resources.remove('sampler');
-    }
+    this.drawn?.dispose();
     this.state.dispose();
     this.surfaceFb.dispose();
     this.surface.dispose();

@@ -59,15 +59,33 @@ export class World {
 
   /**
    * One fixed step: the controls, then the boat's dynamics, its ride on the water `water` gives
-   * under its hull (none: calm), then the cameras' easing.
+   * under its hull (none: calm), then the cameras' easing. `move` then `ride`.
    */
   step(input: InputState, dt: number, water?: WaterSampler): void {
+    this.move(input, dt);
+    this.ride(dt, water);
+  }
+
+  /**
+   * A step's first half: the controls and the boat's motion over the water (its place and
+   * heading, all the wake's forcing needs).
+   */
+  move(input: InputState, dt: number): void {
     const boat = this.boat;
     applyInput(input, boat, this.camera, this.drive, dt);
     this.prev.x = boat.x;
     this.prev.z = boat.z;
     this.prev.headingRad = boat.headingRad;
     boat.step(dt);
+  }
+
+  /**
+   * A step's second half, after `move`: the boat's heave, pitch and roll on the water `water`
+   * gives under its hull (none: calm), then the cameras' easing. Nothing here moves the boat
+   * over the water, so the wake can be stepped between the two halves.
+   */
+  ride(dt: number, water?: WaterSampler): void {
+    const boat = this.boat;
     boat.placeProbes();
     const n = boat.probeX.length;
     if (water) water(boat.probeX, boat.probeZ, n, this.heights);

@@ -227,6 +227,59 @@ test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near
   for (const e of err) expect(e).toBeLessThan(0.02);
 });
 
+test('under a wind sea the wake is drawn box-filtered to the grid\'s spacing, as a trilinear tap of its mip chain, and seaHeightAt reads it so', async ({ page, open }) => {
+  // A 1 m spike in one cell, 10 m abeam of the boat, against calm water, both at the same
+  // instant (so the wind sea cancels out): seaHeightAt's difference is the drawn wake, which at
+  // 'low' is level 2.5 of the surface's box-filtered chain (1 m grid / 0.5 m cells = 4 cells, half
+  // a level more: src/render/sea.ts, drawnWakeLod), a blend of 4×4 and 8×8 means, bilinear.
+  test.setTimeout(120_000);
+  await open({ clock: 'manual', quality: 'low', hud: false, controls: false, wind: 5, simSize: 128 });
+  await expectReady(page);
+  const r = await run(page, (wf) => {
+    wf.step(1);
+    const w = wf.readWater();
+    const n = w.size;
+    const ci = Math.round((wf.boat.x + 10 - w.originX) / w.cellSizeM), cj = Math.round((wf.boat.z - w.originZ) / w.cellSizeM);
+    const pts: { x: number; z: number }[] = [];
+    for (let k = 0; k < 24; k++) pts.push({ x: w.originX + (ci + ((k * 7) % 13) * 0.37 - 2.2) * w.cellSizeM, z: w.originZ + (cj + ((k * 5) % 11) * 0.41 - 2.1) * w.cellSizeM });
+    const at = () => pts.map((p) => wf.seaHeightAt(p.x, p.z));
+    w.height.fill(0);
+    w.velocity.fill(0);
+    w.spray.fill(0);
+    wf.writeWater(w);
+    const calm = at();
+    w.height[cj * n + ci] = 1;
+    wf.writeWater(w);
+    const spiked = at();
+    return { n, cell: w.cellSizeM, originX: w.originX, originZ: w.originZ, ci, cj, pts, drawn: spiked.map((v, k) => v - calm[k]!) };
+  });
+  // The same on the CPU: level l's texel (I, J) is the mean of the 2^l × 2^l cells from
+  // (I·2^l, J·2^l); a tap is bilinear between texel centres (clamped at the edge).
+  const level = (l: number) => {
+    const m = r.n >> l, b = 1 << l;
+    return (I: number, J: number) => {
+      const i = Math.min(Math.max(I, 0), m - 1), j = Math.min(Math.max(J, 0), m - 1);
+      return r.ci >= i * b && r.ci < (i + 1) * b && r.cj >= j * b && r.cj < (j + 1) * b ? 1 / (b * b) : 0;
+    };
+  };
+  const tap = (l: number, u: number, v: number) => {
+    const m = r.n >> l, f = level(l);
+    const x = u * m - 0.5, y = v * m - 0.5, i = Math.floor(x), j = Math.floor(y), a = x - i, c = y - j;
+    return (1 - c) * ((1 - a) * f(i, j) + a * f(i + 1, j)) + c * ((1 - a) * f(i, j + 1) + a * f(i + 1, j + 1));
+  };
+  const expected = r.pts.map((p) => {
+    const u = ((p.x - r.originX) / r.cell + 0.5) / r.n, v = ((p.z - r.originZ) / r.cell + 0.5) / r.n;
+    return 0.5 * tap(2, u, v) + 0.5 * tap(3, u, v);
+  });
+  const err = r.drawn.map((d, k) => Math.abs(d - expected[k]!));
+  console.log(`drawn wake of a 1 m one-cell spike at 24 points: ${r.drawn.map((d) => d.toFixed(4)).join(' ')}; largest difference from the box-filtered level 2.5 ${Math.max(...err).toExponential(1)} m`);
+  // Half floats: 1/16 and 1/64 m are exact, the blends within 1e-4 m (measured: 3e-8 m).
+  for (const e of err) expect(e).toBeLessThan(2e-4);
+  // Smoothed, not the cell itself (1 m): no point sees more than the 4×4 mean; and there.
+  expect(Math.max(...r.drawn)).toBeLessThan(1 / 16 + 1e-4);
+  expect(Math.max(...r.drawn)).toBeGreaterThan(0.01);
+});
+
 test.describe('pictures', () => {
   for (const wind of [0, 5, 15]) {
     test(`wind ${wind}: chase and first person`, async ({ page, open }) => {
