@@ -35,6 +35,7 @@ uniform highp sampler2DArray uSeaSlope;  // (∂h/∂x, ∂h/∂z, compression, 
 uniform vec4 uCascade[4];
 uniform int uGeoCascades;
 uniform int uVertexCascades;  // the first cascades, whose waves are long enough to shade per vertex
+uniform float uSeaTopLod;    // the cascades' top mip level (log2 of their texels a side)
 uniform vec2 uLod;           // the grid's finest spacing (m), and spacing per metre of distance
 // The wake smoothed to the grid's spacing (src/sim/drawn-wake.ts): two box-filtered levels of
 // the surface's height, blended by uWakeBlend, as a trilinear tap at drawnWakeLod would give it.
@@ -93,6 +94,10 @@ void main() {
     vec4 k = uCascade[c];
     vec3 uvl = vec3(k.xy + pos * k.z, float(c));
     float lod = max(0.0, log2(lodSpacing) - k.w);
+    // From the top level (1×1) on, a tap gives the tile's mean, which waves do not have (zero
+    // to 1e-10 m): the taps are left out there, far away, and for every finer cascade too
+    // (their levels lie further up). A branch the same for whole nodes skips its work.
+    if (lod >= uSeaTopLod) break;
     if (c < uGeoCascades) d += textureLod(uSeaDisp, uvl, lod).xyz;
     // The longest waves' slopes, at their geometry's level: one filtered tap per vertex instead
     // of one per fragment (a software renderer pays about 4 ms a frame for each, sea.frag).

@@ -140,6 +140,7 @@ export class SeaRenderer {
     // factor × leaf size) leaf spacings (sea-grid.ts): the finest that level can be.
     p.vec2('uLod', leafSpacing, leafSpacing / (this.cfg.morphStart * this.cfg.rangeFactor * this.cfg.leafSizeM))
       .int('uVertexCascades', vertexCascades)
+      .float('uSeaTopLod', Math.log2(windSea.cascades[0]?.n ?? 1))
       .int('uCascades', this.seaTextures.sumFrom)
       .int('uGeoCascades', windSea.cascades.filter((c) => c.geometry).length)
       .vec2('uWhitecap', whitecapThreshold(windSea.spec.windMps), whitecapThreshold(windSea.spec.windMps) + WHITECAP_RAMP);
