@@ -176,7 +176,8 @@ try {
       });
     }
     const ms = Object.fromEntries(Object.keys(variants).map((k) => [k, []]));
-    for (let round = 0; round < 6; round++) {
+    // 12 rounds of 5 frames a page: with 6 the ratio of two pages moved by ±0.05 run to run.
+    for (let round = 0; round < 12; round++) {
       for (const name of Object.keys(variants)) {
         const r = await pages[name].evaluate(() => {
           const wf = window.wakefield;
