@@ -317,9 +317,10 @@ for (const mode of MODES) {
     for (const U of PLAN.calmAhead.speeds) {
       test(`calm ahead: at ${U} m/s the energy 20–60 m ahead is under 1 % of that 10–40 m behind`, async ({ page, open }) => {
         // At 1 m/s the 0.5 m grid holds no wake (λ = 2πU²/g = 0.64 m, under two cells): both regions
-        // are nearly empty and their ratio is noise (0.08 measured; exact theory's unit test agrees).
-        // Open on issue 14; an unexpected pass fails the run.
-        test.fail(mode === 'dispersive' && U < 1.5, 'issue 14: no resolvable wake at 1 m/s on 0.5 m cells');
+        // are nearly empty and their ratio is noise (0.08 measured; exact theory's steady wake on
+        // the same grid gives 0.31, the unit tests). Left out of issue 14 for that reason (it needs
+        // cells of 0.16 m or less near the boat); an unexpected pass fails the run.
+        test.fail(mode === 'dispersive' && U < 1.5, 'issue 14, left out: no resolvable wake at 1 m/s on 0.5 m cells');
         // The springs are calm ahead too: a boat faster than c outruns its waves, and a slower one
         // makes none (steady and slower than every wave, it only carries a local hump and hollow
         // along), once the start's ring has gone.
