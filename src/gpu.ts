@@ -105,13 +105,12 @@ export class GpuBundle {
   readonly arrived: Promise<void>;
   private arrive: (() => void) | null = null;
 
-
-  /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
   /** Under a wind sea, the surface's mip level the sea's vertices draw the wake at; else null. */
   private drawnLod(): number | null {
     return this.windSea.active ? drawnWakeLod(this.options.profile, this.params.cellSizeM) : null;
   }
 
+  /** Makes every part; if one fails (a shader, a render target), frees those made and rethrows. */
   private build(): void {
     try {
       // No timer queries in software rendering: figures not usable, and a cost to each frame.
