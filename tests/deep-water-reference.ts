@@ -10,6 +10,7 @@ import { G, type Pose, type WaterField } from './wake-analysis.ts';
 import { hullDepth, type HullShape } from '../src/sim/hull.ts';
 import { displacementKernel } from '../src/sim/domain.ts';
 import { fft2 as fft2Raw } from '../src/sim/spectral-reference.ts';
+import { shortWaveDecay } from '../src/sim/spectral-grid.ts';
 
 /** 2-D FFT of an n × n row-major array, in place (the CPU reference's); `inverse` includes the 1/n². */
 export function fft2(re: Float64Array, im: Float64Array, n: number, inverse = false): void {
@@ -98,7 +99,7 @@ export function steadyWakeField(o: {
   forcing?: 'pressure' | 'displacement';
   /** 'cell': the depth averaged over four sub-samples a cell, as the dispersive step takes it. */
   footprint?: 'point' | 'cell';
-  /** Extra amplitude decay (1/s) of the short waves, as the dispersive step's (see shortWaveDecay). */
+  /** Extra amplitude decay (1/s) of the short waves, as the dispersive step's (src/sim/spectral-grid.ts, shortWaveDecay). */
   shortWave?: { fromK: number; ratePerS: number };
 }): { field: ReferenceField; boat: Pose } {
   const { size: n, cellSizeM: dx, speedMps: U } = o;
@@ -154,14 +155,4 @@ export function steadyWakeField(o: {
   fft2(vr, vi, n, true);
   const field: ReferenceField = { size: n, cellSizeM: dx, originX: -bi * dx, originZ: -bj * dx, height: Float32Array.from(hr), velocity: Float32Array.from(vr) };
   return { field, boat: { x: 0, z: 0, headingRad: 0 } };
-}
-
-/**
- * The dispersive step's extra amplitude decay of a wave of wavenumber k (src/sim/spectral-grid.ts,
- * rotationTable): none up to fromK (a wave 4 cells long), rising as the square of (k − fromK)/fromK
- * to ratePerS at twice fromK (2 cells).
- */
-export function shortWaveDecay(k: number, fromK: number, ratePerS: number): number {
-  const over = Math.min(Math.max((k - fromK) / fromK, 0), 1);
-  return ratePerS * over * over;
 }

@@ -16,6 +16,16 @@ export function shortWaveK(p: SimParams): number {
 }
 
 /**
+ * The extra amplitude decay (1/s) of a wave of wavenumber k: none up to fromK (shortWaveK, a
+ * wave 4 cells long), rising as the square of (k − fromK)/fromK to ratePerS at twice fromK (2
+ * cells), which the grid resolves too poorly to keep (docs/physics.md, "The dispersive step").
+ */
+export function shortWaveDecay(k: number, fromK: number, ratePerS: number): number {
+  const over = Math.min(Math.max((k - fromK) / fromK, 0), 1);
+  return ratePerS * over * over;
+}
+
+/**
  * n radix-2 stages as FFT passes of at most 2^maxLog stages each (shaders/fft.frag), as even as
  * possible, the larger first: 8 → 3, 3, 2; 7 → 3, 2, 2.
  */
@@ -53,8 +63,7 @@ export function rotationTable(p: SimParams, m: number, rr: number): Float32Array
     const k = Math.hypot(wn(kx, m), wn(kz, m));
     if (k === 0) return [1, dt, 0];
     const omega = Math.sqrt(p.gravityMps2 * k);
-    const over = Math.min(Math.max((k - k4) / k4, 0), 1);
-    const d = Math.exp(-(0.5 * p.dampingPerS + p.shortWaveDampingPerS * over * over) * dt);
+    const d = Math.exp(-(0.5 * p.dampingPerS + shortWaveDecay(k, k4, p.shortWaveDampingPerS)) * dt);
     const c = Math.cos(omega * dt), s = Math.sin(omega * dt);
     return [d * c, (d * s) / omega, d * omega * s];
   };
