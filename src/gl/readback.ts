@@ -55,6 +55,11 @@ export class AsyncReadback {
     const { gl } = this.ctx;
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
+    // New storage for each copy. Chromium keeps a shadow of a READ buffer written before a fence,
+    // to serve the read without a round trip; here (ANGLE + SwiftShader) that shadow is never
+    // used, and a buffer written again while it holds one logs a performance warning on every
+    // copy. New storage drops the old shadow quietly (docs/performance.md, "Read-backs").
+    gl.bufferData(gl.PIXEL_PACK_BUFFER, this.byteLength, gl.STREAM_READ);
     gl.readPixels(0, 0, this.width, this.height, gl.RGBA, gl.FLOAT, 0);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);

@@ -163,3 +163,46 @@ test.describe('real-time loop under load', () => {
     expect(back, 'ms until full quality again').toBeLessThan(10_000);
   });
 });
+
+test("the real-time page's read-backs log no performance warnings, and the water copy still arrives", async ({ page, open }) => {
+  // The hull's probe and the context-loss copy read back through pixel-pack buffers. Chromium
+  // logs "READ-usage buffer was written, then fenced, but written again before being read back"
+  // whenever such a buffer is written again while it holds an unused shadow copy, which here
+  // was every step (src/gl/readback.ts; docs/performance.md, "Read-backs").
+  const warnings: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'warning' && /READ-usage|read back|readback/i.test(m.text())) warnings.push(m.text());
+  });
+  await page.setViewportSize({ width: 480, height: 270 });
+  await open({ hud: false, quality: 'low', simSize: 128 });
+  await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1, rudder: 0.3 }));
+  // Four copies' worth of steps (one every 30), then time for the last one to come back.
+  await page.waitForFunction(() => window.wakefield!.stats.simSteps >= 120, null, { timeout: 60_000 });
+  await page.waitForTimeout(500);
+  const r = await page.evaluate(async () => {
+    const wf = window.wakefield!;
+    const steps = wf.stats.simSteps;
+    wf.stop();
+    // The copy a lost context falls back on: readWater() under a lost context gives it.
+    const ext = wf.canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    const lost = new Promise((res) => wf.canvas.addEventListener('webglcontextlost', res, { once: true }));
+    ext.loseContext();
+    await lost;
+    const w = wf.readWater();
+    let peak = 0;
+    for (const h of w.height) peak = Math.max(peak, Math.abs(h));
+    (window as unknown as { loseExt: WEBGL_lose_context }).loseExt = ext;
+    return { steps, peak, finite: Number.isFinite(wf.boat.heaveM) };
+  });
+  await page.evaluate(async () => {
+    const canvas = window.wakefield!.canvas;
+    const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
+    (window as unknown as { loseExt: WEBGL_lose_context }).loseExt.restoreContext();
+    await restored;
+  });
+  console.log(`steps ${r.steps}; the copy's highest wave ${r.peak.toFixed(3)} m; warnings ${warnings.length}`);
+  // After a few seconds at full throttle the copy holds the wake (the first one is made 30 steps in).
+  expect(r.peak, "the copy's highest wave (m)").toBeGreaterThan(0.01);
+  expect(r.finite).toBe(true);
+  expect(warnings).toEqual([]);
+});
