@@ -21,6 +21,21 @@ export const MAX_STEPS_PER_CALL = 3600;
  */
 export const MAX_STEPS_PER_FRAME = 3;
 
+/**
+ * The most a requestAnimationFrame timestamp may lag the wall clock before the wall clock is
+ * taken instead (ms). The timestamp is the frame's start, evenly spaced at the display's rate,
+ * which keeps 60 Hz frames at exactly one step each; but with the browser's frame-rate limit
+ * lifted (`--disable-frame-rate-limit`, as the bench's uncapped runs do) Chromium handed out
+ * timestamps up to 12 s behind `performance.now()`, and the simulation stood still: 0 steps a
+ * frame at 24 fps (BENCHMARKS.md, "three.js's page beside the bench").
+ */
+export const MAX_TIMESTAMP_LAG_MS = 50;
+
+/** The time a frame is counted at (ms): its rAF timestamp, unless that lags the wall clock. */
+export function frameTimeMs(rafMs: number, wallMs: number): number {
+  return Math.max(rafMs, wallMs - MAX_TIMESTAMP_LAG_MS);
+}
+
 /** The accumulator, kept free of DOM so it can be tested without a browser. */
 export class FixedStepClock {
   private accumulator = 0;
@@ -98,10 +113,11 @@ export class Loop {
   private readonly cb: LoopCallbacks;
   private raf = 0;
   private last = -1;
-  private readonly tick = (now: number): void => {
+  private readonly tick = (rafMs: number): void => {
     this.raf = 0;
-    const frameSeconds = this.last < 0 ? 0 : (now - this.last) / 1000;
-    this.last = now;
+    const now = frameTimeMs(rafMs, performance.now());
+    const frameSeconds = this.last < 0 ? 0 : Math.max(0, now - this.last) / 1000;
+    this.last = Math.max(this.last, now);
     try {
       // The interval that ends now was the last frame's: its steps and its render.
       if (this.governor.frame(frameSeconds * 1000, this.clock.lastSteps, this.clock.stepSeconds)) this.cb.rescale(this.governor.scale);
