@@ -27,7 +27,7 @@ export const MAX_STEPS_PER_FRAME = 3;
  * which keeps 60 Hz frames at exactly one step each; but with the browser's frame-rate limit
  * lifted (`--disable-frame-rate-limit`, as the bench's uncapped runs do) Chromium handed out
  * timestamps up to 12 s behind `performance.now()`, and the simulation stood still: 0 steps a
- * frame at 24 fps (BENCHMARKS.md, "three.js's page beside the bench").
+ * frame at 24 fps (BENCHMARKS.md, "The real-time page beside three.js's GPGPU water").
  */
 export const MAX_TIMESTAMP_LAG_MS = 50;
 

@@ -158,7 +158,9 @@ test.describe('real-time loop under load', () => {
     }
     const back = await within(page, 10_000, full);
     console.log(`load ${loadavg()[0].toFixed(2)}; busy ${JSON.stringify(busy)}; back in ${back} ms`);
-    expect(busy.renderScale < 0.5 || busy.timeScale < 1, 'something given up under load').toBe(true);
+    // Within the loaded window, not only at its end: the governor tries one step sharper every
+    // 2 s and may end a window on that try (seen once: scale 0.31 within it, full at its end).
+    expect(busy.minRenderScale < 0.5 || busy.minTimeScale < 1, 'something given up under load').toBe(true);
     expect(busy.maxSteps).toBeLessThanOrEqual(3);
     expect(back, 'ms until full quality again').toBeLessThan(10_000);
   });
