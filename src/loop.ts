@@ -24,12 +24,15 @@ export const MAX_STEPS_PER_FRAME = 3;
 /**
  * The most a requestAnimationFrame timestamp may lag the wall clock before the wall clock is
  * taken instead (ms). The timestamp is the frame's start, evenly spaced at the display's rate,
- * which keeps 60 Hz frames at exactly one step each; but with the browser's frame-rate limit
+ * which keeps 60 Hz frames at exactly one step each. But with the browser's frame-rate limit
  * lifted (`--disable-frame-rate-limit`, as the bench's uncapped runs do) Chromium handed out
- * timestamps up to 12 s behind `performance.now()`, and the simulation stood still: 0 steps a
- * frame at 24 fps (BENCHMARKS.md, "The real-time page beside three.js's GPGPU water").
+ * timestamps up to 12 s behind `performance.now()`, and a clock that follows them stands
+ * still. Normal lags are under 50 ms here (the callback runs after the frame began). The bound
+ * is a second, not less: at 50 ms the start-up's long frames were counted in full, and the
+ * default page spent its first seconds in slow motion (BENCHMARKS.md, "The real-time page
+ * beside three.js's GPGPU water").
  */
-export const MAX_TIMESTAMP_LAG_MS = 50;
+export const MAX_TIMESTAMP_LAG_MS = 1000;
 
 /** The time a frame is counted at (ms): its rAF timestamp, unless that lags the wall clock. */
 export function frameTimeMs(rafMs: number, wallMs: number): number {

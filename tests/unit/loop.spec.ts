@@ -66,6 +66,7 @@ test('20 Hz frames, at the cap, keep real time', () => {
 test('a frame is counted at its rAF timestamp, or at the wall clock where the timestamp lags it', () => {
   // Timestamps a frame behind (every frame starts a little before its callback runs): kept.
   expect(frameTimeMs(1000, 1004)).toBe(1000);
+  expect(frameTimeMs(1000, 1050)).toBe(1000);
   expect(frameTimeMs(1000, 1000 + MAX_TIMESTAMP_LAG_MS)).toBe(1000);
   // Seconds behind (Chromium with its frame-rate limit lifted): the wall clock, less the lag allowed.
   expect(frameTimeMs(1000, 13420)).toBe(13420 - MAX_TIMESTAMP_LAG_MS);
@@ -73,13 +74,13 @@ test('a frame is counted at its rAF timestamp, or at the wall clock where the ti
   const clock = new FixedStepClock();
   let last = -1;
   let steps = 0;
-  for (let i = 0; i < 48; i++) {
+  for (let i = 0; i < 240; i++) {
     const t = frameTimeMs(5000 + i * 0.1, 5000 + i * (1000 / 24));
     if (last >= 0) steps += clock.advance((t - last) / 1000);
     last = t;
   }
-  // 47 intervals of 1/24 s: 1.96 s of real time, less the 50 ms of lag allowed before the wall
-  // clock takes over: 114 steps of 1/60 s (under the cap of 3 a frame); the timestamps alone gave 0.
-  expect(steps).toBeGreaterThanOrEqual(113);
+  // 239 intervals of 1/24 s: 9.96 s of real time, less the second of lag allowed before the
+  // wall clock takes over: 537 steps of 1/60 s (under the cap of 3 a frame); the timestamps
+  // alone gave 1.
+  expect(steps).toBeGreaterThanOrEqual(530);
 });
-
