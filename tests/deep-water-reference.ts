@@ -9,12 +9,16 @@
 import { G, type Pose, type WaterField } from './wake-analysis.ts';
 import { hullDepth, type HullShape } from '../src/sim/hull.ts';
 import { displacementKernel } from '../src/sim/domain.ts';
-import { fft2 as fft2Raw } from '../src/sim/spectral-reference.ts';
+import { Fft2 } from '../src/math/fft.ts';
 import { shortWaveDecay } from '../src/sim/spectral-grid.ts';
 
-/** 2-D FFT of an n × n row-major array, in place (the CPU reference's); `inverse` includes the 1/n². */
+const transforms = new Map<number, Fft2>();
+
+/** 2-D FFT of an n × n row-major array, in place (src/math/fft.ts); `inverse` includes the 1/n². */
 export function fft2(re: Float64Array, im: Float64Array, n: number, inverse = false): void {
-  fft2Raw(re, im, n, inverse ? 1 : -1);
+  let f = transforms.get(n);
+  if (!f) transforms.set(n, (f = new Fft2(n)));
+  f.transform(re, im, inverse ? 1 : -1);
   if (!inverse) return;
   const s = 1 / (n * n);
   for (let i = 0; i < re.length; i++) {

@@ -24,6 +24,7 @@ import { steadyWakeField } from './deep-water-reference.ts';
 import type { HullShape } from '../src/sim/hull.ts';
 import { defaultSimParams } from '../src/sim/params.ts';
 import { shortWaveK } from '../src/sim/spectral-grid.ts';
+import { BOAT_TUNING } from '../src/world/boat.ts';
 
 export const PLAN = {
   /** The sim's size for the wakes and rings: 512 cells of 0.5 m, 256 m across (128 m behind the boat). */
@@ -90,6 +91,13 @@ export const PLAN = {
     /** The profile is read out to this radius (m): the 20 m waves' far crossing at 12 s is inside. */
     maxRM: 50,
   },
+  /**
+   * The browser's one end-to-end check, on the GPU at the 'low' grid (128 m across, 54 m behind
+   * the boat inside the margin): at 3 m/s the largest waves 10–40 m behind the stern lie at
+   * Kelvin's angle, and 20–40 m behind the bow the wake is exact linear theory's and the CPU
+   * twin's. Measured on the CPU twin: 18.6° (theory 18.8°), correlation 0.996.
+   */
+  endToEnd: { simSize: 256, speedMps: 3, fromM: 10, toM: 40, match: { fromM: 20, toM: 40, halfWidthM: 25 }, minCorrelation: 0.95, toleranceDeg: 2 },
   volume: {
     simSize: 256,
     amplitudeM: 0.3,
@@ -114,7 +122,7 @@ export function holdSeconds(speedMps: number, toM: number, waves: 'cusp' | 'tran
 }
 
 /** The throttle that holds speed U against the boat's drag (src/world/boat.ts: thrust = drag). */
-export function holdThrottle(speedMps: number, tuning: { thrustAccel: number; dragLinear: number; dragQuadratic: number }): number {
+export function holdThrottle(speedMps: number, tuning: { thrustAccel: number; dragLinear: number; dragQuadratic: number } = BOAT_TUNING): number {
   return (tuning.dragLinear * speedMps + tuning.dragQuadratic * speedMps * speedMps) / tuning.thrustAccel;
 }
 

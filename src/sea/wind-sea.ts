@@ -1,5 +1,5 @@
 import { mulberry32 } from '../math/scalar.ts';
-import { Fft2 } from './fft.ts';
+import { Fft2 } from '../math/fft.ts';
 
 /**
  * The open sea around the wake: a seeded, directional, fully developed wind sea (Pierson–

@@ -1,6 +1,6 @@
 import { SNAPSHOT_RANGES } from './snapshot.ts';
 import { displacementKernel } from './domain.ts';
-import { hullDepthAt, type HullPose, type HullShape } from './hull.ts';
+import { forcingBox, hullDepthAt, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 
@@ -21,6 +21,7 @@ export class ReferenceSim {
   private readonly kernel: Float32Array;
 
   private readonly operator: WaveOperator;
+  private readonly box: [number, number, number, number] = [0, 0, 0, 0];
 
   constructor(p: SimParams, operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(p);
@@ -44,15 +45,17 @@ export class ReferenceSim {
     const H = this.height;
     const V = this.velocity;
     const S = this.spray;
-    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]);
-    const height = (i: number, j: number): number => at(H, i, j);
+    const height = (i: number, j: number): number => cellAt(H, n, i, j);
+    // Only the cells near the hull are forced (the displacement is zero beyond its reach).
+    const inBox = forcingBox(n, dx, hull, now, prev, this.box);
+    const [x0, z0, w, bh] = this.box;
     for (let j = 0; j < n; j++) {
       for (let i = 0; i < n; i++) {
         const si = i + shiftX;
         const sj = j + shiftZ;
-        const ch = at(H, si, sj);
-        const cv = at(V, si, sj);
-        const cs = at(S, si, sj);
+        const ch = cellAt(H, n, si, sj);
+        const cv = cellAt(V, n, si, sj);
+        const cs = cellAt(S, n, si, sj);
         let v = this.operator.cpuVelocity(height, si, sj, cv, this.p);
         const edge = Math.min(i, j, n - 1 - i, n - 1 - j);
         const band = Math.min(Math.max(1 - edge / this.p.spongeCells, 0), 1);
@@ -60,8 +63,8 @@ export class ReferenceSim {
         v *= 1 - (this.p.dampingPerS + sponge) * dt;
         let h = ch + dt * v;
         h *= 1 - sponge * dt;
-        h += this.displacement(i * dx, j * dx, dx, forceRadius, hull, now, prev);
-        const sprayMean = 0.25 * (at(S, si + 1, sj) + at(S, si - 1, sj) + at(S, si, sj + 1) + at(S, si, sj - 1));
+        if (inBox && i >= x0 && j >= z0 && i < x0 + w && j < z0 + bh) h += this.displacement(i * dx, j * dx, dx, forceRadius, hull, now, prev);
+        const sprayMean = 0.25 * (cellAt(S, n, si + 1, sj) + cellAt(S, n, si - 1, sj) + cellAt(S, n, si, sj + 1) + cellAt(S, n, si, sj - 1));
         let s = cs + this.p.sprayDiffusion * (sprayMean - cs);
         s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
         s *= 1 - this.p.sprayDecayPerS * dt;
@@ -88,4 +91,9 @@ export class ReferenceSim {
     }
     return spread - dc;
   }
+}
+
+/** The n × n array's cell (i, j), or 0 outside it (what scrolls in is calm water). */
+export function cellAt(a: Float32Array, n: number, i: number, j: number): number {
+  return i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!;
 }

@@ -1,12 +1,24 @@
 import { SNAPSHOT_RANGES } from './snapshot.ts';
+import { cellAt } from './reference.ts';
 import { forcingBox, hullDepthAt, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
-import { fftSize, shortWaveK } from './spectral-grid.ts';
+import { fftSize, shortWaveDecay, shortWaveK } from './spectral-grid.ts';
+import { Fft2 } from '../math/fft.ts';
 
 /**
  * The dispersive step (src/sim/spectral.ts and its four shaders) on the CPU, in double
- * precision and a plain FFT: the reference the GPU is tested against, and the scheme in plain
- * code (docs/physics.md, "The dispersive step"). Arrays are row-major, i along +x, j along +z.
+ * precision: the reference the GPU is held to by the parity tests, the scheme in plain code
+ * (docs/physics.md, "The dispersive step"), and what the physics tests run in Node at the page's
+ * grid sizes. Arrays are row-major, i along +x, j along +z.
+ *
+ * ```ts
+ * const ref = new SpectralReference(defaultSimParams(512));
+ * domain.update(boat.x, boat.z); domain.toLocal(now, …); domain.toLocal(prev, …);
+ * ref.step(domain.shiftX, domain.shiftZ, hull, now, prev);
+ * ```
+ *
+ * Each mode's turn over a step depends only on its wavenumber, so it is tabled once (c, s/ω,
+ * ω·s with the step's decay); a step is then two transforms and three passes over the cells.
  */
 export class SpectralReference {
   readonly p: SimParams;
@@ -16,91 +28,155 @@ export class SpectralReference {
   spray: Float32Array;
   /** Σ height over the cells (m), which the step keeps: set it after changing `height`. */
   volume = 0;
+  private nh: Float32Array;
+  private nv: Float32Array;
+  private ns: Float32Array;
   private readonly re: Float64Array;
   private readonly im: Float64Array;
+  private readonly fft: Fft2;
+  /** Per mode k = a + b·m: d·cos ωΔt, d·sin(ωΔt)/ω, d·ω·sin ωΔt (d the step's decay). */
+  private readonly turnC: Float64Array;
+  private readonly turnSo: Float64Array;
+  private readonly turnOs: Float64Array;
+  /** The absorbing band's keep factor 1 − rate·band²·Δt at each distance from the edge. */
+  private readonly keepAt: Float64Array;
+  private readonly box: [number, number, number, number] = [0, 0, 0, 0];
 
   constructor(p: SimParams) {
     validateSimParams(p);
     this.p = p;
     this.m = fftSize(p.size);
-    const n = p.size * p.size;
+    const n = p.size * p.size, mm = this.m * this.m;
     this.height = new Float32Array(n);
     this.velocity = new Float32Array(n);
     this.spray = new Float32Array(n);
-    this.re = new Float64Array(this.m * this.m);
-    this.im = new Float64Array(this.m * this.m);
+    this.nh = new Float32Array(n);
+    this.nv = new Float32Array(n);
+    this.ns = new Float32Array(n);
+    this.re = new Float64Array(mm);
+    this.im = new Float64Array(mm);
+    this.fft = new Fft2(this.m);
+    this.turnC = new Float64Array(mm);
+    this.turnSo = new Float64Array(mm);
+    this.turnOs = new Float64Array(mm);
+    this.tableTurns();
+    this.keepAt = new Float64Array(p.size);
+    for (let edge = 0; edge < p.size; edge++) {
+      const band = Math.min(Math.max(1 - edge / Math.max(p.spongeCells, 1), 0), 1);
+      this.keepAt[edge] = 1 - p.spongeRatePerS * band * band * p.dtS;
+    }
   }
 
   /** One step. Poses are relative to the new domain's texel (0,0) centre; shift as in Domain. */
   step(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
-    this.forward(shiftX, shiftZ, hull, now, prev);
-    this.back(shiftX, shiftZ, hull, now, prev);
+    const inBox = forcingBox(this.p.size, this.p.cellSizeM, hull, now, prev, this.box);
+    this.forward(shiftX, shiftZ, hull, now, prev, inBox);
+    this.rotate();
+    this.fft.transform(this.re, this.im, 1);
+    this.back(shiftX, shiftZ, hull, now, prev, inBox);
   }
 
   /** Real space in (scroll, band, the forcing from `from` to `now`) and the forward transform. */
-  private forward(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, from: HullPose): void {
+  private forward(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, from: HullPose, inBox: boolean): void {
     const { size: n, cellSizeM: dx } = this.p;
-    const dt = this.p.dtS;
     const m = this.m;
-    const H = this.height, V = this.velocity;
-    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!);
+    const H = this.height, V = this.velocity, re = this.re, im = this.im, keepAt = this.keepAt;
     const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
-    this.re.fill(0);
-    this.im.fill(0);
-    const q = 0.25 * dx;
-    const footprint = (pose: HullPose, x: number, z: number): number =>
-      0.25 * (hullDepthAt(hull, pose, x - q, z - q) + hullDepthAt(hull, pose, x + q, z - q) + hullDepthAt(hull, pose, x - q, z + q) + hullDepthAt(hull, pose, x + q, z + q));
+    re.fill(0);
+    im.fill(0);
     for (let j = 0; j < n; j++) {
+      const sj = j + shiftZ;
+      if (sj < 0 || sj >= n) continue;
+      const ej = Math.min(j, n - 1 - j);
       for (let i = 0; i < n; i++) {
-        const h0 = clampTo(at(H, i + shiftX, j + shiftZ), maxH);
-        const v0 = clampTo(at(V, i + shiftX, j + shiftZ), maxV);
-        const edge = Math.min(i, j, n - 1 - i, n - 1 - j);
-        const band = Math.min(Math.max(1 - edge / Math.max(this.p.spongeCells, 1), 0), 1);
-        const keep = 1 - this.p.spongeRatePerS * band * band * dt;
-        const x = i * dx, z = j * dx;
-        this.re[j * m + i] = h0 * keep + footprint(now, x, z) - footprint(from, x, z);
-        this.im[j * m + i] = v0 * keep;
+        const si = i + shiftX;
+        if (si < 0 || si >= n) continue;
+        const keep = keepAt[Math.min(i, n - 1 - i, ej)]!;
+        re[j * m + i] = clampTo(H[sj * n + si]!, maxH) * keep;
+        im[j * m + i] = clampTo(V[sj * n + si]!, maxV) * keep;
       }
     }
-    fft2(this.re, this.im, m, -1);
+    if (inBox) {
+      const [x0, z0, w, h] = this.box;
+      const q = 0.25 * dx;
+      const footprint = (pose: HullPose, x: number, z: number): number =>
+        0.25 * (hullDepthAt(hull, pose, x - q, z - q) + hullDepthAt(hull, pose, x + q, z - q) + hullDepthAt(hull, pose, x - q, z + q) + hullDepthAt(hull, pose, x + q, z + q));
+      for (let j = z0; j < z0 + h; j++) {
+        for (let i = x0; i < x0 + w; i++) re[j * m + i] += footprint(now, i * dx, j * dx) - footprint(from, i * dx, j * dx);
+      }
+    }
+    this.fft.transform(re, im, -1);
   }
 
-  /** Every mode's turn, the inverse transform and real space out (the old state's cell at (i, j) + shift). */
-  private back(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
-    const { size: n, cellSizeM: dx } = this.p;
-    const dt = this.p.dtS;
+  /**
+   * shaders/spectral-rotate.frag, mode by mode (without its packing): h and v are split out of
+   * the packed transform X = H + iV through X and its mirror, turned at ω(k), and packed back.
+   * A mode and its mirror share the turn, so each pair is done at once, in place.
+   */
+  private rotate(): void {
     const m = this.m;
-    const H = this.height, S = this.spray;
-    const at = (a: Float32Array, i: number, j: number): number => (i < 0 || j < 0 || i >= n || j >= n ? 0 : a[j * n + i]!);
-    const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
-    const diffusion = this.p.sprayDiffusion;
-    this.rotate(dt);
-    fft2(this.re, this.im, m, 1);
-    const box: [number, number, number, number] = [0, 0, 0, 0];
-    const inBox = forcingBox(n, dx, hull, now, prev, box);
-    const nh = new Float32Array(n * n), nv = new Float32Array(n * n), ns = new Float32Array(n * n);
-    for (let j = 0; j < n; j++) {
-      for (let i = 0; i < n; i++) {
-        const si = i + shiftX, sj = j + shiftZ;
-        const h = this.re[j * m + i]! / (m * m);
-        const v = this.im[j * m + i]! / (m * m);
-        const s0 = at(S, si, sj);
-        const mean = 0.25 * (at(S, si + 1, sj) + at(S, si - 1, sj) + at(S, si, sj + 1) + at(S, si, sj - 1));
-        let s = s0 + diffusion * (mean - s0);
-        s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
-        const slope = Math.hypot(at(H, si + 1, sj) - at(H, si - 1, sj), at(H, si, sj + 1) - at(H, si, sj - 1)) / (2 * dx);
-        s += dt * this.p.foamGrowthPerS * Math.max(slope - this.p.foamSlope, 0);
-        if (inBox && i >= box[0] && j >= box[1] && i < box[0] + box[2] && j < box[1] + box[3]) s += dt * this.hullWhiteWater(i * dx, j * dx, hull, now, prev);
-        s *= 1 - this.p.sprayDecayPerS * dt;
-        const k = j * n + i;
-        nh[k] = clampTo(h, maxH);
-        nv[k] = clampTo(v, maxV);
-        ns[k] = Number.isNaN(s) ? 0 : Math.min(Math.max(s, 0), 1);
+    const re = this.re, im = this.im, C = this.turnC, So = this.turnSo, Os = this.turnOs;
+    for (let b = 0; b < m; b++) {
+      const mb = ((m - b) % m) * m;
+      for (let a = 0; a < m; a++) {
+        const k = a + b * m;
+        const mk = ((m - a) % m) + mb;
+        if (mk < k) continue;
+        const xr = re[k]!, xi = im[k]!, yr = re[mk]!, yi = im[mk]!;
+        // H = (X + conj Xm)/2, V = (X − conj Xm)/(2i).
+        const hr = 0.5 * (xr + yr), hi = 0.5 * (xi - yi);
+        const vr = 0.5 * (xi + yi), vi = -0.5 * (xr - yr);
+        const c = C[k]!, so = So[k]!, os = Os[k]!;
+        const h2r = c * hr + so * vr, h2i = c * hi + so * vi;
+        const v2r = c * vr - os * hr, v2i = c * vi - os * hi;
+        // The mirror's H and V are the conjugates of these.
+        re[k] = h2r - v2i;
+        im[k] = h2i + v2r;
+        re[mk] = h2r + v2i;
+        im[mk] = v2r - h2i;
       }
     }
-    this.height = nh;
-    this.velocity = nv;
-    this.spray = ns;
+    // The volume, kept exactly (shaders/spectral-rotate.frag).
+    re[0] = this.volume;
+    im[0] = 0;
+  }
+
+  /** Real space out: the new height and velocity, and the spray (the old state's cell at (i, j) + shift). */
+  private back(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose, inBox: boolean): void {
+    const { size: n, cellSizeM: dx, dtS: dt } = this.p;
+    const m = this.m;
+    const H = this.height, S = this.spray, re = this.re, im = this.im;
+    const nh = this.nh, nv = this.nv, ns = this.ns;
+    const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
+    const { sprayDiffusion: diffusion, sprayGrowthPerS, sprayThresholdMps, foamGrowthPerS, foamSlope, sprayDecayPerS } = this.p;
+    const norm = 1 / (m * m);
+    const keepSpray = 1 - sprayDecayPerS * dt;
+    const [x0, z0, w, h] = this.box;
+    const slopeScale = 1 / (2 * dx);
+    for (let j = 0; j < n; j++) {
+      const sj = j + shiftZ;
+      for (let i = 0; i < n; i++) {
+        const si = i + shiftX;
+        const hh = re[j * m + i]! * norm;
+        const v = im[j * m + i]! * norm;
+        const s0 = cellAt(S, n, si, sj);
+        const mean = 0.25 * (cellAt(S, n, si + 1, sj) + cellAt(S, n, si - 1, sj) + cellAt(S, n, si, sj + 1) + cellAt(S, n, si, sj - 1));
+        let s = s0 + diffusion * (mean - s0);
+        s += dt * sprayGrowthPerS * Math.max(Math.abs(v) - sprayThresholdMps, 0);
+        const gx = cellAt(H, n, si + 1, sj) - cellAt(H, n, si - 1, sj), gz = cellAt(H, n, si, sj + 1) - cellAt(H, n, si, sj - 1);
+        const slope = Math.sqrt(gx * gx + gz * gz) * slopeScale;
+        s += dt * foamGrowthPerS * Math.max(slope - foamSlope, 0);
+        if (inBox && i >= x0 && j >= z0 && i < x0 + w && j < z0 + h) s += dt * this.hullWhiteWater(i * dx, j * dx, hull, now, prev);
+        s *= keepSpray;
+        const k = j * n + i;
+        nh[k] = clampTo(hh, maxH);
+        nv[k] = clampTo(v, maxV);
+        ns[k] = s !== s ? 0 : Math.min(Math.max(s, 0), 1);
+      }
+    }
+    [this.height, this.nh] = [nh, this.height];
+    [this.velocity, this.nv] = [nv, this.velocity];
+    [this.spray, this.ns] = [ns, this.spray];
   }
 
   /** The hull's white water at (x, z): the stern's trail and the bow's spray (spectral-post.frag). */
@@ -118,87 +194,22 @@ export class SpectralReference {
     return trail + this.p.bowSprayGrowth * smoothstep(5, 9, speed) * rise;
   }
 
-  /** shaders/spectral-rotate.frag, mode by mode (without its packing), over dt. */
-  private rotate(dt: number): void {
+  /** Each mode's turn over one step, ω² = g·k, with the step's damping and short-wave decay. */
+  private tableTurns(): void {
     const m = this.m;
-    const { cellSizeM: dx, gravityMps2: g, dampingPerS: gamma, shortWaveDampingPerS: extra } = this.p;
+    const { cellSizeM: dx, gravityMps2: g, dampingPerS: gamma, shortWaveDampingPerS: extra, dtS: dt } = this.p;
     const k4 = shortWaveK(this.p);
-    const re = this.re, im = this.im;
-    const outRe = new Float64Array(m * m), outIm = new Float64Array(m * m);
     const wn = (idx: number): number => (2 * Math.PI * (idx < m / 2 ? idx : idx - m)) / (m * dx);
     for (let b = 0; b < m; b++) {
       for (let a = 0; a < m; a++) {
         const k = a + b * m;
-        const mk = ((m - a) % m) + ((m - b) % m) * m;
-        // H = (X + conj Xm)/2, V = (X − conj Xm)/(2i).
-        const hr = 0.5 * (re[k] + re[mk]), hi = 0.5 * (im[k] - im[mk]);
-        const vr = 0.5 * (im[k] + im[mk]), vi = -0.5 * (re[k] - re[mk]);
         const kk = Math.hypot(wn(a), wn(b));
         const omega = Math.sqrt(g * kk);
+        const d = Math.exp(-(0.5 * gamma + shortWaveDecay(kk, k4, extra)) * dt);
         const c = Math.cos(omega * dt), s = Math.sin(omega * dt);
-        const sOverOmega = omega > 1e-6 ? s / omega : dt;
-        const over = Math.min(Math.max((kk - k4) / k4, 0), 1);
-        const decay = Math.exp(-(0.5 * gamma + extra * over * over) * dt);
-        const h2r = decay * (c * hr + sOverOmega * vr), h2i = decay * (c * hi + sOverOmega * vi);
-        const v2r = decay * (-omega * s * hr + c * vr), v2i = decay * (-omega * s * hi + c * vi);
-        if (kk === 0) {
-          // The volume, kept exactly (shaders/spectral-rotate.frag).
-          outRe[k] = this.volume;
-          outIm[k] = 0;
-          continue;
-        }
-        outRe[k] = h2r - v2i;
-        outIm[k] = h2i + v2r;
-      }
-    }
-    re.set(outRe);
-    im.set(outIm);
-  }
-}
-
-/** In-place 2-D complex FFT of an m × m grid (m a power of two), unnormalised; sign −1 forward. */
-export function fft2(re: Float64Array, im: Float64Array, m: number, sign: number): void {
-  const rowRe = new Float64Array(m), rowIm = new Float64Array(m);
-  for (let pass = 0; pass < 2; pass++) {
-    for (let r = 0; r < m; r++) {
-      for (let c = 0; c < m; c++) {
-        const k = pass === 0 ? r * m + c : c * m + r;
-        rowRe[c] = re[k];
-        rowIm[c] = im[k];
-      }
-      fft1(rowRe, rowIm, sign);
-      for (let c = 0; c < m; c++) {
-        const k = pass === 0 ? r * m + c : c * m + r;
-        re[k] = rowRe[c];
-        im[k] = rowIm[c];
-      }
-    }
-  }
-}
-
-/** In-place iterative radix-2 FFT (bit reversal, then butterflies), unnormalised. */
-export function fft1(re: Float64Array, im: Float64Array, sign: number): void {
-  const n = re.length;
-  for (let i = 1, j = 0; i < n; i++) {
-    let bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) {
-      [re[i], re[j]] = [re[j], re[i]];
-      [im[i], im[j]] = [im[j], im[i]];
-    }
-  }
-  for (let len = 2; len <= n; len *= 2) {
-    const ang = (sign * 2 * Math.PI) / len;
-    for (let i = 0; i < n; i += len) {
-      for (let k = 0; k < len / 2; k++) {
-        const wr = Math.cos(ang * k), wi = Math.sin(ang * k);
-        const a = i + k, b = a + len / 2;
-        const tr = re[b] * wr - im[b] * wi, ti = re[b] * wi + im[b] * wr;
-        re[b] = re[a] - tr;
-        im[b] = im[a] - ti;
-        re[a] += tr;
-        im[a] += ti;
+        this.turnC[k] = d * c;
+        this.turnSo[k] = d * (omega > 1e-6 ? s / omega : dt);
+        this.turnOs[k] = d * omega * s;
       }
     }
   }

@@ -237,3 +237,31 @@ export async function expectReady(page: Page): Promise<void> {
 }
 
 export { expect };
+
+/** What readWater() and boat give, brought into the test; arrays as Float32Array. */
+export interface WaterRead {
+  field: { size: number; cellSizeM: number; originX: number; originZ: number; height: Float32Array; velocity: Float32Array; spray: Float32Array };
+  boat: { x: number; z: number; headingRad: number; speedMps: number; throttle: number; rudder: number; heaveM: number; pitchRad: number; rollRad: number };
+}
+
+/** readWater() and boat from window.wakefield; the arrays cross as base64 (a 512² array as JSON numbers is ~5 MB). */
+export async function readWater(page: Page): Promise<WaterRead> {
+  const r = await page.evaluate(() => {
+    const wf = window.wakefield!;
+    const w = wf.readWater();
+    const b64 = (a: Float32Array): string => {
+      const bytes = new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
+      let s = '';
+      for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+      return btoa(s);
+    };
+    return { size: w.size, cellSizeM: w.cellSizeM, originX: w.originX, originZ: w.originZ, height: b64(w.height), velocity: b64(w.velocity), spray: b64(w.spray), boat: wf.boat };
+  });
+  const f32 = (s: string): Float32Array => {
+    const bytes = Buffer.from(s, 'base64');
+    const out = new Float32Array(bytes.length / 4);
+    new Uint8Array(out.buffer).set(bytes);
+    return out;
+  };
+  return { field: { size: r.size, cellSizeM: r.cellSizeM, originX: r.originX, originZ: r.originZ, height: f32(r.height), velocity: f32(r.velocity), spray: f32(r.spray) }, boat: r.boat };
+}

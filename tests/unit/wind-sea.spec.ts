@@ -1,5 +1,5 @@
 import { test, expect } from '@playwright/test';
-import { Fft2 } from '../../src/sea/fft.ts';
+import { Fft2 } from '../../src/math/fft.ts';
 import { cascadeTiles, FINEST_RATIO, GRAVITY, pmPeak, WindSea, windToward } from '../../src/sea/wind-sea.ts';
 import { sumFinest } from '../../src/render/wind-sea-textures.ts';
 import { VERTEX_SLOPE_SPACINGS, vertexSlopeCascades } from '../../src/render/wind-sea-shading.ts';
