@@ -28,7 +28,10 @@ export default defineConfig({
   },
   snapshotPathTemplate: '{testDir}/baselines/{testFileName}/{arg}{ext}',
   fullyParallel: false,
-  workers: process.env.CI ? 1 : 2,
+  // Two workers, CI too: the Node physics files and the browser files share the two cores (a
+  // software-rendered page leaves a core idle much of the time). No test depends on the machine
+  // being idle: the real-time tests run the page on a virtual clock.
+  workers: 2,
   retries: 0,
   reporter: [['list'], ['./tests/summary-reporter.ts']],
   webServer: {

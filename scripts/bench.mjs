@@ -16,10 +16,17 @@ const args = gpu
      '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-precise-memory-info'];
 // The heap is read after a forced collection, so what it shows is what stays, not garbage.
 args.push('--js-flags=--expose-gc');
+// With no options the bench runs its quick parts (a few minutes): the frame at 'low' and
+// 'medium', the wave and wind comparisons, the sim step at 256² and 512², the heap and the JS
+// size. WAKEFIELD_BENCH_FULL=1 runs every part: also 'high', the 1024² sim, the real-time page
+// as a user gets it (beside three.js's page where bench/three/ holds it) and the real-time gap.
+const full = process.env.WAKEFIELD_BENCH_FULL === '1';
 // WAKEFIELD_BENCH_ONLY=frame,realtime,gap,waves,wind,sim,heap,size runs only those parts.
-const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || 'frame,realtime,gap,waves,wind,sim,heap,size').split(','));
+const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || (full ? 'frame,realtime,gap,waves,wind,sim,heap,size' : 'frame,waves,wind,sim,heap,size')).split(','));
 // WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
-const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || 'low,medium,high').split(',');
+const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || (full ? 'low,medium,high' : 'low,medium')).split(',');
+// WAKEFIELD_BENCH_SIM_SIZES=256,512,1024: the sim step's sizes.
+const simSizes = (process.env.WAKEFIELD_BENCH_SIM_SIZES || (full ? '256,512,1024' : '256,512')).split(',').map(Number);
 // WAKEFIELD_BENCH_PORT picks the preview port, so benches of two checkouts can run side by side;
 // the port after it serves the optional copy of three.js's example (scripts/bench-realtime.mjs).
 const port = Number(process.env.WAKEFIELD_BENCH_PORT || 4179);
@@ -54,6 +61,9 @@ const emit = (r) => {
 const pct = (a, p) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(a.length * p))];
 
 try {
+  if (!process.env.WAKEFIELD_BENCH_ONLY && !full) {
+    console.log('Quick parts only: WAKEFIELD_BENCH_FULL=1 adds \'high\', the 1024² sim, the real-time page (and three.js\'s beside it, BENCHMARKS.md) and the real-time gap; WAKEFIELD_BENCH_ONLY=realtime runs one part.');
+  }
   await waitForServer();
   const browser = await chromium.launch({ executablePath, args });
   // Counts per frame by wrapping the context's methods before the page runs. The same wrapping
@@ -211,7 +221,7 @@ try {
     emit({ kind: 'wind', viewport: '1280x720', quality: 'low', wind0Ms: +m.w0.toFixed(1), wind5Ms: +m.w5.toFixed(1), wind15Ms: +m.w15.toFixed(1), ratio5: +(m.w5 / m.w0).toFixed(2), ratio15: +(m.w15 / m.w0).toFixed(2) });
   }
 
-  for (const [size, waves] of only.has('sim') ? [256, 512, 1024].flatMap((n) => [[n, 'springs'], [n, 'dispersive']]) : []) {
+  for (const [size, waves] of only.has('sim') ? simSizes.flatMap((n) => [[n, 'springs'], [n, 'dispersive']]) : []) {
     const page = await browser.newPage({ viewport: { width: 64, height: 64 } });
     await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&simSize=${size}&waves=${waves}`);
     await page.waitForFunction(() => document.documentElement.dataset.state !== 'loading', null, { timeout: 300000 });

@@ -40,13 +40,13 @@ export interface Read {
 
 export class CpuWater {
   readonly p: SimParams;
-  readonly boat = new Boat();
   readonly domain: Domain;
   readonly sim: ReferenceSim | SpectralReference;
   private readonly now: HullPose = { x: 0, z: 0, headingRad: 0 };
   private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
 
-  constructor(readonly mode: WaveMode, size: number, readonly hull: HullShape = PAGE_HULL, params?: Partial<SimParams>) {
+  /** `boat` may be another room's (a World's), which then moves it; `water()` only forces the water. */
+  constructor(readonly mode: WaveMode, size: number, readonly hull: HullShape = PAGE_HULL, params?: Partial<SimParams>, readonly boat = new Boat()) {
     this.p = { ...defaultSimParams(size), ...params };
     this.sim = mode === 'springs' ? new ReferenceSim(this.p) : new SpectralReference(this.p);
     this.domain = new Domain(size, this.p.cellSizeM);
@@ -59,15 +59,31 @@ export class CpuWater {
 
   /** n fixed steps: the boat moves, the domain follows it, the water is forced from the old pose to the new. */
   step(n: number): void {
-    const b = this.boat, d = this.domain;
+    const b = this.boat;
     for (let s = 0; s < n; s++) {
       const px = b.x, pz = b.z, ph = b.headingRad;
       b.step(this.p.dtS);
-      d.update(b.x, b.z);
-      d.toLocal(this.now, b.x, b.z, b.headingRad);
-      d.toLocal(this.prev, px, pz, ph);
-      this.sim.step(d.shiftX, d.shiftZ, this.hull, this.now, this.prev);
+      this.water(px, pz, ph);
     }
+  }
+
+  /** One step of the water alone, the boat having moved from (px, pz, ph) to where it is. */
+  water(px: number, pz: number, ph: number): void {
+    const b = this.boat, d = this.domain;
+    d.update(b.x, b.z);
+    d.toLocal(this.now, b.x, b.z, b.headingRad);
+    d.toLocal(this.prev, px, pz, ph);
+    this.sim.step(d.shiftX, d.shiftZ, this.hull, this.now, this.prev);
+  }
+
+  /** The wake's height at world (x, z), bilinear between cell centres; 0 off the domain. */
+  heightAt(x: number, z: number): number {
+    const n = this.p.size, dx = this.p.cellSizeM;
+    const fi = (x - this.domain.originX) / dx, fj = (z - this.domain.originZ) / dx;
+    const i = Math.floor(fi), j = Math.floor(fj);
+    if (i < 0 || j < 0 || i + 1 >= n || j + 1 >= n) return 0;
+    const a = fi - i, c = fj - j, h = this.sim.height;
+    return (1 - c) * ((1 - a) * h[j * n + i]! + a * h[j * n + i + 1]!) + c * ((1 - a) * h[(j + 1) * n + i]! + a * h[(j + 1) * n + i + 1]!);
   }
 
   /** A copy of the water and the boat, as readWater() and boat give them. */

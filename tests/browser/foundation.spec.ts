@@ -1,5 +1,4 @@
 import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
-import { MIN_SCALE } from '../../src/governor.ts';
 
 test.describe('foundation', () => {
   test('the sky, looking up toward the sun', async ({ page, open }) => {
@@ -93,52 +92,6 @@ test.describe('foundation', () => {
     await open({ clock: 'manual', hud: false, quality: 'auto' });
     const hw = await page.evaluate(() => ({ quality: window.wakefield!.options.quality, simSize: window.wakefield!.options.simSize }));
     expect(hw).toEqual({ quality: 'medium', simSize: 512 });
-  });
-
-  test('the real-time loop runs fixed steps and step(n) runs exactly n', async ({ page, open }) => {
-    await open({ quality: 'low', hud: false });
-    const r = await page.evaluate(async () => {
-      const wf = window.wakefield!;
-      // Real time, on a machine that may be busy: wait for the loop to have run a while (at
-      // least 1.2 s, up to 10 s while it has run fewer than 11 steps), not for a fixed time.
-      const t0 = performance.now();
-      while (performance.now() - t0 < 1200 || (wf.stats.simSteps <= 10 && performance.now() - t0 < 10_000)) {
-        await new Promise((res) => setTimeout(res, 100));
-      }
-      const running = wf.stats;
-      wf.stop();
-      const a = wf.stats.simSteps;
-      wf.step(7);
-      return { frames: running.frames, steps: running.simSteps, delta: wf.stats.simSteps - a };
-    });
-    expect(r.frames).toBeGreaterThan(2);
-    expect(r.steps).toBeGreaterThan(10);
-    expect(r.delta).toBe(7);
-  });
-
-  test('slow real-time frames run at most three steps each, and stats says time runs slow', async ({ page, open }) => {
-    // 'medium' at 1280×720 takes a few hundred ms a frame in software: far below 60 Hz. The
-    // springs' 512² step (the dispersive one is several times dearer here) keeps a few frames
-    // within the window on a loaded machine; the loop's policy is the same for both.
-    await page.setViewportSize({ width: 1280, height: 720 });
-    await open({ quality: 'medium', hud: false, waves: 'springs' });
-    const r = await page.evaluate(async () => {
-      const wf = window.wakefield!;
-      wf.setBoat({ throttle: 1 });
-      await new Promise((res) => setTimeout(res, 1500));
-      const a = wf.stats;
-      await new Promise((res) => setTimeout(res, 2500));
-      const b = wf.stats;
-      return { frames: b.frames - a.frames, steps: b.simSteps - a.simSteps, last: b.stepsLastFrame, slowed: b.slowed, fps: b.fps, scale: b.renderScale };
-    });
-    expect(r.frames).toBeGreaterThan(1);
-    expect(r.fps).toBeLessThan(20);
-    expect(r.last).toBeLessThanOrEqual(3);
-    expect(r.steps / r.frames, 'steps per frame').toBeLessThanOrEqual(3);
-    expect(r.slowed).toBe(true);
-    // The governor (src/governor.ts) gives up resolution first: down to MIN_SCALE of medium's 0.75.
-    expect(r.scale).toBeLessThan(0.75);
-    expect(r.scale).toBeGreaterThanOrEqual(0.75 * MIN_SCALE - 1e-9);
   });
 
   test('the canvas follows the window size, capped pixel ratio, at the quality scale', async ({ page, open }) => {

@@ -1,169 +1,180 @@
-import { spawn, type ChildProcess } from 'node:child_process';
-import { loadavg } from 'node:os';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures.ts';
 
 /**
- * The real-time loop's policy on a busy machine (issue 16; src/governor.ts): two processes spin
- * on this machine's two cores (CDP's CPU throttling would slow only the page's JavaScript, not
- * the software GPU). These check the policy, not speed: the speed goals live in the bench
- * (BENCHMARKS.md), since other work on the machine moves every figure.
+ * The real-time loop's policy (src/governor.ts) on the real page, under a virtual clock: the
+ * page runs with Playwright's fake timers (page.clock), and the test moves time on by one
+ * frame's length at a time, so every frame lasts what a modelled machine says it does, whatever
+ * this machine is doing meanwhile. These check the policy, not speed: the speed goals live in
+ * the bench (BENCHMARKS.md). The governor's rules are unit-tested (tests/unit/governor.spec.ts);
+ * these tie the page's loop to them.
  */
 
-/** Two processes that spin until killed. */
-function spinners(): ChildProcess[] {
-  return [0, 1].map(() => spawn(process.execPath, ['-e', 'for(;;){}'], { stdio: 'ignore' }));
+/**
+ * A machine whose frame costs `fixedMs` plus `pixelMs` at the quality's own render scale,
+ * scaling with the pixels drawn (the render scale squared over the quality's).
+ */
+interface Machine {
+  fixedMs: number;
+  pixelMs: number;
 }
 
 interface Window_ {
-  fps: number;
   frames: number;
+  fps: number;
   maxSteps: number;
   stepsPerFrame: number;
   renderScale: number;
   timeScale: number;
   slowed: boolean;
-  /** The lowest render and time scale any frame of the window had. */
   minRenderScale: number;
   minTimeScale: number;
 }
 
-/** `ms` of the page's own frames: frame rate, most steps in a frame, the policy's state at the end. */
-async function watch(page: Page, ms: number): Promise<Window_> {
-  return page.evaluate(async (ms) => {
-    const wf = window.wakefield!;
-    let frames = 0;
-    let steps = 0;
-    let maxSteps = 0;
-    let last = wf.stats.frames;
-    let minRenderScale = Infinity;
-    let minTimeScale = Infinity;
-    const t0 = performance.now();
-    await new Promise<void>((done) => {
-      const tick = () => {
-        const s = wf.stats;
-        if (s.frames !== last) {
-          last = s.frames;
-          frames++;
-          steps += s.stepsLastFrame;
-          maxSteps = Math.max(maxSteps, s.stepsLastFrame);
-          minRenderScale = Math.min(minRenderScale, s.renderScale);
-          minTimeScale = Math.min(minTimeScale, s.timeScale);
-        }
-        if (performance.now() - t0 < ms) requestAnimationFrame(tick);
-        else done();
-      };
-      requestAnimationFrame(tick);
-    });
-    const s = wf.stats;
-    return { fps: (frames * 1000) / (performance.now() - t0), frames, maxSteps, stepsPerFrame: steps / Math.max(1, frames), renderScale: s.renderScale, timeScale: s.timeScale, slowed: s.slowed, minRenderScale, minTimeScale };
-  }, ms);
+/**
+ * Runs the page for `ms` of virtual time on `machine`: each frame, the clock moves on by the
+ * frame's modelled length, which fires the page's one pending requestAnimationFrame.
+ */
+async function drive(page: Page, machine: Machine, ms: number, fullScale: number): Promise<Window_> {
+  let t = 0, frames = 0, steps = 0, maxSteps = 0, minRenderScale = Infinity, minTimeScale = Infinity;
+  let s = await page.evaluate(() => window.wakefield!.stats);
+  const start = s.frames;
+  while (t < ms) {
+    const frameMs = machine.fixedMs + machine.pixelMs * (s.renderScale / fullScale) ** 2;
+    await page.clock.fastForward(Math.round(frameMs));
+    t += Math.round(frameMs);
+    s = await page.evaluate(() => window.wakefield!.stats);
+    frames = s.frames - start;
+    steps += s.stepsLastFrame;
+    maxSteps = Math.max(maxSteps, s.stepsLastFrame);
+    minRenderScale = Math.min(minRenderScale, s.renderScale);
+    minTimeScale = Math.min(minTimeScale, s.timeScale);
+  }
+  return { frames, fps: (frames * 1000) / t, maxSteps, stepsPerFrame: steps / Math.max(1, frames), renderScale: s.renderScale, timeScale: s.timeScale, slowed: s.slowed, minRenderScale, minTimeScale };
 }
 
-/** Polls every 250 ms until `ok` or `ms` pass; returns how long it took (Infinity: never). */
-async function within(page: Page, ms: number, ok: (s: { renderScale: number; timeScale: number }) => boolean): Promise<number> {
-  const t0 = Date.now();
-  while (Date.now() - t0 < ms) {
+/** Virtual ms until the page is back at `fullScale` and real time, at most `ms`; Infinity if never. */
+async function backWithin(page: Page, machine: Machine, ms: number, fullScale: number): Promise<number> {
+  let t = 0;
+  while (t <= ms) {
     const s = await page.evaluate(() => window.wakefield!.stats);
-    if (ok(s)) return Date.now() - t0;
-    await page.waitForTimeout(250);
+    if (s.renderScale === fullScale && s.timeScale === 1) return t;
+    const frameMs = Math.round(machine.fixedMs + machine.pixelMs * (s.renderScale / fullScale) ** 2);
+    await page.clock.fastForward(frameMs);
+    t += frameMs;
   }
   return Infinity;
 }
 
-test.describe('real-time loop under load', () => {
-  test.describe.configure({ mode: 'serial' });
-  // Spinners on both cores: nothing else of this file may run beside it.
-  test.setTimeout(120_000);
+/**
+ * Stops the page's clock (it ran with real time until now) a little ahead of the page's now
+ * (a busy machine may take that long to answer); time then moves only when told.
+ */
+async function pause(page: Page): Promise<void> {
+  const now = await page.evaluate(() => Date.now());
+  await page.clock.pauseAt(now + 3000);
+}
 
-  test("'auto' chooses its sim before ready: the drive never freezes for a new sim's shaders", async ({ page, open }) => {
-    // A new sim's first step compiles its shaders, about 3 s in software rendering; 'auto' used
-    // to halve the sim 3 s into the drive, and the picture froze (src/app.ts, chooseSimSize).
-    await page.setViewportSize({ width: 1280, height: 720 });
-    await open({ hud: false });
-    const r = await page.evaluate(async () => {
+test.describe('real-time loop policy', () => {
+  test.beforeEach(async ({ page }) => {
+    // Fake timers from the first script on: they run with real time until the test pauses them.
+    await page.clock.install();
+  });
+
+  test('fixed steps: one step a 60 Hz frame, and step(n) runs exactly n', async ({ page, open }) => {
+    await open({ quality: 'low', hud: false });
+    await pause(page);
+    const a = await page.evaluate(() => window.wakefield!.stats);
+    for (let i = 0; i < 60; i++) await page.clock.fastForward(1000 / 60);
+    const b = await page.evaluate(() => {
       const wf = window.wakefield!;
-      const size = wf.options.simSize;
-      wf.setBoat({ throttle: 1, rudder: 0.3 });
-      let last = performance.now();
-      let longest = 0;
-      let frames = 0;
-      const t0 = last;
-      await new Promise<void>((done) => {
-        const tick = () => {
-          const now = performance.now();
-          longest = Math.max(longest, now - last);
-          last = now;
-          frames++;
-          if (now - t0 < 8000) requestAnimationFrame(tick);
-          else done();
-        };
-        requestAnimationFrame(tick);
-      });
-      return { sizeAtReady: size, sizeAfter: wf.options.simSize, longest, frames };
+      const running = wf.stats;
+      wf.stop();
+      const before = wf.stats.simSteps;
+      wf.step(7);
+      return { ...running, delta: wf.stats.simSteps - before };
     });
-    console.log(`'auto' at ready: sim ${r.sizeAtReady}², after 8 s ${r.sizeAfter}²; longest frame ${r.longest.toFixed(0)} ms of ${r.frames}`);
-    // The size chosen at ready is the one the drive keeps (on this machine 128², the floor).
-    expect(r.sizeAfter).toBe(r.sizeAtReady);
-    expect(r.longest, 'the longest frame of the first 8 s (ms)').toBeLessThan(1000);
+    console.log(`one virtual second at 60 Hz: ${b.frames - a.frames} frames, ${b.simSteps - a.simSteps} steps`);
+    expect(b.frames - a.frames).toBe(60);
+    expect(Math.abs(b.simSteps - a.simSteps - 60)).toBeLessThanOrEqual(1);
+    expect(b.delta).toBe(7);
   });
 
-  test('the default page at 1280×720 holds 15 fps on a busy machine, at most three steps a frame, says so, and comes back', async ({ page, open }) => {
-    await page.setViewportSize({ width: 1280, height: 720 });
-    await open({ hud: false });
-    await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1, rudder: 0.3 }));
-    // Settled on the machine as it is (its own load included), past the seconds in which 'auto'
-    // may still halve the sim (src/app.ts): a machine that turns busy mid-drive. What it holds
-    // then is the worst any frame of two seconds had, since the policy moves about its target.
-    await page.waitForFunction(() => !window.wakefield!.options.autoSim, null, { timeout: 30_000 });
-    await page.waitForTimeout(6000);
-    const before = await watch(page, 2000);
-    const load = spinners();
-    let busy: Window_;
-    try {
-      await page.waitForTimeout(5000);
-      busy = await watch(page, 4000);
-    } finally {
-      for (const p of load) p.kill();
-    }
-    const back = await within(page, 10_000, (s) => s.renderScale >= before.minRenderScale * 0.99 && s.timeScale >= before.minTimeScale * 0.99);
-    const after = await watch(page, 1000);
-    console.log(`load ${loadavg()[0].toFixed(2)}; before ${JSON.stringify(before)}; busy ${JSON.stringify(busy)}; back in ${back} ms; after ${JSON.stringify(after)}`);
-    expect(busy.fps, 'fps while busy').toBeGreaterThanOrEqual(15);
-    expect(busy.maxSteps, 'most steps in a frame').toBeLessThanOrEqual(3);
-    // The policy at work, and stats says so: a lower render scale, and below 20 fps time slowed
-    // (src/governor.ts: between 20 and 30 fps the simulation keeps its speed).
-    expect(busy.renderScale).toBeLessThan(0.5);
-    if (busy.fps < 20) {
-      expect(busy.slowed).toBe(true);
-      expect(busy.timeScale).toBeLessThan(1);
-    }
-    expect(back, 'ms until back where it was before the load').toBeLessThan(10_000);
-  });
-
-  test('a page that holds full quality when the machine is free gives it up under load and is back within 10 s', async ({ page, open }) => {
-    // Small, with the springs' cheap step: on this machine it runs at full quality when idle.
+  test('a machine whose frames cost what their pixels do: the page gives up sharpness, holds 30 fps at real time, and is sharp again within 10 s once free', async ({ page, open }) => {
     await page.setViewportSize({ width: 480, height: 270 });
     await open({ hud: false, quality: 'low', waves: 'springs' });
     await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1, rudder: 0.3 }));
-    const full = (s: { renderScale: number; timeScale: number }) => s.renderScale === 0.5 && s.timeScale === 1;
-    expect(await within(page, 15_000, full), 'full quality on the free machine').toBeLessThan(15_000);
-    const load = spinners();
-    let busy: Window_;
-    try {
-      await page.waitForTimeout(4000);
-      busy = await watch(page, 2000);
-    } finally {
-      for (const p of load) p.kill();
-    }
-    const back = await within(page, 10_000, full);
-    console.log(`load ${loadavg()[0].toFixed(2)}; busy ${JSON.stringify(busy)}; back in ${back} ms`);
-    // Within the loaded window, not only at its end: the governor tries one step sharper every
-    // 2 s and may end a window on that try (seen once: scale 0.31 within it, full at its end).
-    expect(busy.minRenderScale < 0.5 || busy.minTimeScale < 1, 'something given up under load').toBe(true);
-    expect(busy.maxSteps).toBeLessThanOrEqual(3);
-    expect(back, 'ms until full quality again').toBeLessThan(10_000);
+    await pause(page);
+    const full = 0.5; // 'low''s own render scale
+    const free: Machine = { fixedMs: 10, pixelMs: 6 };
+    const busy: Machine = { fixedMs: 12, pixelMs: 100 };
+    const before = await drive(page, free, 8000, full);
+    const loaded = await drive(page, busy, 12_000, full);
+    const settled = await drive(page, busy, 2000, full);
+    const back = await backWithin(page, free, 10_000, full);
+    console.log(`free ${JSON.stringify(before)}; busy ${JSON.stringify(loaded)}; settled ${JSON.stringify(settled)}; back in ${back} virtual ms`);
+    expect(before.renderScale).toBe(full);
+    expect(before.timeScale).toBe(1);
+    expect(loaded.maxSteps, 'most steps in a frame').toBeLessThanOrEqual(3);
+    // Pixels are what cost here, so sharpness goes and the simulation keeps its speed.
+    expect(settled.renderScale).toBeLessThan(full);
+    expect(settled.fps).toBeGreaterThanOrEqual(28);
+    expect(settled.timeScale).toBe(1);
+    expect(settled.slowed).toBe(false);
+    expect(back, 'virtual ms until sharp again').toBeLessThan(10_000);
   });
+
+  test('a machine too slow at any size: at most three steps a frame, time slowed below 20 fps and said so, back to real time once free', async ({ page, open }) => {
+    await page.setViewportSize({ width: 480, height: 270 });
+    await open({ hud: false, quality: 'low', waves: 'springs' });
+    await page.evaluate(() => window.wakefield!.setBoat({ throttle: 1 }));
+    await pause(page);
+    const full = 0.5;
+    // 120 ms a frame whatever its size (a software renderer whose steps and vertices cost the same at any scale).
+    const slow: Machine = { fixedMs: 120, pixelMs: 0 };
+    const free: Machine = { fixedMs: 10, pixelMs: 6 };
+    const loaded = await drive(page, slow, 10_000, full);
+    const back = await backWithin(page, free, 10_000, full);
+    console.log(`slow ${JSON.stringify(loaded)}; back in ${back} virtual ms`);
+    expect(loaded.maxSteps, 'most steps in a frame').toBeLessThanOrEqual(3);
+    expect(loaded.stepsPerFrame).toBeLessThanOrEqual(3);
+    expect(loaded.slowed).toBe(true);
+    expect(loaded.timeScale).toBeLessThan(1);
+    // A blurrier picture buys nothing on this machine, so the governor takes it back.
+    expect(loaded.renderScale).toBeGreaterThan(full * 0.5);
+    expect(back, 'virtual ms until real time at full sharpness').toBeLessThan(10_000);
+  });
+});
+
+test("'auto' chooses its sim before ready: the drive never rebuilds the sim", async ({ page, open }) => {
+  // A new sim's first step compiles its shaders, about 3 s in software rendering; 'auto' used
+  // to halve the sim 3 s into the drive, and the picture froze (src/app.ts, chooseSimSize).
+  // What matters is that nothing is rebuilt once the drive starts: the size at ready is the one
+  // after 8 s of driving, and no shader program is linked meanwhile, however fast this machine is.
+  await page.addInitScript(() => {
+    const link = WebGL2RenderingContext.prototype.linkProgram;
+    (window as unknown as { links: number }).links = 0;
+    WebGL2RenderingContext.prototype.linkProgram = function (this: WebGL2RenderingContext, p: WebGLProgram) {
+      (window as unknown as { links: number }).links++;
+      return link.call(this, p);
+    };
+  });
+  await page.setViewportSize({ width: 640, height: 360 });
+  await open({ hud: false });
+  const r = await page.evaluate(async () => {
+    const wf = window.wakefield!;
+    const links = () => (window as unknown as { links: number }).links;
+    const size = wf.options.simSize;
+    const linked = links();
+    wf.setBoat({ throttle: 1, rudder: 0.3 });
+    await new Promise((res) => setTimeout(res, 8000));
+    return { sizeAtReady: size, sizeAfter: wf.options.simSize, linkedAtReady: linked, linkedAfter: links(), frames: wf.stats.frames };
+  });
+  console.log(`'auto' at ready: sim ${r.sizeAtReady}², after 8 s ${r.sizeAfter}²; programs linked ${r.linkedAtReady} by ready, ${r.linkedAfter} after; ${r.frames} frames`);
+  expect(r.sizeAfter).toBe(r.sizeAtReady);
+  expect(r.linkedAtReady).toBeGreaterThan(0);
+  expect(r.linkedAfter).toBe(r.linkedAtReady);
+  expect(r.frames).toBeGreaterThan(1);
 });
 
 test("the real-time page's read-backs log no performance warnings, and the water copy still arrives", async ({ page, open }) => {

@@ -1,60 +1,14 @@
 import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
 
-// The wind sea and the boat riding it (issue 15), read back from the page: seaHeightAt's
-// statistics against Pierson–Moskowitz (docs/physics.md, "The wind sea": Hs ≈ 0.21·U²/g,
-// Tz ≈ 0.71·Tp, Tp ≈ 0.73·U), the boat's heave, pitch and roll against the water under it,
-// seaHeightAt against the drawn surface, and the pictures. Figures are logged for the notes.
+// The wind sea on the page: wind 0 flat, seaHeightAt against the drawn surface, and the
+// pictures. Its statistics against Pierson–Moskowitz are unit-tested on the same CPU fields
+// (tests/unit/wind-sea.spec.ts), and the boat's ride on it too (tests/unit/world.spec.ts).
 
-const G = 9.81;
 type WF = NonNullable<Window['wakefield']>;
 
 async function run<T>(page: Page, script: (wf: WF, arg: never) => T, arg?: unknown): Promise<T> {
   return page.evaluate(`(${script.toString()})(window.wakefield, ${JSON.stringify(arg ?? null)})`) as Promise<T>;
-}
-
-for (const wind of [8, 12]) {
-  test(`wind ${wind}: 4σ of seaHeightAt over a 200 m square is 0.21·U²/g ± 20 %; Tz at a point over 120 s is 0.71·Tp ± 20 %`, async ({ page, open }) => {
-    test.setTimeout(240_000);
-    // A small sim: these are the wind sea's figures, and the boat stays at rest (no wake).
-    await open({ clock: 'manual', quality: 'low', simSize: 64, hud: false, controls: false, wind, seed: 3 });
-    await expectReady(page);
-    const r = await run(page, (wf) => {
-      // Pooled over four 200 m squares, 4 m apart, at four times: one square holds only a few
-      // peak wavelengths (120 m at 12 m/s), so a single one scatters.
-      let sum = 0, sum2 = 0, count = 0;
-      for (let k = 0; k < 4; k++) {
-        if (k > 0) wf.step(600);
-        const cx = -100 + 500 * k, cz = 300 - 700 * k;
-        for (let j = 0; j < 50; j++) for (let i = 0; i < 50; i++) {
-          const h = wf.seaHeightAt(cx + i * 4, cz + j * 4);
-          sum += h;
-          sum2 += h * h;
-          count++;
-        }
-      }
-      const mean = sum / count;
-      const hs = 4 * Math.sqrt(sum2 / count - mean * mean);
-      // 120 s at a fixed point, every 0.1 s.
-      let last = 0, ups = 0, first = -1, lastUp = -1;
-      for (let k = 0; k <= 1200; k++) {
-        if (k > 0) wf.step(6);
-        const h = wf.seaHeightAt(37.3, -52.9);
-        if (k > 0 && last < 0 && h >= 0) {
-          ups++;
-          if (first < 0) first = k;
-          lastUp = k;
-        }
-        last = h;
-      }
-      return { hs, tz: ((lastUp - first) * 0.1) / (ups - 1), ups };
-    });
-    const hsWant = (0.21 * wind * wind) / G;
-    const tzWant = 0.71 * ((2 * Math.PI) / 0.877) * (wind / G);
-    console.log(`wind ${wind}: 4σ ${r.hs.toFixed(3)} m against 0.21·U²/g = ${hsWant.toFixed(3)} m (×${(r.hs / hsWant).toFixed(3)}); Tz ${r.tz.toFixed(2)} s over ${r.ups} up-crossings against 0.71·Tp = ${tzWant.toFixed(2)} s (×${(r.tz / tzWant).toFixed(3)})`);
-    expect(Math.abs(r.hs / hsWant - 1)).toBeLessThan(0.2);
-    expect(Math.abs(r.tz / tzWant - 1)).toBeLessThan(0.2);
-  });
 }
 
 test('wind 0 is a flat sea away from the wake (σ < 1 mm)', async ({ page, open }) => {
@@ -72,82 +26,6 @@ test('wind 0 is a flat sea away from the wake (σ < 1 mm)', async ({ page, open 
   });
   console.log(`wind 0: σ of seaHeightAt ${sigma} m`);
   expect(sigma).toBeLessThan(1e-3);
-});
-
-test('wind 10, boat at rest: heave follows the surface (σ within 40 %), pitch and roll move (σ > 0.5°)', async ({ page, open }) => {
-  test.setTimeout(240_000);
-  await open({ clock: 'manual', quality: 'low', simSize: 64, hud: false, controls: false, wind: 10, seed: 5 });
-  await expectReady(page);
-  const r = await run(page, (wf) => {
-    // Beam on to the wind (from 225°: the waves run toward 45°), so it rolls as well as pitches.
-    wf.setBoat({ headingRad: Math.PI / 4 });
-    wf.step(300);
-    const heave: number[] = [], surf: number[] = [], pitch: number[] = [], roll: number[] = [];
-    for (let k = 0; k < 600; k++) {
-      wf.step(6);
-      const b = wf.boat;
-      heave.push(b.heaveM);
-      pitch.push(b.pitchRad);
-      roll.push(b.rollRad);
-      surf.push(wf.seaHeightAt(b.x, b.z));
-    }
-    const sd = (a: number[]) => {
-      const m = a.reduce((s, v) => s + v, 0) / a.length;
-      return Math.sqrt(a.reduce((s, v) => s + (v - m) ** 2, 0) / a.length);
-    };
-    return { heave: sd(heave), surf: sd(surf), pitch: sd(pitch), roll: sd(roll) };
-  });
-  const deg = 180 / Math.PI;
-  console.log(`wind 10 at rest: σ heave ${r.heave.toFixed(3)} m, σ surface ${r.surf.toFixed(3)} m (×${(r.heave / r.surf).toFixed(2)}); σ pitch ${(r.pitch * deg).toFixed(2)}°, σ roll ${(r.roll * deg).toFixed(2)}°`);
-  expect(Math.abs(r.heave / r.surf - 1)).toBeLessThan(0.4);
-  expect(r.pitch * deg).toBeGreaterThan(0.5);
-  expect(r.roll * deg).toBeGreaterThan(0.5);
-});
-
-test('wind 0, 8 m/s: after a full circle the boat runs into its own wake and its pitch shows it (> 1° peak to peak within 3 s)', async ({ page, open }) => {
-  test.setTimeout(300_000);
-  await open({ clock: 'manual', quality: 'low', hud: false, controls: false, wind: 0 });
-  await expectReady(page);
-  const r = await run(page, (wf) => {
-    const U = 8;
-    // Held at 8 m/s: the throttle that balances the drag (src/world/boat.ts).
-    wf.setBoat({ speedMps: U, throttle: (0.06 * U + 0.016 * U * U) / 3.2 });
-    wf.step(240);
-    const h0 = wf.boat.headingRad;
-    // Full left rudder until the heading has come round once.
-    wf.setBoat({ rudder: -1 });
-    let turned = 0, prev = h0, steps = 0;
-    while (turned < 2 * Math.PI - 0.15 && steps < 3000) {
-      wf.step(1);
-      steps++;
-      const h = wf.boat.headingRad;
-      let d = h - prev;
-      if (d > Math.PI) d -= 2 * Math.PI;
-      if (d < -Math.PI) d += 2 * Math.PI;
-      turned += Math.abs(d);
-      prev = h;
-    }
-    wf.setBoat({ rudder: 0 });
-    // Steady-state pitch on the straight before the turn is the reference: record the next 6 s.
-    const pitch: number[] = [];
-    for (let k = 0; k < 360; k++) {
-      wf.step(1);
-      pitch.push(wf.boat.pitchRad);
-    }
-    // The largest peak-to-peak change within any 3 s window.
-    let best = 0;
-    for (let a = 0; a < pitch.length; a++) {
-      let lo = Infinity, hi = -Infinity;
-      for (let b = a; b < Math.min(pitch.length, a + 180); b++) {
-        lo = Math.min(lo, pitch[b]!);
-        hi = Math.max(hi, pitch[b]!);
-      }
-      best = Math.max(best, hi - lo);
-    }
-    return { best, turnSteps: steps, speed: wf.boat.speedMps };
-  });
-  console.log(`own wake at 8 m/s: the turn took ${(r.turnSteps / 60).toFixed(1)} s; largest pitch change within 3 s after it ${((r.best * 180) / Math.PI).toFixed(2)}° (speed ${r.speed.toFixed(2)} m/s)`);
-  expect((r.best * 180) / Math.PI).toBeGreaterThan(1);
 });
 
 /** The canvas's pixels as RGBA bytes. */

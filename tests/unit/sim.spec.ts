@@ -4,6 +4,7 @@ import { Domain, displacementKernel } from '../../src/sim/domain.ts';
 import { DEFAULT_HULL, hullDepth, hullDepthAt } from '../../src/sim/hull.ts';
 import { defaultSimParams, validateSimParams } from '../../src/sim/params.ts';
 import { ReferenceSim } from '../../src/sim/reference.ts';
+import { SpectralReference } from '../../src/sim/spectral-reference.ts';
 import { fftSize, rotationTable, splitStages } from '../../src/sim/spectral-grid.ts';
 
 test('the CFL bound is checked: an unstable wave speed is refused with a sentence', () => {
@@ -143,4 +144,32 @@ test('the spectral pass\'s table: every mode\'s mirror is its mirror\'s, the tur
   expect(wrongMirrors).toBe(0);
   expect(worst).toBeLessThanOrEqual(1 + 1e-6);
   expect(least).toBeGreaterThan(0.85);
+});
+
+test('the dispersive step turns each mode by √(g·k)·dt a step (deep water\'s dispersion, ω² = g·k)', () => {
+  // Undamped, no absorbing band, no hull in the domain: a standing wave cos(k·x) on the grid is
+  // the step's own mode, and one step turns (h, v/ω) by ωΔt.
+  const n = 64;
+  const p = { ...defaultSimParams(n), dampingPerS: 0, spongeRatePerS: 0, shortWaveDampingPerS: 0 };
+  const away = { x: 1e4, z: 1e4, headingRad: 0 };
+  const dx = p.cellSizeM;
+  for (const [mx, mz] of [[1, 0], [0, 3], [5, 2], [8, 8], [16, 0], [3, 11]] as const) {
+    const ref = new SpectralReference(p);
+    const kx = (2 * Math.PI * mx) / (n * dx), kz = (2 * Math.PI * mz) / (n * dx);
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) ref.height[j * n + i] = 0.1 * Math.cos(kx * i * dx + kz * j * dx);
+    ref.volume = ref.height.reduce((a, h) => a + h, 0);
+    ref.step(0, 0, DEFAULT_HULL, away, away);
+    const k = Math.hypot(kx, kz), omega = Math.sqrt(p.gravityMps2 * k);
+    // Project the new state on the mode: h = A cos φ·cos(k·x), v = −A ω sin φ·cos(k·x).
+    let hh = 0, vv = 0, norm = 0;
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+      const c = Math.cos(kx * i * dx + kz * j * dx);
+      hh += ref.height[j * n + i]! * c;
+      vv += ref.velocity[j * n + i]! * c;
+      norm += c * c;
+    }
+    const phase = Math.atan2(-vv / omega, hh);
+    expect(Math.hypot(hh, vv / omega) / norm).toBeCloseTo(0.1, 5);
+    expect(phase / (omega * p.dtS)).toBeCloseTo(1, 4);
+  }
 });
