@@ -16,6 +16,8 @@ export interface ResolvedOptions {
   waves: 'dispersive' | 'springs';
   wind: number;
   windFromDeg: number;
+  /** Engine and water sound: 'on' plays after the user's first gesture (src/audio/). */
+  sound: 'on' | 'off';
   /** What the chosen quality means, resolved once here and passed down. */
   profile: QualityProfile;
   /**
@@ -97,6 +99,7 @@ const SCHEMA: Record<OptionName, Kind> = {
   waves: { type: 'enum', values: ['dispersive', 'springs'] },
   wind: { type: 'number', min: 0, max: 25, unit: 'm/s' },
   windFromDeg: { type: 'number', min: 0, max: 360, unit: '°' },
+  sound: { type: 'enum', values: ['on', 'off'] },
 };
 
 /** Option names, in the order the README lists them. */
@@ -173,6 +176,8 @@ function defaults(): Draft {
     waves: 'dispersive',
     wind: 5,
     windFromDeg: 225,
+    // The library is silent unless asked; the page asks (src/main.ts), except under the manual clock.
+    sound: 'off',
   };
 }
 

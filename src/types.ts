@@ -50,6 +50,12 @@ export interface WakefieldOptions {
   wind?: number;
   /** The compass direction the wind blows from (°, 0 … 360): 0 from −z, 90 from +x. */
   windFromDeg?: number;
+  /**
+   * Engine and water sound, synthesised (Web Audio): 'on' plays an outboard motor, the water's
+   * rush and the hull's slaps once the user has clicked, tapped or pressed a key on the page
+   * (browsers allow no sound before); 'off' (the library's default) makes no audio context.
+   */
+  sound?: 'on' | 'off';
 }
 
 /**
@@ -148,3 +154,5 @@ export interface Stats {
   width: number;
   height: number;
 }
+
+export type { SoundControl, SoundState } from './audio/boat-sound.ts';
