@@ -7,7 +7,7 @@ import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
 import { loadBoatModel, modelUrl } from './boat-model.ts';
 import { progressNotice } from './model/load.ts';
 import { AUTO_MIN_SIM_SIZE, resolveOptions, type ResolvedOptions } from './options.ts';
-import type { BoatInput, BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
+import type { BoatInput, BoatState, CameraState, SoundControl, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
 import { canvasArg, stepCount } from './validate.ts';
 import { createScene } from './world/scene.ts';
@@ -185,6 +185,11 @@ export class Wakefield {
     this.world.setBoat(state);
   }
 
+  /** The engine and water sound: `on` turns it on or off (the `sound` option) at any time. */
+  get sound(): SoundControl {
+    return this.dom.sound;
+  }
+
   get camera(): CameraState {
     return this.world.camera.public();
   }
@@ -263,6 +268,7 @@ export class Wakefield {
 
   private runSteps(n: number): void {
     const { world, gpu } = this;
+    this.dom.poll();
     const input = this.dom.controls ? this.dom.controls.state : this.input;
     const probes = world.boat.probeX.length;
     if (n > 0) gpu.takeHullSample(probes, this.options.clock === 'manual');

@@ -1,9 +1,17 @@
+import { GamepadReader } from './gamepad.ts';
 import { createInputState, releaseAll, type InputState } from './input-state.ts';
+
+/**
+ * The one Controls on the page a gamepad drives: the last whose canvas had the focus (a pad
+ * has no focus of its own, and two boats on a page must not both answer it).
+ */
+let padOwner: Controls | null = null;
 
 /**
  * Keyboard, pointer and touch → InputState. Keys are read from KeyboardEvent.code (the key's
  * place, whatever the layout) and only while the canvas has focus, so typing elsewhere on a
- * host page never moves the boat. Every listener is removed by dispose().
+ * host page never moves the boat. A gamepad (src/input/gamepad.ts) is read by `poll()`, before
+ * each batch of fixed steps. Every listener is removed by dispose().
  */
 export class Controls {
   readonly state: InputState = createInputState();
@@ -15,10 +23,14 @@ export class Controls {
   private firstPerson: () => boolean;
   /** Called on the first touch, so the on-screen controls appear only on touch screens. */
   onTouch: (() => void) | null = null;
+  private readonly pad: GamepadReader | null;
 
   constructor(canvas: HTMLCanvasElement, firstPerson: () => boolean) {
     this.canvas = canvas;
     this.firstPerson = firstPerson;
+    const nav = canvas.ownerDocument.defaultView?.navigator;
+    this.pad = nav ? new GamepadReader(nav) : null;
+    padOwner ??= this;
     const on = <K extends keyof HTMLElementEventMap>(t: EventTarget, type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions) => {
       t.addEventListener(type, fn as EventListener, opts);
       this.off.push(() => t.removeEventListener(type, fn as EventListener, opts));
@@ -26,6 +38,7 @@ export class Controls {
     on(canvas, 'keydown', (e) => this.key(e, true));
     on(canvas, 'keyup', (e) => this.key(e, false));
     on(canvas, 'blur', () => releaseAll(this.state));
+    on(canvas, 'focus', () => (padOwner = this));
     on(canvas, 'pointerdown', (e) => this.down(e));
     on(canvas, 'pointermove', (e) => this.move(e));
     on(canvas, 'pointerup', (e) => this.up(e));
@@ -35,6 +48,12 @@ export class Controls {
       this.state.wheel += e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
     }, { passive: false });
     on(canvas, 'contextmenu', (e) => e.preventDefault());
+  }
+
+  /** Reads the gamepad into the state; true while one drives this boat. */
+  poll(nowMs: number): boolean {
+    if (!this.pad || padOwner !== this) return false;
+    return this.pad.poll(this.state, nowMs);
   }
 
   private key(e: KeyboardEvent, down: boolean): void {
@@ -91,6 +110,7 @@ export class Controls {
   }
 
   dispose(): void {
+    if (padOwner === this) padOwner = null;
     for (const f of this.off) f();
     this.off.length = 0;
     if (document.pointerLockElement === this.canvas) document.exitPointerLock();

@@ -22,6 +22,14 @@ export interface InputState {
   /** On-screen controls: throttle lever −1..1 (null: not touched) and rudder −1..1 while held. */
   touchThrottle: number | null;
   touchRudder: number | null;
+  /**
+   * A gamepad (src/input/gamepad.ts): the rudder the left stick asks for (−1 … 1, 0 at rest),
+   * the throttle lever's speed from the triggers (−1 … 1 of the keys' rate), and whether the
+   * right stick is looking.
+   */
+  padRudder: number;
+  padThrottle: number;
+  padLooking: boolean;
 }
 
 export function createInputState(): InputState {
@@ -39,6 +47,9 @@ export function createInputState(): InputState {
     looking: false,
     touchThrottle: null,
     touchRudder: null,
+    padRudder: 0,
+    padThrottle: 0,
+    padLooking: false,
   };
 }
 
@@ -47,4 +58,6 @@ export function releaseAll(s: InputState): void {
   s.throttleUp = s.throttleDown = s.left = s.right = false;
   s.looking = false;
   s.touchRudder = null;
+  s.padRudder = s.padThrottle = 0;
+  s.padLooking = false;
 }

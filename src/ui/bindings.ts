@@ -1,3 +1,4 @@
+import { BoatSound, type SoundSource } from '../audio/boat-sound.ts';
 import { Controls } from '../input/controls.ts';
 import { Hud, type HudData } from './hud.ts';
 import { TouchControls } from './touch-controls.ts';
@@ -16,12 +17,14 @@ const HUD_INTERVAL_MS = 200;
 const NOT_SLOWED = { timeScale: 1, slowed: false };
 
 /**
- * Everything a Wakefield hangs on the page: the controls (keyboard, pointer, touch), the HUD,
- * and the observers that tell it of resizes, visibility, scrolling out of view and context
+ * Everything a Wakefield hangs on the page: the controls (keyboard, pointer, touch, gamepad),
+ * the HUD, the sound (src/audio/), and the observers that tell it of resizes, visibility, scrolling out of view and context
  * loss. DOM only: the handlers write state or call back; none touches GL.
  */
 export class DomBindings {
   readonly controls: Controls | null;
+  readonly sound: BoatSound;
+  private padConnected = false;
   private readonly hud: Hud | null;
   private touch: TouchControls | null = null;
   /** The page is hidden, or the canvas is scrolled out of view. */
@@ -38,7 +41,7 @@ export class DomBindings {
   private opacityBeforeLoss = '';
   private lostShown = false;
 
-  constructor(canvas: HTMLCanvasElement, options: { controls: boolean; hud: boolean }, firstPerson: () => boolean, events: BindingEvents) {
+  constructor(canvas: HTMLCanvasElement, options: { controls: boolean; hud: boolean; sound: 'on' | 'off' }, firstPerson: () => boolean, events: BindingEvents) {
     this.canvas = canvas;
     const host = canvas.parentElement;
     this.controls = options.controls ? new Controls(canvas, firstPerson) : null;
@@ -51,6 +54,7 @@ export class DomBindings {
       if (globalThis.matchMedia?.('(pointer: coarse)').matches) showTouch();
     }
     this.hud = options.hud && host ? new Hud(host) : null;
+    this.sound = new BoatSound(canvas.ownerDocument, options.sound === 'on');
     this.resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => events.resized()) : null;
     this.resizeObserver?.observe(canvas);
     const listen = (t: EventTarget, type: string, fn: (e: Event) => void) => {
@@ -62,6 +66,7 @@ export class DomBindings {
     const doc = canvas.ownerDocument;
     listen(doc, 'visibilitychange', () => {
       this.hidden = doc.visibilityState === 'hidden';
+      this.sound.setHidden(this.hidden);
       events.visibility();
     });
     this.intersection =
@@ -76,12 +81,24 @@ export class DomBindings {
     this.intersection?.observe(canvas);
   }
 
+  /** Before a batch of fixed steps: the gamepad into the input state. */
+  poll(): void {
+    if (this.controls) this.padConnected = this.controls.poll(performance.now());
+  }
+
+  /** A row for the help overlay's table of controls (a host page's own), where there is a HUD. */
+  addHelp(key: string, what: string): void {
+    this.hud?.addHelp(key, what);
+  }
+
   /**
    * After a frame: the help toggles the world counted, the read-out (a few times a second is
    * all it needs; `always` for manual-clock frames), and the touch lever's place.
    */
-  frame(boat: { speedMps: number; throttle: number; headingRad: number }, camera: HudData['camera'], fps: number, helpToggles: number, always: boolean, time: { timeScale: number; slowed: boolean } = NOT_SLOWED): void {
+  frame(boat: SoundSource & { headingRad: number }, camera: HudData['camera'], fps: number, helpToggles: number, always: boolean, time: { timeScale: number; slowed: boolean } = NOT_SLOWED): void {
+    this.sound.frame(boat, performance.now());
     if (this.hud) {
+      this.hud.showPad(this.padConnected);
       for (let i = 0; i < helpToggles; i++) this.hud.toggleHelp();
       const now = performance.now();
       if (always || now - this.hudShownAt > HUD_INTERVAL_MS) {
@@ -124,6 +141,7 @@ export class DomBindings {
     for (const f of this.off) f();
     this.off.length = 0;
     this.controls?.dispose();
+    this.sound.dispose();
     this.touch?.dispose();
     this.hud?.dispose();
   }

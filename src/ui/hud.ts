@@ -34,9 +34,21 @@ export const CONTROLS_HELP: [string, string][] = [
   ['H', 'show or hide this help'],
 ];
 
+/** A gamepad's controls (standard mapping), shown while one is connected. */
+export const PAD_HELP: [string, string][] = [
+  ['Left stick', 'rudder'],
+  ['RT / LT', 'throttle up / down, then astern (hold)'],
+  ['Right stick', 'look around'],
+  ['A', 'first person / chase camera'],
+  ['B', 'throttle to neutral'],
+  ['Start', 'show or hide this help'],
+];
+
 const MPS_TO_KNOTS = 1.943844;
 
 export const HINT_KEYS = 'H: help';
+/** A box on the host the help overlay keeps clear of, as of the touch buttons. */
+export const HUD_AVOID_CLASS = 'wf-hud-avoid';
 export const HINT_TOUCH = 'tap ? for help';
 
 function style(el: HTMLElement, s: Partial<CSSStyleDeclaration>): HTMLElement {
@@ -50,6 +62,9 @@ export class Hud {
   private readonly lines: HTMLElement;
   private readonly hint: HTMLElement;
   private readonly host: HTMLElement;
+  private readonly table: HTMLElement;
+  private readonly padHelp: HTMLElement;
+  private padShown = false;
   private readonly off: (() => void)[] = [];
   private lastText = '';
   /** The input last used: touch, or keys and mouse. A coarse main pointer starts as touch. */
@@ -99,15 +114,19 @@ export class Hud {
     const title = style(doc.createElement('strong'), { display: 'block', marginBottom: '4px' });
     title.textContent = 'Controls';
     // Two columns, so a description that wraps stays in its own column.
-    const table = style(doc.createElement('div'), { display: 'grid', gridTemplateColumns: 'auto 1fr', columnGap: '12px' });
-    for (const [k, what] of CONTROLS_HELP) {
-      const key = style(doc.createElement('span'), { fontWeight: '600', whiteSpace: 'nowrap' });
-      key.textContent = k;
-      const text = doc.createElement('span');
-      text.textContent = what;
-      table.append(key, text);
-    }
-    this.help.append(title, table);
+    const grid = (rows: [string, string][]) => {
+      const table = style(doc.createElement('div'), { display: 'grid', gridTemplateColumns: 'auto 1fr', columnGap: '12px' });
+      for (const [k, what] of rows) addRow(table, k, what);
+      return table;
+    };
+    this.table = grid(CONTROLS_HELP);
+    this.padHelp = doc.createElement('div');
+    this.padHelp.className = 'wf-help-pad';
+    this.padHelp.hidden = true;
+    const padTitle = style(doc.createElement('strong'), { display: 'block', margin: '8px 0 4px' });
+    padTitle.textContent = 'Gamepad';
+    this.padHelp.append(padTitle, grid(PAD_HELP));
+    this.help.append(title, this.table, this.padHelp);
     host.append(this.root, this.help);
   }
 
@@ -128,15 +147,37 @@ export class Hud {
     if (this.inputDirty) {
       this.inputDirty = false;
       // "tap ?" only where there is a ? to tap (the touch controls, made on the first touch).
-      const hint = this.touchInUse && this.touchButtons() ? HINT_TOUCH : HINT_KEYS;
+      const hint = this.touchInUse && this.host.querySelector(`.${TOUCH_BUTTONS_CLASS}`) ? HINT_TOUCH : HINT_KEYS;
       if (this.hint.textContent !== hint) this.hint.textContent = hint;
       // The touch buttons may have just appeared where the open help is.
       if (!this.help.hidden) this.placeHelp();
     }
   }
 
-  private touchButtons(): HTMLElement | null {
-    return this.host.querySelector<HTMLElement>(`.${TOUCH_BUTTONS_CLASS}`);
+  /** The gamepad's rows show while one is connected. */
+  showPad(connected: boolean): void {
+    if (connected === this.padShown) return;
+    this.padShown = connected;
+    this.padHelp.hidden = !connected;
+  }
+
+  /** A row for a control the host page adds (the page's settings key, say). */
+  addHelp(key: string, what: string): void {
+    addRow(this.table, key, what);
+  }
+
+  /** The touch buttons and any box the page marks with HUD_AVOID_CLASS, as one rectangle. */
+  private touchButtons(): DOMRect | null {
+    let l = Infinity, t = Infinity, r = -Infinity, b = -Infinity;
+    for (const el of Array.from(this.host.querySelectorAll<HTMLElement>(`.${TOUCH_BUTTONS_CLASS}, .${HUD_AVOID_CLASS}`))) {
+      const box = el.getBoundingClientRect();
+      if (box.width === 0) continue;
+      l = Math.min(l, box.left);
+      t = Math.min(t, box.top);
+      r = Math.max(r, box.right);
+      b = Math.max(b, box.bottom);
+    }
+    return r > l ? new DOMRect(l, t, r - l, b - t) : null;
   }
 
   toggleHelp(): void {
@@ -157,7 +198,7 @@ export class Hud {
       top = this.root.offsetTop + this.root.offsetHeight + 8;
       this.help.style.top = `${top}px`;
     }
-    const buttons = this.touchButtons()?.getBoundingClientRect();
+    const buttons = this.touchButtons();
     const help = this.help.getBoundingClientRect();
     if (buttons && buttons.width > 0 && overlaps(help, buttons)) {
       // Move it down by as much as it reaches into them, plus a gap.
@@ -171,6 +212,15 @@ export class Hud {
     this.root.remove();
     this.help.remove();
   }
+}
+
+function addRow(table: HTMLElement, k: string, what: string): void {
+  const doc = table.ownerDocument;
+  const key = style(doc.createElement('span'), { fontWeight: '600', whiteSpace: 'nowrap' });
+  key.textContent = k;
+  const text = doc.createElement('span');
+  text.textContent = what;
+  table.append(key, text);
 }
 
 function overlaps(a: DOMRect, b: DOMRect): boolean {

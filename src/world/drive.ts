@@ -37,15 +37,16 @@ function toward(v: number, target: number, maxStep: number): number {
 export function applyInput(input: InputState, boat: Boat, camera: Camera, drive: DriveState, dt: number): void {
   // Throttle is a lever: W/S move it and it stays; Space pulls it to neutral.
   // The keys take over from the touch lever when used.
-  if (input.cutPresses > 0 || input.throttleUp || input.throttleDown) input.touchThrottle = null;
+  // A gamepad's triggers move it as the keys do, at their rate times the pull (a key's and a
+  // trigger's together at most the keys' rate).
+  const lever = clamp((input.throttleUp ? 1 : 0) - (input.throttleDown ? 1 : 0) + input.padThrottle, -1, 1);
+  if (input.cutPresses > 0 || lever !== 0) input.touchThrottle = null;
   if (input.cutPresses > 0) {
     boat.throttle = 0;
     input.cutPresses = 0;
   }
   if (input.touchThrottle !== null) boat.throttle = clamp(input.touchThrottle, -1, 1);
-  if (input.throttleUp !== input.throttleDown) {
-    boat.throttle = clamp(boat.throttle + (input.throttleUp ? 1 : -1) * DRIVE.throttleRate * dt, -1, 1);
-  }
+  if (lever !== 0) boat.throttle = clamp(boat.throttle + lever * DRIVE.throttleRate * dt, -1, 1);
   // The rudder is held: A/D push it over, and it comes back to centre when released.
   // A rudder set by code (setBoat) stays; one moved by the controls centres once let go.
   if (input.touchRudder !== null) {
@@ -53,6 +54,10 @@ export function applyInput(input: InputState, boat: Boat, camera: Camera, drive:
     drive.rudderHeld = true;
   } else if (input.left !== input.right) {
     boat.rudder = toward(boat.rudder, input.left ? -1 : 1, DRIVE.rudderRate * dt);
+    drive.rudderHeld = true;
+  } else if (input.padRudder !== 0) {
+    // A stick moves the rudder toward where it points, at the keys' rate: full tilt is a key held.
+    boat.rudder = toward(boat.rudder, clamp(input.padRudder, -1, 1), DRIVE.rudderRate * dt);
     drive.rudderHeld = true;
   } else if (drive.rudderHeld) {
     boat.rudder = toward(boat.rudder, 0, DRIVE.rudderReturnRate * dt);
@@ -71,10 +76,10 @@ export function applyInput(input: InputState, boat: Boat, camera: Camera, drive:
     input.lookDX = input.lookDY = 0;
     drive.sinceLookS = 0;
     drive.easeBack = true;
-  } else if (!input.looking) {
+  } else if (!input.looking && !input.padLooking) {
     drive.sinceLookS += dt;
   }
-  if (input.looking) drive.sinceLookS = 0;
+  if (input.looking || input.padLooking) drive.sinceLookS = 0;
   if (input.wheel !== 0) {
     camera.distanceM = clamp(camera.distanceM * Math.exp(input.wheel * DRIVE.wheelZoomPerPx), CHASE_DISTANCE_M.min, CHASE_DISTANCE_M.max);
     input.wheel = 0;
