@@ -56,6 +56,16 @@ export class BoatSound implements SoundControl {
     this.doc = doc;
     this.wanted = on;
     this.update();
+    this.unlockIfActive();
+  }
+
+  /**
+   * A page the user has already clicked or typed in may start sound at once (a Wakefield made
+   * again after a setting changed, a mute button pressed): no gesture to wait for.
+   */
+  private unlockIfActive(): void {
+    const nav = this.doc.defaultView?.navigator as { userActivation?: { hasBeenActive: boolean } } | undefined;
+    if (this.wanted && nav?.userActivation?.hasBeenActive) this.unlock();
   }
 
   get on(): boolean {
@@ -65,6 +75,7 @@ export class BoatSound implements SoundControl {
   set on(v: boolean) {
     this.wanted = !!v;
     this.update();
+    this.unlockIfActive();
   }
 
   get state(): SoundState {

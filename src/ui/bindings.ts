@@ -86,11 +86,6 @@ export class DomBindings {
     if (this.controls) this.padConnected = this.controls.poll(performance.now());
   }
 
-  /** A row for the help overlay's table of controls (a host page's own), where there is a HUD. */
-  addHelp(key: string, what: string): void {
-    this.hud?.addHelp(key, what);
-  }
-
   /**
    * After a frame: the help toggles the world counted, the read-out (a few times a second is
    * all it needs; `always` for manual-clock frames), and the touch lever's place.

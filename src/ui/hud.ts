@@ -62,7 +62,6 @@ export class Hud {
   private readonly lines: HTMLElement;
   private readonly hint: HTMLElement;
   private readonly host: HTMLElement;
-  private readonly table: HTMLElement;
   private readonly padHelp: HTMLElement;
   private padShown = false;
   private readonly off: (() => void)[] = [];
@@ -119,14 +118,15 @@ export class Hud {
       for (const [k, what] of rows) addRow(table, k, what);
       return table;
     };
-    this.table = grid(CONTROLS_HELP);
+    const table = grid(CONTROLS_HELP);
+    table.className = 'wf-help-keys';
     this.padHelp = doc.createElement('div');
     this.padHelp.className = 'wf-help-pad';
     this.padHelp.hidden = true;
     const padTitle = style(doc.createElement('strong'), { display: 'block', margin: '8px 0 4px' });
     padTitle.textContent = 'Gamepad';
     this.padHelp.append(padTitle, grid(PAD_HELP));
-    this.help.append(title, this.table, this.padHelp);
+    this.help.append(title, table, this.padHelp);
     host.append(this.root, this.help);
   }
 
@@ -159,11 +159,6 @@ export class Hud {
     if (connected === this.padShown) return;
     this.padShown = connected;
     this.padHelp.hidden = !connected;
-  }
-
-  /** A row for a control the host page adds (the page's settings key, say). */
-  addHelp(key: string, what: string): void {
-    addRow(this.table, key, what);
   }
 
   /** The touch buttons and any box the page marks with HUD_AVOID_CLASS, as one rectangle. */
@@ -212,6 +207,12 @@ export class Hud {
     this.root.remove();
     this.help.remove();
   }
+}
+
+/** Adds a row to the help's table of controls under `host`, where it has one (a page's own key). */
+export function addHelpRow(host: HTMLElement, key: string, what: string): void {
+  const table = host.querySelector<HTMLElement>('.wf-help-keys');
+  if (table) addRow(table, key, what);
 }
 
 function addRow(table: HTMLElement, k: string, what: string): void {
