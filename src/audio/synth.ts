@@ -39,9 +39,9 @@ const MOTOR_IDLE_GAIN = 0.16;
 const MOTOR_FULL_GAIN = 0.32;
 const RUSH_FULL_GAIN = 0.5;
 const RUSH_FULL_MPS = 12;
-const SLAP_GAIN = 0.9;
+const SLAP_GAIN = 4;
 const SLAP_ATTACK_S = 0.004;
-const SLAP_DECAY_S = 0.07;
+const SLAP_DECAY_S = 0.12;
 
 export function buildBoatSound(ctx: BaseAudioContext): BoatSoundGraph {
   const sr = ctx.sampleRate;
@@ -54,8 +54,14 @@ export function buildBoatSound(ctx: BaseAudioContext): BoatSoundGraph {
   noise.buffer = noiseBuffer;
   noise.loop = true;
 
+  // The voices meet in `mix`; a compressor keeps a loud slap over a full motor from clipping.
+  const mix = ctx.createGain();
+  const limiter = ctx.createDynamicsCompressor();
+  limiter.threshold.value = -6;
+  limiter.ratio.value = 8;
   const output = ctx.createGain();
   output.gain.value = 0.8;
+  mix.connect(limiter).connect(output);
 
   // The motor.
   const osc = ctx.createOscillator();
@@ -82,7 +88,7 @@ export function buildBoatSound(ctx: BaseAudioContext): BoatSoundGraph {
   motor.gain.value = MOTOR_IDLE_GAIN;
   osc.connect(tone).connect(rough).connect(motor);
   noise.connect(rasp).connect(raspGain).connect(motor);
-  motor.connect(output);
+  motor.connect(mix);
 
   // The water's rush.
   const rushBand = ctx.createBiquadFilter();
@@ -90,18 +96,18 @@ export function buildBoatSound(ctx: BaseAudioContext): BoatSoundGraph {
   rushBand.Q.value = 0.6;
   const rush = ctx.createGain();
   rush.gain.value = 0;
-  noise.connect(rushBand).connect(rush).connect(output);
+  noise.connect(rushBand).connect(rush).connect(mix);
 
   // The slap.
   const slapTone = ctx.createBiquadFilter();
   slapTone.type = 'lowpass';
-  slapTone.frequency.value = 700;
+  slapTone.frequency.value = 900;
   slapTone.Q.value = 1.2;
   const slap = ctx.createGain();
   slap.gain.value = 0;
-  noise.connect(slapTone).connect(slap).connect(output);
+  noise.connect(slapTone).connect(slap).connect(mix);
 
-  const nodes: AudioNode[] = [noise, osc, tone, rough, wobble, wobbleDepth, rasp, raspGain, motor, rushBand, rush, slapTone, slap, output];
+  const nodes: AudioNode[] = [noise, osc, tone, rough, wobble, wobbleDepth, rasp, raspGain, motor, rushBand, rush, slapTone, slap, mix, limiter, output];
   let started = false;
 
   return {
