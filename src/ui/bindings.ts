@@ -66,7 +66,7 @@ export class DomBindings {
     const doc = canvas.ownerDocument;
     listen(doc, 'visibilitychange', () => {
       this.hidden = doc.visibilityState === 'hidden';
-      this.sound.setHidden(this.hidden);
+      this.sound.setHidden(this.hidden || this.offScreen);
       events.visibility();
     });
     this.intersection =
@@ -75,6 +75,7 @@ export class DomBindings {
             const last = entries[entries.length - 1];
             if (!last) return;
             this.offScreen = !last.isIntersecting;
+            this.sound.setHidden(this.hidden || this.offScreen);
             events.visibility();
           })
         : null;
