@@ -116,7 +116,10 @@ test.describe('driving', () => {
     await page.keyboard.press('KeyH');
     await step(page, 1);
     const wide = await boxes();
-    expect(wide.help.y).toBe(wide.hud.y);
+    // Beside the read-out, under the page's own buttons (settings, mute) in the top right.
+    const pageButtons = (await page.locator('.wf-page-buttons').boundingBox())!;
+    expect(wide.help.y).toBe(pageButtons.y + pageButtons.height + 8);
+    expect(wide.help.y).toBeLessThan(wide.hud.y + wide.hud.height);
     expect(wide.help.x).toBeGreaterThan(wide.hud.x + wide.hud.width);
     await page.keyboard.press('KeyH');
     await page.setViewportSize({ width: 390, height: 740 });
@@ -274,6 +277,8 @@ test.describe('touch buttons', () => {
       const pad = (await tracks.nth(1).boundingBox())!;
       const hud = await box(page, '.wf-hud');
       const buttons = [await box(page, '.wf-touch-camera'), await box(page, '.wf-touch-help')];
+      // The page's own buttons (mute, settings) go under them.
+      const pageButtons = [await box(page, '.wf-mute'), await box(page, '.wf-settings-button')];
       await page.touchscreen.tap(centre(buttons[1]).x, centre(buttons[1]).y);
       await step(page, 1);
       await expect(page.locator('.wf-help')).toBeVisible();
@@ -289,6 +294,12 @@ test.describe('touch buttons', () => {
         for (const other of [lever, pad, hud, help]) expect(overlap(b, other)).toBe(false);
       }
       expect(overlap(buttons[0], buttons[1])).toBe(false);
+      for (const b of pageButtons) {
+        expect(b.width).toBeGreaterThanOrEqual(44);
+        expect(b.y + b.height).toBeLessThanOrEqual(h);
+        for (const other of [lever, pad, hud, help, ...buttons]) expect(overlap(b, other)).toBe(false);
+      }
+      expect(overlap(pageButtons[0], pageButtons[1])).toBe(false);
       await page.screenshot({ path: testInfo.outputPath(`touch-${w}x${h}.png`) });
     });
   }
