@@ -155,4 +155,18 @@ export interface Stats {
   height: number;
 }
 
-export type { SoundControl, SoundState } from './audio/boat-sound.ts';
+/** Where a Wakefield's sound stands (`wakefield.sound.state`). */
+export type SoundState = 'off' | 'waiting' | 'running' | 'suspended' | 'closed';
+
+/** The public face of a Wakefield's sound (`wakefield.sound`). */
+export interface SoundControl {
+  /** Whether sound is wanted: the `sound` option, changed at any time (a mute button). */
+  on: boolean;
+  /**
+   * 'off': not wanted; 'waiting': wanted, before the user's first gesture (no context yet);
+   * 'running'; 'suspended' (the page is hidden, or a browser holds it); 'closed': destroyed.
+   */
+  readonly state: SoundState;
+  /** The audio context once one is made (for tools and tests), else null. */
+  readonly context: AudioContext | null;
+}

@@ -1,3 +1,4 @@
+import type { SoundControl, SoundState } from '../types.ts';
 import { EngineModel } from './engine.ts';
 import { buildBoatSound, type BoatSoundGraph } from './synth.ts';
 
@@ -12,21 +13,6 @@ import { buildBoatSound, type BoatSoundGraph } from './synth.ts';
  *     sound.on = false;                       // the mute button
  *     sound.dispose();
  */
-export type SoundState = 'off' | 'waiting' | 'running' | 'suspended' | 'closed';
-
-/** The public face of a Wakefield's sound (`wakefield.sound`). */
-export interface SoundControl {
-  /** Whether sound is wanted: the `sound` option, changed at any time (a mute button). */
-  on: boolean;
-  /**
-   * 'off': not wanted; 'waiting': wanted, before the user's first gesture (no context yet);
-   * 'running'; 'suspended' (the page is hidden, or a browser holds it); 'closed': destroyed.
-   */
-  readonly state: SoundState;
-  /** The audio context once one is made (for tools and tests), else null. */
-  readonly context: AudioContext | null;
-}
-
 /** What a frame reads from the boat. */
 export interface SoundSource {
   throttle: number;
