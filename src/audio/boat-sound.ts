@@ -2,17 +2,6 @@ import type { SoundControl, SoundState } from '../types.ts';
 import { EngineModel } from './engine.ts';
 import { buildBoatSound, type BoatSoundGraph } from './synth.ts';
 
-/**
- * The boat's sound on a page: an AudioContext made at the user's first gesture (browsers let no
- * page start sound before one), fed each frame from the boat (src/audio/engine.ts, then
- * src/audio/synth.ts), suspended while the page is hidden or the sound is off, closed by
- * dispose(). Off, it makes no context and listens to nothing.
- *
- *     const sound = new BoatSound(canvas.ownerDocument, options.sound === 'on');
- *     sound.frame(boat, performance.now());   // after each rendered frame
- *     sound.on = false;                       // the mute button
- *     sound.dispose();
- */
 /** What a frame reads from the boat. */
 export interface SoundSource {
   throttle: number;
@@ -26,6 +15,17 @@ const GESTURES = ['pointerdown', 'keydown', 'touchend'] as const;
 /** A frame's gap (s) beyond which the ride's rates are not trusted (a pause, a hidden tab). */
 const MAX_FRAME_S = 0.1;
 
+/**
+ * The boat's sound on a page: an AudioContext made at the user's first gesture (browsers let no
+ * page start sound before one), fed each frame from the boat (src/audio/engine.ts, then
+ * src/audio/synth.ts), suspended while the page is hidden or the sound is off, closed by
+ * dispose(). Off, it makes no context and listens to nothing.
+ *
+ *     const sound = new BoatSound(canvas.ownerDocument, options.sound === 'on');
+ *     sound.frame(boat, performance.now());   // after each rendered frame
+ *     sound.on = false;                       // the mute button
+ *     sound.dispose();
+ */
 export class BoatSound implements SoundControl {
   private wanted: boolean;
   private hidden = false;
