@@ -23,13 +23,12 @@ export class Controls {
   private firstPerson: () => boolean;
   /** Called on the first touch, so the on-screen controls appear only on touch screens. */
   onTouch: (() => void) | null = null;
-  private readonly pad: GamepadReader | null;
+  private readonly pad: GamepadReader;
 
   constructor(canvas: HTMLCanvasElement, firstPerson: () => boolean) {
     this.canvas = canvas;
     this.firstPerson = firstPerson;
-    const nav = canvas.ownerDocument.defaultView?.navigator;
-    this.pad = nav ? new GamepadReader(nav) : null;
+    this.pad = new GamepadReader(canvas.ownerDocument.defaultView);
     padOwner ??= this;
     const on = <K extends keyof HTMLElementEventMap>(t: EventTarget, type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions) => {
       t.addEventListener(type, fn as EventListener, opts);
@@ -52,7 +51,7 @@ export class Controls {
 
   /** Reads the gamepad into the state; true while one drives this boat. */
   poll(nowMs: number): boolean {
-    if (!this.pad || padOwner !== this) return false;
+    if (padOwner !== this) return false;
     return this.pad.poll(this.state, nowMs);
   }
 
@@ -111,6 +110,7 @@ export class Controls {
 
   dispose(): void {
     if (padOwner === this) padOwner = null;
+    this.pad.dispose();
     for (const f of this.off) f();
     this.off.length = 0;
     if (document.pointerLockElement === this.canvas) document.exitPointerLock();

@@ -3,13 +3,14 @@ import type { InputState } from './input-state.ts';
 /**
  * A gamepad with the standard mapping (the W3C Gamepad API's "standard" layout, what browsers
  * give Xbox- and PlayStation-style pads) → InputState, read by polling before each batch of
- * fixed steps; the pad has no events for its sticks. The left stick's x is the rudder, the right
+ * fixed steps (the pad has no events for its sticks) once the window has said one is connected. The left stick's x is the rudder, the right
  * trigger moves the throttle lever ahead and the left one astern (as W and S do, at their rate
  * times the pull), the right stick looks, A (the bottom face button) switches the camera, B
  * pulls the throttle to neutral, Start shows the help. Keys and touch work beside it.
  *
- *     const pad = new GamepadReader(navigator);
+ *     const pad = new GamepadReader(window);
  *     pad.poll(input, performance.now());   // before the steps; true while a pad is connected
+ *     pad.dispose();
  */
 
 /** Standard-mapping indices. */
@@ -60,12 +61,31 @@ export class GamepadReader {
   /** Whether a pad was connected at the last poll. */
   connected = false;
 
-  constructor(nav: Navigator) {
-    this.nav = nav;
+  /** Pads the window said were connected and not yet gone: none, no polling at all. */
+  private seen = 0;
+  private readonly win: Window | null;
+  private readonly connect = (): void => void this.seen++;
+  private readonly disconnect = (): void => void (this.seen = Math.max(0, this.seen - 1));
+
+  constructor(win: Window | null) {
+    this.win = win;
+    this.nav = win?.navigator ?? ({} as Navigator);
+    // Browsers hand a pad to a page (and fire this) once it is used while the page is open, so
+    // there is nothing to read before; the first poll after it picks the pad up.
+    win?.addEventListener('gamepadconnected', this.connect);
+    win?.addEventListener('gamepaddisconnected', this.disconnect);
+    // A pad the page already has (one made again after a setting changed, say).
+    this.seen = 1;
+    this.seen = this.find() ? 1 : 0;
+  }
+
+  dispose(): void {
+    this.win?.removeEventListener('gamepadconnected', this.connect);
+    this.win?.removeEventListener('gamepaddisconnected', this.disconnect);
   }
 
   private find(): Gamepad | null {
-    if (typeof this.nav.getGamepads !== 'function') return null;
+    if (this.seen === 0 || typeof this.nav.getGamepads !== 'function') return null;
     let pads: ReadonlyArray<Gamepad | null>;
     try {
       pads = this.nav.getGamepads();

@@ -152,6 +152,8 @@ test.describe('gamepad', () => {
     for (let p = 0; p < phases.length; p++) {
       byPad.push(await run(page, (wf, a: { x: number; rt: number; n: number }) => {
         const w = window as unknown as { pad: { axes: number[]; buttons: { pressed: boolean; value: number }[] }; padOn: boolean };
+        // As a browser does once a pad is used on the page.
+        if (!w.padOn) window.dispatchEvent(new Event('gamepadconnected'));
         w.padOn = true;
         w.pad.axes[0] = a.x;
         w.pad.buttons[7]!.value = a.rt;
