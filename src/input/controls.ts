@@ -29,7 +29,6 @@ export class Controls {
     this.canvas = canvas;
     this.firstPerson = firstPerson;
     this.pad = new GamepadReader(canvas.ownerDocument.defaultView);
-    padOwner ??= this;
     const on = <K extends keyof HTMLElementEventMap>(t: EventTarget, type: K, fn: (e: HTMLElementEventMap[K]) => void, opts?: AddEventListenerOptions) => {
       t.addEventListener(type, fn as EventListener, opts);
       this.off.push(() => t.removeEventListener(type, fn as EventListener, opts));
@@ -51,7 +50,8 @@ export class Controls {
 
   /** Reads the gamepad into the state; true while one drives this boat. */
   poll(nowMs: number): boolean {
-    if (padOwner !== this) return false;
+    // Until a canvas is focused, the first to ask (its owner may be gone: destroyed).
+    if ((padOwner ??= this) !== this) return false;
     return this.pad.poll(this.state, nowMs);
   }
 
