@@ -50,6 +50,12 @@ export interface WakefieldOptions {
   wind?: number;
   /** The compass direction the wind blows from (°, 0 … 360): 0 from −z, 90 from +x. */
   windFromDeg?: number;
+  /**
+   * Engine and water sound, synthesised (Web Audio): 'on' plays an outboard motor, the water's
+   * rush and the hull's slaps once the user has clicked, tapped or pressed a key on the page
+   * (browsers allow no sound before); 'off' (the library's default) makes no audio context.
+   */
+  sound?: 'on' | 'off';
 }
 
 /**
@@ -147,4 +153,20 @@ export interface Stats {
   /** Drawing-buffer size in pixels. */
   width: number;
   height: number;
+}
+
+/** Where a Wakefield's sound stands (`wakefield.sound.state`). */
+export type SoundState = 'off' | 'waiting' | 'running' | 'suspended' | 'closed';
+
+/** The public face of a Wakefield's sound (`wakefield.sound`). */
+export interface SoundControl {
+  /** Whether sound is wanted: the `sound` option, changed at any time (a mute button). */
+  on: boolean;
+  /**
+   * 'off': not wanted; 'waiting': wanted, before the user's first gesture (no context yet);
+   * 'running'; 'suspended' (the page is hidden, or a browser holds it); 'closed': destroyed.
+   */
+  readonly state: SoundState;
+  /** The audio context once one is made (for tools and tests), else null. */
+  readonly context: AudioContext | null;
 }
