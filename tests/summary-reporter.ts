@@ -21,7 +21,9 @@ export default class SummaryReporter implements Reporter {
     else this.failed++;
   }
 
-  onEnd(_result: FullResult): void {
+  onEnd(result: FullResult): void {
+    const s = Math.round(result.duration / 1000);
+    console.log(`tests took ${Math.floor(s / 60)} min ${s % 60} s`);
     console.log(`tests: ${this.passed} passed, ${this.failed} failed, ${this.skipped} skipped, ${this.gaps} known gaps`);
   }
 }
