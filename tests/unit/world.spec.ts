@@ -88,10 +88,12 @@ test.describe('buoyancy', () => {
       }
       return sd(heave) / sd(surf);
     };
-    const long = ride(40), short = ride(2.5);
-    console.log(`heave over surface σ: 40 m waves ×${long.toFixed(2)}, 2.5 m waves ×${short.toFixed(2)}`);
+    const long = ride(40), short = [ride(1.5), ride(2)];
+    console.log(`heave over surface σ: 40 m waves ×${long.toFixed(2)}, 1.5 and 2 m waves ×${short.map((r) => r.toFixed(2)).join(', ×')}`);
     expect(Math.abs(long - 1)).toBeLessThan(0.25);
-    expect(short).toBeLessThan(0.3);
+    // Waves of half the hull's length or less. Not those about 1 m long: the stations lie about
+    // 1 m apart, so such waves are sampled in one phase at all of them and read as a level.
+    for (const r of short) expect(r).toBeLessThan(0.3);
   });
 });
 
