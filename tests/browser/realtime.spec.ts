@@ -95,7 +95,10 @@ test.describe('real-time loop policy', () => {
   test('fixed steps: one step a 60 Hz frame, and step(n) runs exactly n', async ({ page, open }) => {
     await open({ quality: 'low', hud: false });
     await pause(page);
+    // The pause's jump is one long frame, which slows time for a moment: 3 s at 60 Hz first.
+    await drive(page, { fixedMs: 1000 / 60, pixelMs: 0 }, 3000, 0.5);
     const a = await page.evaluate(() => window.wakefield!.stats);
+    expect(a.timeScale).toBe(1);
     for (let i = 0; i < 60; i++) await page.clock.fastForward(1000 / 60);
     const b = await page.evaluate(() => {
       const wf = window.wakefield!;
