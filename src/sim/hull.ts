@@ -14,15 +14,24 @@ export interface HullShape {
 
 export const DEFAULT_HULL: HullShape = { halfLengthM: 2.2, halfBeamM: 0.85, draftM: 0.3 };
 
+/**
+ * The waterplane's half-width (m) at `s`, a fraction of the half length (−1 the stern, 1 the
+ * bow): toward the bow it narrows to a point, toward the stern it stays full to the transom.
+ * The buoyancy's points (src/world/buoyancy.ts) spread over the same plan.
+ */
+export function hullHalfWidth(hull: HullShape, s: number): number {
+  const s2 = s * s;
+  const fa = s > 0 ? 1 - s2 : 1 - s2 * s2 * s2;
+  return hull.halfBeamM * Math.sqrt(Math.max(fa, 0));
+}
+
 /** Depth below the waterline at (forward, starboard) metres from the hull's centre; 0 outside. */
 export function hullDepth(hull: HullShape, forwardM: number, starboardM: number): number {
   // Guarded as in shaders/hull.glsl; HULL_LIMITS keeps real footprints far from the guards.
   const s = forwardM / Math.max(hull.halfLengthM, 1e-3);
   if (s <= -1 || s >= 1) return 0;
   const s2 = s * s;
-  // Toward the bow the waterplane narrows to a point; toward the stern it stays full to the transom.
-  const fa = s > 0 ? 1 - s2 : 1 - s2 * s2 * s2;
-  const w = hull.halfBeamM * Math.sqrt(fa);
+  const w = hullHalfWidth(hull, s);
   if (w < 1e-4) return 0;
   const q = starboardM / Math.max(w, 1e-4);
   const across = 1 - q * q;

@@ -1,4 +1,4 @@
-import { DEFAULT_HULL, type HullShape } from '../sim/hull.ts';
+import { DEFAULT_HULL, hullHalfWidth, type HullShape } from '../sim/hull.ts';
 
 /**
  * How the boat rides the water: heave, pitch and roll as a damped rigid body on the water under
@@ -59,12 +59,11 @@ export class Buoyancy {
     this.setHull(hull);
   }
 
-  /** Spreads the points over this hull's waterplane (the same plan shape as src/sim/hull.ts). */
+  /** Spreads the points over this hull's waterplane (the plan shape the water feels). */
   setHull(hull: HullShape): void {
     let k = 0, total = 0;
     for (const s of STATIONS) {
-      const fa = s > 0 ? 1 - s * s : 1 - s ** 6;
-      const halfWidth = hull.halfBeamM * Math.sqrt(Math.max(fa, 0));
+      const halfWidth = hullHalfWidth(hull, s);
       for (const a of ACROSS) {
         this.forward[k] = s * hull.halfLengthM;
         this.starboard[k] = a * halfWidth;
