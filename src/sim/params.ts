@@ -1,5 +1,6 @@
 import { SimulationError } from '../errors.ts';
 import { STEP_SECONDS } from '../loop.ts';
+import { GRAVITY_MPS2 } from '../math/physics.ts';
 
 /**
  * Physical parameters of the water. The spring stiffness of the report's columns is given as a
@@ -62,7 +63,7 @@ export function defaultSimParams(size: number): SimParams {
     sprayDecayPerS: 0.9,
     sprayDiffusion: 0.06,
     displacementSigmaCells: 1.2,
-    gravityMps2: 9.81,
+    gravityMps2: GRAVITY_MPS2,
     shortWaveDampingPerS: 3,
     foamSlope: 0.22,
     foamGrowthPerS: 12,
