@@ -8,7 +8,7 @@ export { createWakefield, Wakefield } from './app.ts';
 export { WakeFieldElement, defineWakeField } from './element.ts';
 export { parseObj, ObjParseError, type ObjMesh, type ObjGroup } from './model/obj.ts';
 export { loadObj, type LoadObjOptions, type LoadProgress } from './model/load.ts';
-export type { WakefieldOptions, BoatState, BoatInput, CameraState, WaterSnapshot, Stats } from './types.ts';
+export type { WakefieldOptions, WavesMode, BoatState, BoatInput, CameraState, WaterSnapshot, Stats } from './types.ts';
 export { WakefieldError, UnsupportedError, ShaderError, FramebufferError, OptionError, SimulationError, LoadError } from './errors.ts';
 
 defineWakeField();

@@ -1,5 +1,5 @@
 import { OptionError } from './errors.ts';
-import type { WakefieldOptions } from './types.ts';
+import type { WakefieldOptions, WavesMode } from './types.ts';
 
 
 /** What createWakefield runs with: every option set, 'auto' quality already chosen. */
@@ -13,7 +13,7 @@ export interface ResolvedOptions {
   controls: boolean;
   hud: boolean;
   debug: 'none' | 'sim' | 'surface-xz' | 'surface-y';
-  waves: 'dispersive' | 'springs';
+  waves: WavesMode;
   wind: number;
   windFromDeg: number;
   /** What the chosen quality means, resolved once here and passed down. */

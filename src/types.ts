@@ -3,6 +3,9 @@
  * the README's API section all speak of these. Units: metres, seconds, radians; y is up.
  */
 
+/** The wave physics: deep water's dispersion, or the report's spring membrane (`waves`). */
+export type WavesMode = 'dispersive' | 'springs';
+
 /**
  * Options, with the same names as index.html's URL parameters and `<wake-field>`'s attributes.
  * An unknown or malformed value is an OptionError naming the option and the allowed values,
@@ -42,7 +45,7 @@ export interface WakefieldOptions {
    * Kelvin's 19.5° wake; 'springs' is the report's spring-column membrane (one wave speed,
    * 3.6 m/s, a Mach cone).
    */
-  waves?: 'dispersive' | 'springs';
+  waves?: WavesMode;
   /**
    * Wind speed at 19.5 m above the sea (m/s, 0 … 25): the fully developed wind sea it raises
    * (significant height ≈ 0.21·U²/g, peak period ≈ 0.73·U s). 0 is a glassy sea.

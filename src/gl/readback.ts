@@ -2,6 +2,31 @@ import type { GLContext } from './context.ts';
 import type { Framebuffer } from './framebuffer.ts';
 
 /**
+ * Reads `fb`'s first colour attachment (width×height RGBA floats from its corner) into `into`
+ * now, waiting for every command before it: for tests, tools and `seaHeightAt`, never a frame.
+ */
+export function readFloatPixels(ctx: GLContext, fb: Framebuffer, width: number, height: number, into: Float32Array): Float32Array {
+  const { gl } = ctx;
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, into);
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+  ctx.state.forget();
+  return into;
+}
+
+const FINISH_PIXEL = new Uint8Array(4);
+
+/**
+ * Waits until the GPU has run every command sent so far: a one-pixel read of the canvas, the
+ * surest finish WebGL has (for timing work, never in a frame).
+ */
+export function waitForGpu(ctx: GLContext): void {
+  const { gl } = ctx;
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, FINISH_PIXEL);
+  ctx.state.forget();
+}
+/**
  * A GPU→CPU copy of a float framebuffer that never stalls a frame: `start()` has the GPU copy
  * the pixels into a pixel-pack buffer and puts a fence after it; `poll()` takes them into CPU
  * memory only once the fence has passed, so the CPU never waits for the GPU to finish the

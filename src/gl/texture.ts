@@ -65,6 +65,20 @@ export class Texture2D {
     gl.bindTexture(gl.TEXTURE_2D, null);
   }
 
+  /**
+   * Replaces level 0 with `data` (width×height texels in the descriptor's format, of `type`:
+   * FLOAT data fills an RGBA16F texture too); `mipmaps`: then remakes the levels below it with
+   * the GPU's box filter.
+   */
+  upload(data: ArrayBufferView, type = this.desc.type, mipmaps = false): void {
+    const { gl } = this.ctx;
+    gl.bindTexture(gl.TEXTURE_2D, this.handle);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, this.width, this.height, this.desc.format, type, data);
+    if (mipmaps) gl.generateMipmap(gl.TEXTURE_2D);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+  }
+
   /** Reallocates at a new size (for render targets that follow the canvas). */
   resize(width: number, height: number): void {
     if (width === this.width && height === this.height) return;

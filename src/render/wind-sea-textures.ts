@@ -1,7 +1,8 @@
 import type { GLContext } from '../gl/context.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { TextureArray } from '../gl/texture-array.ts';
-import { FINEST_RATIO, type WindSea } from '../sea/wind-sea.ts';
+import { FINEST_RATIO } from '../sea/cascade.ts';
+import type { WindSea } from '../sea/wind-sea.ts';
 
 /**
  * The wind sea's cascades on the GPU, each field with its mip chain (box-filtered here, so a
@@ -12,7 +13,7 @@ import { FINEST_RATIO, type WindSea } from '../sea/wind-sea.ts';
  *   sum   the slopes of the cascades from `sumFrom` on (the finest one or two) added into one
  *     repeating tile of bytes over their range (`sumRange`), so the sea's fragments read both
  *     in one filtered tap.
- * Filled from the CPU fields of src/sea/wind-sea.ts whenever they changed (once per frame at
+ * Filled from the CPU fields of src/sea/cascade.ts whenever they changed (once per frame at
  * most): the sea drawn is exactly the sea `seaHeightAt` reads.
  *
  * The sum is made here, not by a pass into the texture: a software renderer samples a texture
@@ -31,7 +32,6 @@ export class WindSeaTextures {
   readonly sumRange = new Float32Array(2);
   /** The first cascade `sum` holds. */
   readonly sumFrom: number;
-  private readonly ctx: GLContext;
   private version = -1;
   /** The sum's level 0, and each level below level 0 of either size, reused. */
   private readonly sumBytes: Uint8Array;
@@ -40,7 +40,6 @@ export class WindSeaTextures {
 
   /** `sumFrom`: the first cascade summed into `sum`; the one after it, if any, is summed with it. */
   constructor(ctx: GLContext, sea: WindSea, sumFrom = Math.max(0, sea.cascades.length - 2)) {
-    this.ctx = ctx;
     const { gl } = ctx;
     const layers = sea.cascades.length;
     const n = sea.cascades[0]?.n ?? 1;
@@ -74,7 +73,6 @@ export class WindSeaTextures {
   update(sea: WindSea): void {
     if (!this.disp || !this.slope || !this.sum || sea.version === this.version) return;
     this.version = sea.version;
-    const { gl } = this.ctx;
     sea.cascades.forEach((c, layer) => {
       // A cascade that only shades has no displacement: its layer stays as made, zeros.
       if (c.geometry) this.chain(c.disp, c.n, (l, t) => this.disp!.upload(l, layer, t));
@@ -83,7 +81,6 @@ export class WindSeaTextures {
     });
     const coarse = sea.cascades[this.sumFrom]!;
     const fine = sea.cascades[this.sumFrom + 1];
-    const size = this.sum.width;
     // The range: the two fields' bounds added (the bilinear blend stays within the larger's).
     const ranges = this.sumRange;
     ranges[0] = ranges[1] = 1e-6;
@@ -101,11 +98,7 @@ export class WindSeaTextures {
     }
     const bytes = fine ? sumFinest(coarse.slope, fine.slope, coarse.n, ranges[0]!, ranges[1]!, this.sumBytes, this.sumRow) : encodeField(coarse.slope, ranges[0]!, ranges[1]!, this.sumBytes);
     // Level 0 from here, the levels below by the GPU's box filter (as the arrays' chains).
-    gl.bindTexture(gl.TEXTURE_2D, this.sum.handle);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
-    gl.generateMipmap(gl.TEXTURE_2D);
-    gl.bindTexture(gl.TEXTURE_2D, null);
+    this.sum.upload(bytes, this.sum.desc.type, true);
   }
 
   /** Gives `upload` level 0 (`base`, n×n RGBA) and each level below it, box-filtered. */

@@ -2,7 +2,7 @@ import type { GLContext } from '../gl/context.ts';
 import { Framebuffer } from '../gl/framebuffer.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
-import { AsyncReadback } from '../gl/readback.ts';
+import { AsyncReadback, readFloatPixels } from '../gl/readback.ts';
 import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
@@ -93,13 +93,8 @@ export class WaterProbe {
   }
 
   private readNow(texture: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, drawn: { view: DrawnWakeView; cells: number } | null): Float32Array {
-    const { gl } = this.ctx;
     this.draw(texture, xs, zs, count, drawn);
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fb.handle);
-    gl.readPixels(0, 0, PROBE_MAX, 1, gl.RGBA, gl.FLOAT, this.values);
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
-    this.ctx.state.forget();
-    return this.values;
+    return readFloatPixels(this.ctx, this.fb, PROBE_MAX, 1, this.values);
   }
 
   /** Samples without waiting; false (and nothing drawn) while the last one is on its way. */
@@ -111,7 +106,7 @@ export class WaterProbe {
 
   /**
    * Takes a started sample into `values` once the GPU has made it; whether it did. `wait`: take
-   * it now whatever the fence says (no readPixels: the buffer read waits for the copy).
+   * it now whatever the fence says (the buffer read then waits for the copy).
    */
   poll(wait = false): boolean {
     return this.readback.poll(this.values, wait);

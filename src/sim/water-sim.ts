@@ -12,14 +12,13 @@ import { Domain, displacementKernel } from './domain.ts';
 import { DEFAULT_HULL, forcingBox, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
-import type { WaterSnapshot } from '../types.ts';
+import type { WaterSnapshot, WavesMode } from '../types.ts';
 import { packSnapshot, SNAPSHOT_RANGES, unpackRaw, type RawWater } from './snapshot.ts';
 import type { WaterSurface } from './surface.ts';
-import { AsyncReadback } from '../gl/readback.ts';
+import { AsyncReadback, readFloatPixels } from '../gl/readback.ts';
 import { PROBE_MAX, WaterProbe } from './probe.ts';
 import { DrawnWake } from './drawn-wake.ts';
 import type { PassState } from '../gl/state.ts';
-
 
 /** The step's bounds on every cell: the same as what writeWater accepts (a float literal each). */
 const STATE_BOUNDS = {
@@ -69,9 +68,6 @@ class StateTarget implements StepTarget {
     this.texture.dispose();
   }
 }
-
-/** Which wave physics runs: deep water's dispersion (the default) or the report's springs. */
-export type WavesMode = 'dispersive' | 'springs';
 
 /**
  * The water on the GPU. State texture, one RGBA float texel per column:
@@ -239,13 +235,8 @@ export class WaterSim {
    * frame; `startCopy()` is the one that never stalls).
    */
   read(): WaterSnapshot {
-    const { gl } = this.ctx;
     const n = this.params.size;
-    const r = (this.readback ??= new Float32Array(n * n * 4));
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.state.read.fb.handle);
-    gl.readPixels(0, 0, n, n, gl.RGBA, gl.FLOAT, r);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    this.ctx.state.forget();
+    const r = readFloatPixels(this.ctx, this.state.read.fb, n, n, (this.readback ??= new Float32Array(n * n * 4)));
     return unpackRaw({ texels: r, originX: this.domain.originX, originZ: this.domain.originZ }, n, this.params.cellSizeM);
   }
 
@@ -280,11 +271,6 @@ export class WaterSim {
     return out;
   }
 
-  /** Puts back a snapshot: the domain's place and the water in it. */
-  restore(s: WaterSnapshot): void {
-    this.restoreRaw((this.packed = packSnapshot(s, this.packed)));
-  }
-
   /** Puts back water as texels (the context-loss copy): the domain's place and the water. */
   restoreRaw(r: RawWater): void {
     const cell = this.params.cellSizeM;
@@ -302,13 +288,8 @@ export class WaterSim {
   }
 
   private upload(texels: Float32Array): void {
-    const { gl } = this.ctx;
     const n = this.params.size;
-    const t = this.state.read.texture;
-    gl.bindTexture(gl.TEXTURE_2D, t.handle);
-    // FLOAT data is accepted for both RGBA32F and RGBA16F textures.
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, n, n, gl.RGBA, gl.FLOAT, texels);
-    gl.bindTexture(gl.TEXTURE_2D, null);
+    this.state.read.texture.upload(texels, this.ctx.gl.FLOAT);
     // The volume the dispersive step keeps: the water's, as written (in double precision), each
     // cell as the step will read it (a non-finite one as calm, the rest within the bounds).
     const max = SNAPSHOT_RANGES.height.max;
