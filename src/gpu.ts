@@ -1,11 +1,13 @@
 import { createContext, isSoftwareRenderer, probeCapabilities, reclaimContext, releaseContext, releaseWhenRestored, ResourceCounter, type GLContext } from './gl/context.ts';
 import { FullscreenTriangle } from './gl/fullscreen.ts';
 import { GpuTimer } from './gl/gpu-timer.ts';
+import { waitForGpu } from './gl/readback.ts';
 import { GLState } from './gl/state.ts';
+import { HullWater } from './hull-water.ts';
 import type { ObjMesh } from './model/obj.ts';
 import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
-import { drawnWakeLod } from './render/sea.ts';
+import { drawnWakeLod, geoWavelengthM } from './render/sea.ts';
 import type { HullShape } from './sim/hull.ts';
 import { defaultSimParams, type SimParams } from './sim/params.ts';
 import { checkSnapshot, packSnapshot, unpackRaw, type RawWater } from './sim/snapshot.ts';
@@ -15,7 +17,7 @@ import type { CameraState, Stats, WaterSnapshot } from './types.ts';
 import type { BoatPose } from './world/world.ts';
 import type { Scene } from './world/scene.ts';
 import { NOTICE_FADE_MS, type Notices } from './listeners.ts';
-import type { WindSea } from './sea/wind-sea.ts';
+import { WindSea } from './sea/wind-sea.ts';
 
 /**
  * Steps between CPU copies of the water (0.5 s), so a context-loss restore rolls the wake back
@@ -63,18 +65,16 @@ export class GpuBundle {
   private scaleFactor = 1;
   /** The sim's parameters; its size changes only by resizeSim ('auto' quality). */
   params: SimParams;
-  /** The wind sea the sea draws (its fields live on the CPU; the textures are rebuilt with the rest). */
-  private readonly windSea: WindSea;
-  /** The wake under the hull as last read (the real-time loop's reads arrive a frame or two late). */
-  private readonly hullWake = new Float64Array(16);
-  private readonly one = new Float64Array(1);
-  private readonly oneX = new Float64Array(1);
-  private readonly oneZ = new Float64Array(1);
+  /** The open sea's waves: CPU fields, which the sea's textures (rebuilt with the rest) are made of. */
+  readonly windSea: WindSea;
+  /** The water under the hull, what the world's boat rides: the wind sea plus the wake. */
+  readonly water: HullWater;
 
   /** Makes everything on the canvas, the water calm and centred on (x, z). */
-  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, windSea: WindSea, x = 0, z = 0) {
+  constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, x = 0, z = 0) {
     this.canvas = canvas;
-    this.windSea = windSea;
+    this.windSea = new WindSea({ windMps: options.wind, windFromDeg: options.windFromDeg, seed: options.seed, geoWavelengthM: geoWavelengthM(options.profile) });
+    this.water = new HullWater(this.windSea, () => (this.lost || !this.built ? null : this.sim));
     this.notices = notices;
     this.options = options;
     this.scene = scene;
@@ -149,7 +149,9 @@ export class GpuBundle {
    * @returns false for the loss of a context an earlier Wakefield on this canvas gave back
    *   (ours is yet to come), true for a real loss.
    */
-  lose(): boolean {
+  lose(e: Event): boolean {
+    // Without preventDefault the browser never hands the context back.
+    e.preventDefault();
     if (this.reclaiming) return false;
     this.lost = true;
     this.dispose();
@@ -192,44 +194,6 @@ export class GpuBundle {
   }
 
   /**
-   * The wake's height (m) at the hull's probe points, added into `out`: the sample started
-   * after the last batch of steps (`sampleHull`), so no step waits for the GPU and every step
-   * of a batch feels the same wake. Nothing while the context is lost.
-   */
-  addWakeUnderHull(n: number, out: Float64Array): void {
-    if (this.lost || !this.built) return;
-    for (let i = 0; i < n; i++) out[i] = out[i]! + this.hullWake[i]!;
-  }
-
-  /**
-   * Before a batch of steps: takes the sample of the wake under the hull started after the last
-   * batch. The real-time loop takes it if it has arrived (else the one before stands: a frame
-   * or two old); the manual clock always takes it (the buffer read waits for the copy, which
-   * was finished long ago in practice), so the same calls give the same numbers.
-   */
-  takeHullSample(n: number, manual: boolean): void {
-    if (this.lost || !this.built) return;
-    this.sim.pollHeights(this.hullWake, n, manual);
-  }
-
-  /** After a batch of steps: samples the wake under the hull's probe points, without waiting. */
-  sampleHull(xs: Float64Array, zs: Float64Array, n: number): void {
-    if (this.lost || !this.built) return;
-    this.sim.startHeights(xs, zs, n);
-  }
-
-  /** The wake's height (m) at a world point as the sea draws it, waiting for the GPU; 0 while lost. */
-  wakeAt(x: number, z: number): number {
-    if (this.lost || !this.built) return 0;
-    this.one[0] = 0;
-    this.oneX[0] = x;
-    this.oneZ[0] = z;
-    // As drawn: under a wind sea smoothed as the sea's vertices draw it.
-    this.sim.heightsDrawn(this.oneX, this.oneZ, 1, this.one);
-    return this.one[0]!;
-  }
-
-  /**
    * Wall-clock ms one sim step takes here, measured before the page shows its first real-time
    * frame ('auto' quality, src/app.ts): one step first, waited for, so the renderer's shader
    * compiles (seconds in software rendering) are not counted and are done before the drive
@@ -239,19 +203,11 @@ export class GpuBundle {
   measureStep(x: number, z: number, headingRad: number, n = 3): number {
     if (this.lost || !this.built) return NaN;
     const pose = { x, z, headingRad };
-    const { gl } = this.ctx;
-    const px = new Uint8Array(4);
-    const wait = (): void => {
-      // A read-back waits for every command before it: the surest finish WebGL has.
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-      this.ctx.state.forget();
-    };
     this.step(x, z, headingRad, pose);
-    wait();
+    waitForGpu(this.ctx);
     const t0 = performance.now();
     for (let i = 0; i < n; i++) this.step(x, z, headingRad, pose);
-    wait();
+    waitForGpu(this.ctx);
     const ms = (performance.now() - t0) / n;
     this.sim.reset(x, z);
     return ms;
@@ -323,11 +279,19 @@ export class GpuBundle {
     this.sizeDirty = true;
   }
 
-  /** Draws one frame: the sim's surface for this frame, then the scene. */
-  render(camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
+  /** Before a frame's passes: the drawing buffer's size, the GPU timers' last results. */
+  beginFrame(): void {
     this.applySize();
     this.timer.poll();
+  }
+
+  /** The surface pass: the sim's state into the texture the sea samples (once a frame at most). */
+  surface(): void {
     this.sim.updateSurface();
+  }
+
+  /** The picture: boat, clip plane, sea, sky (src/render/renderer.ts). */
+  draw(camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
     this.renderer.render(this.canvas.width, this.canvas.height, camera, pose, followRad, timeS);
   }
 

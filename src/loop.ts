@@ -15,22 +15,19 @@ export const MAX_STEPS_PER_CALL = 3600;
 
 /**
  * The most steps one real-time frame runs. Catching up on real time with more makes a slow
- * frame slower still (each step costs), so the next frame owes more steps: a spiral, seen at
- * 4 fps and 10.7 steps a frame on a busy machine. Beyond this the simulation's time runs
- * slower than the wall clock instead, and `slowed` says so.
+ * frame slower still (each step costs), so the next frame owes more steps: a spiral. Beyond
+ * this the simulation's time runs slower than the wall clock instead, and `slowed` says so.
  */
 export const MAX_STEPS_PER_FRAME = 3;
 
 /**
  * The most a requestAnimationFrame timestamp may lag the wall clock before the wall clock is
  * taken instead (ms). The timestamp is the frame's start, evenly spaced at the display's rate,
- * which keeps 60 Hz frames at exactly one step each. But with the browser's frame-rate limit
- * lifted (`--disable-frame-rate-limit`, as the bench's uncapped runs do) Chromium handed out
- * timestamps up to 12 s behind `performance.now()`, and a clock that follows them stands
- * still. Normal lags are under 50 ms here (the callback runs after the frame began). The bound
- * is a second, not less: at 50 ms the start-up's long frames were counted in full, and the
- * default page spent its first seconds in slow motion (BENCHMARKS.md, "The real-time page
- * beside three.js's GPGPU water").
+ * which keeps 60 Hz frames at exactly one step each; but with the browser's frame-rate limit
+ * lifted (`--disable-frame-rate-limit`, as the bench's uncapped runs do) Chromium can hand out
+ * timestamps seconds behind `performance.now()`, and a clock that follows them stands still.
+ * A second, well above a normal frame's lag, and above a long start-up frame's too: counted in
+ * full, those would make the governor slow the simulation for the first seconds.
  */
 export const MAX_TIMESTAMP_LAG_MS = 1000;
 
@@ -95,10 +92,11 @@ export class FixedStepClock {
 }
 
 export interface LoopCallbacks {
-  /** Runs `steps` fixed steps. */
-  step(steps: number): void;
-  /** Draws one frame; `alpha` interpolates between the last two steps. */
-  render(alpha: number, frameSeconds: number): void;
+  /**
+   * Runs `steps` fixed steps (0 or more), then draws one frame; `alpha` interpolates between
+   * the last two steps, `frameSeconds` is the wall-clock interval the frame ends.
+   */
+  frame(steps: number, alpha: number, frameSeconds: number): void;
   /** The governor changed the render scale (relative to the quality's own) for the next frame. */
   rescale(scale: number): void;
   /** An exception from inside requestAnimationFrame: the loop has stopped. */
@@ -125,8 +123,7 @@ export class Loop {
       // The interval that ends now was the last frame's: its steps and its render.
       if (this.governor.frame(frameSeconds * 1000, this.clock.lastSteps, this.clock.stepSeconds)) this.cb.rescale(this.governor.scale);
       const steps = this.clock.advance(frameSeconds * this.governor.timeScale);
-      if (steps > 0) this.cb.step(steps);
-      this.cb.render(this.clock.alpha, frameSeconds);
+      this.cb.frame(steps, this.clock.alpha, frameSeconds);
     } catch (e) {
       this.stop();
       this.cb.error(e);
@@ -147,6 +144,12 @@ export class Loop {
     this.last = -1;
     this.clock.reset();
     this.raf = requestAnimationFrame(this.tick);
+  }
+
+  /** Starts the loop where `run`, else stops it. */
+  runIf(run: boolean): void {
+    if (run) this.start();
+    else this.stop();
   }
 
   stop(): void {

@@ -1,6 +1,7 @@
 import type { InputState } from '../input/input-state.ts';
 import { wrapAngle } from '../math/scalar.ts';
 import { Boat } from './boat.ts';
+import { PROBE_POINTS } from './buoyancy.ts';
 import { Camera } from './camera.ts';
 import { applyInput, createDriveState } from './drive.ts';
 
@@ -14,8 +15,11 @@ const FOLLOW_RATE_PER_S = 3;
 const CAMERA_EASE_PER_S = 4;
 const SEAT_ROTATION_SHARE = 0.6;
 
-/** Heights (m) of the water at n world points (xs[i], zs[i]), into out. */
-export type WaterSampler = (xs: Float64Array, zs: Float64Array, n: number, out: Float64Array) => void;
+/** The water the boat rides (src/hull-water.ts on the page; none: calm). */
+export interface WaterSampler {
+  /** Heights (m) of the water at n world points (xs[i], zs[i]), into out. */
+  heights(xs: Float64Array, zs: Float64Array, n: number, out: Float64Array): void;
+}
 
 /** What the renderer needs of the boat's pose for one frame (interpolated between steps). */
 export interface BoatPose {
@@ -52,22 +56,13 @@ export class World {
   readonly prev = { x: 0, z: 0, headingRad: 0 };
   private follow = 0;
   private prevFollow = 0;
-  private readonly heights = new Float64Array(16);
+  private readonly heights = new Float64Array(PROBE_POINTS);
   private camHeave = 0;
   private camPitch = 0;
   private camRoll = 0;
 
   /**
-   * One fixed step: the controls, then the boat's dynamics, its ride on the water `water` gives
-   * under its hull (none: calm), then the cameras' easing. `move` then `ride`.
-   */
-  step(input: InputState, dt: number, water?: WaterSampler): void {
-    this.move(input, dt);
-    this.ride(dt, water);
-  }
-
-  /**
-   * A step's first half: the controls and the boat's motion over the water (its place and
+   * A fixed step's first half: the controls and the boat's motion over the water (its place and
    * heading, all the wake's forcing needs).
    */
   move(input: InputState, dt: number): void {
@@ -80,7 +75,7 @@ export class World {
   }
 
   /**
-   * A step's second half, after `move`: the boat's heave, pitch and roll on the water `water`
+   * A fixed step's second half, after `move`: the boat's heave, pitch and roll on the water `water`
    * gives under its hull (none: calm), then the cameras' easing. Nothing here moves the boat
    * over the water, so the wake can be stepped between the two halves.
    */
@@ -88,7 +83,7 @@ export class World {
     const boat = this.boat;
     boat.placeProbes();
     const n = boat.probeX.length;
-    if (water) water(boat.probeX, boat.probeZ, n, this.heights);
+    if (water) water.heights(boat.probeX, boat.probeZ, n, this.heights);
     else this.heights.fill(0);
     boat.ride(this.heights, dt);
     const ease = 1 - Math.exp(-CAMERA_EASE_PER_S * dt);
