@@ -2,8 +2,9 @@
 // The sea grid: one P×P patch, placed per node (src/render/sea-grid.ts), morphed toward the
 // next coarser lattice with distance (CDLOD), displaced by the wind sea (WIND_SEA 1: its
 // cascades' chop and height, src/render/wind-sea-textures.ts) and by the simulation's height.
-// Positions are relative to the render origin uOrigin (a multiple of every node size), so
-// float32 keeps millimetres however far the boat has gone.
+// Positions are relative to the render origin (a multiple of every node size, placed on the
+// CPU in doubles: uViewProjRel, uEyeRel, aNode), so float32 keeps millimetres however far the
+// boat has gone.
 precision highp float;
 precision highp int;
 
@@ -15,7 +16,7 @@ layout(location = 1) in vec4 aNode;  // x, z relative to the origin (m), size (m
 uniform mat4 uViewProjRel;   // view-projection for positions relative to the origin
 uniform vec3 uEyeRel;        // the eye relative to the origin
 uniform float uPatch;        // P
-uniform vec2 uMorph;         // morph start, end as fractions of ... (start fraction, range factor × leaf size)
+uniform vec2 uMorph;         // where morphing starts (a fraction of a level's range), level 0's range (m)
 uniform int uLevels;
 uniform bool uSplit;         // drawing eye-plane nodes: node data from uSlots
 uniform vec4 uSlots[MAX_SPLIT_NODES];

@@ -1,7 +1,7 @@
 // The sky dome: the upper hemisphere of the sky in one 2-D texture, by stereographic projection
 // from the nadir (zenith at the centre, the horizon on the circle of radius 1, finest there,
 // where grazing reflections look). The sea reflects the sky through it: a 2-D tap costs about a
-// third of a cube-map tap in software rendering (BENCHMARKS.md).
+// third of a cube-map tap in software rendering (docs/performance.md).
 vec2 domeUv(vec3 d) {
   return d.xz / (1.0 + d.y) * 0.5 + 0.5;
 }

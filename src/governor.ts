@@ -1,5 +1,5 @@
 /**
- * What the real-time loop does when frames are slow (issue 16): it holds a target frame rate
+ * What the real-time loop does when frames are slow: it holds a target frame rate
  * by giving up, in this order, render resolution and then simulation speed, and takes them back
  * in the opposite order when the machine frees up. Kept free of DOM and GL, so it can be tested
  * without a browser; the loop (src/loop.ts) feeds it each frame's wall-clock interval.
@@ -60,7 +60,7 @@ export const TIME_STEP_UP = 1 / 0.75;
 /**
  * The slowest the simulation is let run: a quarter of real time, slow motion that still reads
  * as motion. Where even that cannot hold the frame rate, 'auto' quality halves the sim in the
- * first seconds (src/app.ts), and otherwise the frame rate gives.
+ * first seconds (src/auto-size.ts), and otherwise the frame rate gives.
  */
 export const MIN_TIME_SCALE = 0.25;
 /** The render scale snaps to these steps (from 1 by SCALE_STEP), so the buffer size is reused. */

@@ -195,7 +195,7 @@ export class GpuBundle {
 
   /**
    * Wall-clock ms one sim step takes here, measured before the page shows its first real-time
-   * frame ('auto' quality, src/app.ts): one step first, waited for, so the renderer's shader
+   * frame ('auto' quality, src/auto-size.ts): one step first, waited for, so the renderer's shader
    * compiles (seconds in software rendering) are not counted and are done before the drive
    * starts, then the mean of `n` steps, waited for. The water is calm again afterwards.
    * NaN while the context is lost.
@@ -216,7 +216,7 @@ export class GpuBundle {
   /**
    * Replaces the water with a calm one of `size` cells a side around (x, z), the rest kept:
    * 'auto' quality's step down when the first frames show the machine cannot run the sim
-   * (src/app.ts). The old water's copy is of another size, so it is dropped.
+   * (src/auto-size.ts). The old water's copy is of another size, so it is dropped.
    */
   resizeSim(size: number, x: number, z: number): void {
     if (size === this.params.size) return;

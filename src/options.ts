@@ -20,7 +20,7 @@ export interface ResolvedOptions {
   profile: QualityProfile;
   /**
    * Quality 'auto' with no simSize given: the first real-time frames may halve the sim, down
-   * to AUTO_MIN_SIM_SIZE, where they show the machine cannot run it (src/app.ts).
+   * to AUTO_MIN_SIM_SIZE, where they show the machine cannot run it (src/auto-size.ts).
    */
   autoSim: boolean;
 }
@@ -55,8 +55,8 @@ export interface QualityProfile {
    * The same with a wind sea (wind > 0): the grid then carries waves at least 4 of its finest
    * spacings long as geometry (`geoWavelengthM` in src/render/sea.ts), 8 m at 'low' (2 m
    * between vertices) and 4 m above it, and `seaHeightAt` matches the drawn surface near the
-   * eye. Shorter waves only shade. 'low' keeps the calm grid: at 1 m the sea's vertices cost
-   * 8 ms a frame here whatever the resolution (BENCHMARKS.md, "The wind sea's cost").
+   * eye. Shorter waves only shade. 'low' keeps the calm grid: in software rendering a 1 m grid's
+   * vertices cost about 8 ms a frame whatever the resolution (docs/performance.md).
    */
   readonly seaPatchWind: number;
   /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
@@ -178,7 +178,7 @@ function defaults(): Draft {
 
 function finish(draft: Draft, simSizeGiven: boolean, softwareRenderer: () => boolean): ResolvedOptions {
   // A software renderer takes 5–7 times as long for a 'medium' frame as for a 'low' one
-  // (BENCHMARKS.md): 'auto' starts from what the renderer's name says the machine can draw
+  // (docs/performance.md): 'auto' starts from what the renderer's name says the machine can draw
   // (the context's antialias attribute depends on it), and the first real-time frames then
   // step the sim down where even that is too dear (autoSim).
   const quality = draft.quality === 'auto' ? (softwareRenderer() ? 'low' : 'medium') : draft.quality;

@@ -17,7 +17,7 @@ export class GpuTimer {
 
   /**
    * `enabled` false makes every call a no-op: under a software renderer the figures are not
-   * usable (BENCHMARKS.md) and the queries cost the frame (docs/performance.md).
+   * usable and the queries cost the frame (docs/performance.md).
    */
   constructor(ctx: GLContext, enabled = true) {
     this.ctx = ctx;
