@@ -19,7 +19,7 @@ interface UniformInfo {
 
 /**
  * A linked program whose uniforms are set through its reflection, with the locations looked up
- * once (docs/architecture.md, "GL state and uniforms"). A setter checks the active uniform's
+ * once (docs/architecture.md, "Invariants, and why they hold"). A setter checks the active uniform's
  * type; a name that no source of the program declares throws (a misspelling is not a silent
  * no-op), while one declared but dropped by the compiler as unused is harmlessly ignored.
  * Compile and link errors throw ShaderError naming the file and line, with the source around it.

@@ -18,7 +18,7 @@ import type { WindSea } from '../sea/wind-sea.ts';
  *
  * The sum is made here, not by a pass into the texture: a software renderer samples a texture
  * that a pass has just drawn about 5 ms a frame dearer at 640×360 than one uploaded, more than
- * the sum costs on the CPU (docs/performance.md, "The wind sea's taps").
+ * the sum costs on the CPU (docs/performance.md, "The wind sea").
  */
 export class WindSeaTextures {
   readonly disp: TextureArray | null;
