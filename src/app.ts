@@ -235,7 +235,7 @@ export class Wakefield {
   /** `steps` fixed steps, then (unless destroyed or lost) the frame's passes and the HUD. */
   private frame(steps: number, alpha: number): void {
     const input = this.dom.controls ? this.dom.controls.state : this.input;
-    this.script.run(input, steps, alpha, this.options.clock === 'manual', !this.destroyed && !this.gpu.lost);
+    this.script.run(input, steps, alpha, this.options.clock === 'manual', !this.destroyed);
   }
 
   private fail(e: unknown): void {

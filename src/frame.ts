@@ -36,8 +36,8 @@ export class FrameScript {
   }
 
   /**
-   * `steps` fixed steps of the world and the water, then, with `draw`, the picture `alpha` of
-   * the way between the last two steps. `manual` (the manual clock): take the wake under the
+   * `steps` fixed steps of the world and the water, then, with `draw` and a context, the
+   * picture `alpha` of the way between the last two steps. `manual` (the manual clock): take the wake under the
    * hull whether or not its fence has passed, so the same calls give the same numbers.
    */
   run(input: InputState, steps: number, alpha: number, manual: boolean, draw: boolean): void {
@@ -60,7 +60,7 @@ export class FrameScript {
       water.start(boat.probeX, boat.probeZ, probes); // the wake under the hull, for the next batch
       gpu.afterSteps(this.simSteps); // copy: the context-loss copy of the water, when one is due
     }
-    if (!draw) return;
+    if (!draw || gpu.lost) return;
     const timeS = this.simSteps * STEP_SECONDS;
     const follow = world.pose(alpha, this.pose);
     windSea.update(timeS, true); // wind-sea update: the whole sea's CPU fields for the picture
