@@ -21,9 +21,9 @@ import { CHUNKS, SHADERS } from '../shaders.ts';
 const DEBUG_PASS: PassState = { depth: false };
 
 /**
- * The frame's order. The sky is drawn last, on the far plane with the depth test, so each pixel
- * is shaded once (docs/performance.md: a full-screen pass costs ~14 ms in software rendering); this
- * departs from the original design's "sky first" on purpose (docs/architecture.md).
+ * The picture's passes in order: boat, its clip plane, sea, sky. The sky is drawn last, on the
+ * far plane with the depth test, so each pixel is shaded once (docs/performance.md: a
+ * full-screen pass costs ~14 ms in software rendering; docs/architecture.md, "Choices, and why").
  */
 export class Renderer {
   readonly view: View = createView();
