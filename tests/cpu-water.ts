@@ -20,11 +20,11 @@ import { ReferenceSim } from '../src/sim/reference.ts';
 import { SpectralReference } from '../src/sim/spectral-reference.ts';
 import { hullFromBounds, type HullPose, type HullShape } from '../src/sim/hull.ts';
 import { parseObj } from '../src/model/obj.ts';
-import type { WakefieldOptions } from '../src/types.ts';
+import type { WavesMode } from '../src/types.ts';
 import type { WaterField } from './wake-analysis.ts';
 import { readFileSync } from 'node:fs';
 
-export type WaveMode = NonNullable<WakefieldOptions['waves']>;
+export type WaveMode = WavesMode;
 export const WAVE_MODES: readonly WaveMode[] = ['dispersive', 'springs'];
 
 /** The hull of the page's default model, as the page makes it (the sim's footprint). */

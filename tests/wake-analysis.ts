@@ -17,8 +17,9 @@
  *
  * Units: metres, seconds, m/s; g = 9.81 m/s².
  */
+import { GRAVITY_MPS2 } from '../src/math/physics.ts';
 
-export const G = 9.81;
+export const G = GRAVITY_MPS2;
 
 /** What the functions read: a snapshot's geometry, its heights and (for the energy) velocities. */
 export interface WaterField {

@@ -1,3 +1,4 @@
+import { GRAVITY_MPS2 } from '../../src/math/physics.ts';
 import type { Page } from '@playwright/test';
 import { rolldown } from 'rolldown';
 import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
@@ -8,7 +9,7 @@ import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
 // states src/audio/engine.ts makes) and watched on the page (no context before a gesture or
 // with sound=off; suspended with the page hidden; closed by destroy()). Figures are logged.
 
-const G = 9.81;
+const G = GRAVITY_MPS2;
 type WF = NonNullable<Window['wakefield']>;
 
 async function run<T>(page: Page, script: (wf: WF, arg: never) => T, arg?: unknown): Promise<T> {

@@ -1,6 +1,7 @@
 import { test, expect } from '@playwright/test';
 import { CpuWater, WAVE_MODES, type Read, type WaveMode } from '../cpu-water.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
+import { GRAVITY_MPS2 } from '../../src/math/physics.ts';
 
 // The sim's behaviour over time, in Node on the CPU twin of each wave mode (tests/cpu-water.ts),
 // which tests/browser/sim.spec.ts holds the GPU step to: waves behind and calm ahead, settling,
@@ -46,7 +47,7 @@ function energy(s: Snap, mode: WaveMode): number {
     for (let i = 0; i < n - 1; i++) {
       const k = j * n + i;
       if (mode === 'dispersive') {
-        e += 9.81 * s.height[k]! ** 2;
+        e += GRAVITY_MPS2 * s.height[k]! ** 2;
         continue;
       }
       const gx = (s.height[k + 1]! - s.height[k]!) / s.cellSizeM;

@@ -4,6 +4,7 @@ import { createBoatPose, World, type WaterSampler } from '../../src/world/world.
 import { createInputState } from '../../src/input/input-state.ts';
 import { WindSea } from '../../src/sea/wind-sea.ts';
 import { DEFAULT_HULL } from '../../src/sim/hull.ts';
+import { GRAVITY_MPS2 } from '../../src/math/physics.ts';
 import { CpuWater, steps } from '../cpu-water.ts';
 import { holdThrottle } from '../wake-physics-plan.ts';
 
@@ -76,7 +77,7 @@ test.describe('buoyancy', () => {
   test('a boat shorter than the waves rides them; waves shorter than the hull mostly cancel', () => {
     const ride = (lambdaM: number): number => {
       const b = new Buoyancy(DEFAULT_HULL);
-      const k = (2 * Math.PI) / lambdaM, w = Math.sqrt(9.81 * k);
+      const k = (2 * Math.PI) / lambdaM, w = Math.sqrt(GRAVITY_MPS2 * k);
       const heave: number[] = [], surf: number[] = [];
       for (let n = 0; n < steps(60); n++) {
         const t = n * DT;
@@ -144,9 +145,11 @@ test.describe('the world', () => {
     const w = new World();
     const input = createInputState();
     let t = 0;
-    const water: WaterSampler = (xs, zs, n, out) => {
-      sea.update(t);
-      for (let i = 0; i < n; i++) out[i] = sea.heightAt(xs[i]!, zs[i]!);
+    const water: WaterSampler = {
+      heights(xs, zs, n, out) {
+        sea.update(t);
+        for (let i = 0; i < n; i++) out[i] = sea.heightAt(xs[i]!, zs[i]!);
+      },
     };
     // Beam on to the wind (from 225°: the waves run toward 45°), so it rolls as well as pitches.
     w.setBoat({ headingRad: Math.PI / 4 });
@@ -173,8 +176,10 @@ test.describe('the world', () => {
     const w = new World();
     const water = new CpuWater('dispersive', 256, undefined, undefined, w.boat);
     const input = createInputState();
-    const wake: WaterSampler = (xs, zs, n, out) => {
-      for (let i = 0; i < n; i++) out[i] = water.heightAt(xs[i]!, zs[i]!);
+    const wake: WaterSampler = {
+      heights(xs, zs, n, out) {
+        for (let i = 0; i < n; i++) out[i] = water.heightAt(xs[i]!, zs[i]!);
+      },
     };
     const step = (): void => {
       w.move(input, DT);
