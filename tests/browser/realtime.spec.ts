@@ -99,7 +99,8 @@ test.describe('real-time loop policy', () => {
     await drive(page, { fixedMs: 1000 / 60, pixelMs: 0 }, 3000, 0.5);
     const a = await page.evaluate(() => window.wakefield!.stats);
     expect(a.timeScale).toBe(1);
-    for (let i = 0; i < 60; i++) await page.clock.fastForward(1000 / 60);
+    // Whole milliseconds (the fake clock's unit), 16 or 17 at a time: a second in 60 frames.
+    for (let i = 0; i < 60; i++) await page.clock.fastForward(Math.round(((i + 1) * 1000) / 60) - Math.round((i * 1000) / 60));
     const b = await page.evaluate(() => {
       const wf = window.wakefield!;
       const running = wf.stats;
