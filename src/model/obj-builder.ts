@@ -4,7 +4,8 @@
  * mesh from it. The scanner (`obj-scanner.ts`) supplies the statements and words the errors.
  */
 import type { ObjMesh } from './obj.ts';
-import { writeMesh, type RangeInfo } from './obj-writer.ts';
+import { NameTable } from './name-table.ts';
+import { writeMesh, type RangeTable } from './obj-writer.ts';
 import {
   INDEX_NORMAL,
   INDEX_POSITION,
@@ -58,16 +59,22 @@ class ObjBuilder {
   /** Per face: first corner, corner count, range id. */
   private readonly faces = new Growable(new Int32Array(3 * 256));
 
-  // A range is the faces of one group name under one material: the unit of output.
-  private readonly rangeIds = new Map<string, number>();
-  private readonly rangeName: string[] = [];
-  private readonly rangeMaterial: (string | null)[] = [];
-  /** Per range: whether some face vertex lacks a normal, so the range needs smoothing. */
-  private readonly rangeSmooth: boolean[] = [];
-  /** Group names in order of first appearance: output ranges go in this order. */
-  private readonly nameOrder = new Map<string, number>();
-  private name = 'default';
-  private material: string | null = null;
+  // A range is the faces of one group name under one material: the unit of output. Names and
+  // materials are numbered once each, when first seen (a name's number is its order of first
+  // appearance, which orders the output), straight from the text; a range is found from the two
+  // numbers, never through a string key or a search, so a `g` line costs one probe however many
+  // groups the file has.
+  private readonly names = new NameTable();
+  private readonly materials = new NameTable();
+  /** Per name: its first range (-1 before any face), the one its faces go to most often. */
+  private readonly firstRangeOf = new Growable(new Int32Array(256));
+  /** Per name that has faces under several materials: material number + 1 → range. */
+  private readonly moreRanges = new Map<number, Map<number, number>>();
+  /** Per range: name number, material number (-1 for none), and 1 when some face vertex lacks a normal (so it needs smoothing). */
+  private readonly ranges = new Growable(new Int32Array(3 * 256));
+  /** The current name's number; -1 for 'default' before it is numbered (at its first face). */
+  private nameId = -1;
+  private materialId = -1;
   /** The range faces go to now; -1 until a face needs it after a g, o or usemtl. */
   private range = -1;
 
@@ -94,17 +101,24 @@ class ObjBuilder {
         case KW_G:
           // `g a b` puts the faces in several groups at once (in Maya-style files the object
           // and the groups enclosing it); the first name, the innermost, names them here.
-          this.setName(sc.count > 1 ? sc.word(1) : 'default');
+          if (sc.count > 1) this.setName(sc.s, sc.tokStart[1], sc.tokEnd[1]);
+          else this.setName('default', 0, 7);
           break;
         case KW_O:
           // An object has one name, so any spaces belong to it.
-          this.setName(sc.count > 1 ? sc.rest(1) : 'default');
+          if (sc.count === 2) this.setName(sc.s, sc.tokStart[1], sc.tokEnd[1]);
+          else if (sc.count > 2) this.setName(sc.rest(1), 0, -1);
+          else this.setName('default', 0, 7);
           break;
         case KW_USEMTL:
           // Not a name: exporters write one usemtl per material change inside an object, so
           // naming groups by it merged Blender's motor, tiller and propeller into one 'Metal'.
           // The material is a state that holds across later g and o until the next usemtl.
-          this.material = sc.count > 1 ? sc.rest(1) : null;
+          if (sc.count === 2) this.materialId = this.materials.idOf(sc.s, sc.tokStart[1], sc.tokEnd[1]);
+          else if (sc.count > 2) {
+            const m = sc.rest(1);
+            this.materialId = this.materials.idOf(m, 0, m.length);
+          } else this.materialId = -1;
           this.range = -1;
           break;
       }
@@ -112,38 +126,67 @@ class ObjBuilder {
     if (this.faces.length === 0) {
       throw new ObjParseError(sc.file, sc.lastLine, 'the file has no faces (f statements), so there is nothing to draw');
     }
-    const ranges: RangeInfo[] = this.rangeName.map((name, i) => ({ name, material: this.rangeMaterial[i], smooth: this.rangeSmooth[i] }));
+    const ranges: RangeTable = { names: this.names, materials: this.materials.names, ranges: this.ranges.data, count: this.ranges.length / 3 };
     return writeMesh(sc.file, this.positions, this.uvs, this.normals, this.corners, this.faces, ranges, this.sortedRanges());
   }
 
-  private setName(name: string): void {
-    this.name = name;
-    if (!this.nameOrder.has(name)) this.nameOrder.set(name, this.nameOrder.size);
+  /** Faces now go to the group named s[a, b) (the whole of s when b is -1). */
+  private setName(s: string, a: number, b: number): void {
+    const before = this.names.names.length;
+    this.nameId = this.names.idOf(s, a, b < 0 ? s.length : b);
+    if (this.nameId === before) {
+      this.firstRangeOf.reserve(1);
+      this.firstRangeOf.data[this.firstRangeOf.length++] = -1;
+    }
     this.range = -1;
   }
 
   private currentRange(): number {
     if (this.range >= 0) return this.range;
-    if (!this.nameOrder.has(this.name)) this.nameOrder.set(this.name, this.nameOrder.size);
-    // '\n' never occurs in a name or material (both are tokens of one statement).
-    const key = this.material === null ? this.name : `${this.name}\n${this.material}`;
-    let id = this.rangeIds.get(key);
-    if (id === undefined) {
-      id = this.rangeName.length;
-      this.rangeIds.set(key, id);
-      this.rangeName.push(this.name);
-      this.rangeMaterial.push(this.material);
-      this.rangeSmooth.push(false);
+    if (this.nameId < 0) this.setName('default', 0, 7);
+    const name = this.nameId;
+    const material = this.materialId;
+    const first = this.firstRangeOf.data[name];
+    let id: number;
+    if (first < 0) {
+      id = this.firstRangeOf.data[name] = this.newRange(name, material);
+    } else if (this.ranges.data[3 * first + 1] === material) {
+      id = first;
+    } else {
+      let more = this.moreRanges.get(name);
+      if (more === undefined) this.moreRanges.set(name, (more = new Map()));
+      const found = more.get(material + 1);
+      if (found === undefined) more.set(material + 1, (id = this.newRange(name, material)));
+      else id = found;
     }
     this.range = id;
     return id;
   }
 
-  /** Range ids in output order: by group name's first appearance, then by first face. */
-  private sortedRanges(): number[] {
-    const ids = this.rangeName.map((_, i) => i);
-    const ord = this.rangeName.map((n) => this.nameOrder.get(n)!);
-    return ids.sort((a, b) => ord[a] - ord[b] || a - b);
+  private newRange(name: number, material: number): number {
+    const r = this.ranges;
+    r.reserve(3);
+    r.data[r.length] = name;
+    r.data[r.length + 1] = material;
+    r.data[r.length + 2] = 0;
+    r.length += 3;
+    return r.length / 3 - 1;
+  }
+
+  /**
+   * Range ids in output order: by group name's first appearance, then by first face. A counting
+   * sort on the name's number, which is that order: linear, where a comparison sort is not.
+   */
+  private sortedRanges(): Int32Array {
+    const r = this.ranges.data;
+    const count = this.ranges.length / 3;
+    const nameCount = this.names.names.length;
+    const start = new Int32Array(nameCount + 1);
+    for (let k = 0; k < count; k++) start[r[3 * k] + 1]++;
+    for (let k = 0; k < nameCount; k++) start[k + 1] += start[k];
+    const order = new Int32Array(count);
+    for (let k = 0; k < count; k++) order[start[r[3 * k]]++] = k;
+    return order;
   }
 
   /** Reads a v, vt or vn statement: `min` to `keep` numbers are stored, the rest ignored. */
@@ -186,7 +229,7 @@ class ObjBuilder {
       const v = sc.resolveIndex(INDEX_POSITION, sc.rawV, this.positions.length / 3, s[j], sc.vEnd);
       const vt = sc.tEnd < 0 ? -1 : sc.resolveIndex(INDEX_UV, sc.rawT, this.uvs.length / 2, sc.tStart, sc.tEnd);
       const vn = sc.nStart < 0 ? -1 : sc.resolveIndex(INDEX_NORMAL, sc.rawN, this.normals.length / 3, sc.nStart, sc.tokEnd[j]);
-      if (vn < 0) this.rangeSmooth[range] = true;
+      if (vn < 0) this.ranges.data[3 * range + 2] = 1;
       const c = this.corners.data;
       const o = this.corners.length;
       c[o] = v;

@@ -3,14 +3,20 @@
  * vertices and triangle indices, range by range, with normals smoothed where the file gave none.
  */
 import type { Growable } from './obj-builder.ts';
+import type { NameTable } from './name-table.ts';
 import type { ObjBounds, ObjGroup, ObjMesh } from './obj.ts';
 
-/** A range: the faces of one group name under one material, the unit of output and smoothing. */
-export interface RangeInfo {
-  name: string;
-  material: string | null;
-  /** Whether some corner lacks a normal, so the range's normals are smoothed. */
-  smooth: boolean;
+/**
+ * The ranges: the faces of one group name under one material, the unit of output and
+ * smoothing. Names and materials are numbered (a name's number is its order of first
+ * appearance); per range, `ranges` holds its name's number, its material's (-1 for none), and 1
+ * where some corner lacks a normal, so the range's normals are smoothed.
+ */
+export interface RangeTable {
+  names: NameTable;
+  materials: readonly string[];
+  ranges: Int32Array;
+  count: number;
 }
 
 /**
@@ -25,8 +31,8 @@ export function writeMesh(
   normals: Growable<Float32Array>,
   corners: Growable<Int32Array>,
   faces: Growable<Int32Array>,
-  ranges: RangeInfo[],
-  order: number[],
+  ranges: RangeTable,
+  order: Int32Array,
 ): ObjMesh {
   return new MeshWriter(positions, uvs, normals, corners, faces).write(file, ranges, order);
 }
@@ -53,7 +59,10 @@ class MeshWriter {
   private indexCount = 0;
   /** Per vertex: the indices it was made from (position, uv, normal). */
   private readonly keys: Int32Array;
-  /** Open addressing with linear probing; a slot holds a vertex id or -1. */
+  /**
+   * Open addressing with linear probing; a slot holds a vertex id or -1, and each distinct
+   * (position, uv, normal) at most once: the latest vertex made from it.
+   */
   private readonly table: Int32Array;
   private readonly mask: number;
   /** Vertices below this id belong to earlier ranges and are never reused. */
@@ -94,10 +103,11 @@ class MeshWriter {
     this.mask = size - 1;
   }
 
-  write(file: string, ranges: RangeInfo[], order: number[]): ObjMesh {
+  write(file: string, ranges: RangeTable, order: Int32Array): ObjMesh {
     const faces = this.faces;
     const faceCount = this.faceCount;
-    const rangeCount = ranges.length;
+    const rangeCount = ranges.count;
+    const table = ranges.ranges;
     // Bucket faces by range, stably, so file order is kept within each range.
     const start = new Int32Array(rangeCount + 1);
     for (let f = 0; f < faceCount; f++) start[faces[3 * f + 2] + 1]++;
@@ -107,40 +117,44 @@ class MeshWriter {
     for (let f = 0; f < faceCount; f++) byRange[fill[faces[3 * f + 2]]++] = f;
 
     const groups: ObjGroup[] = [];
-    const boundsByName = new Map<string, ObjBounds>();
-    const all: ObjBounds = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+    const names = ranges.names.names;
+    // Per name: min x y z, max x y z of its ranges; min > max for a name without faces.
+    const nameBox = new Float64Array(6 * names.length);
+    for (let k = 0; k < nameBox.length; k += 6) {
+      nameBox[k] = nameBox[k + 1] = nameBox[k + 2] = Infinity;
+      nameBox[k + 3] = nameBox[k + 4] = nameBox[k + 5] = -Infinity;
+    }
+    const all = new Float64Array([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
     const box = this.box;
-    for (const r of order) {
+    for (let i = 0; i < order.length; i++) {
+      const r = order[i];
       const f0 = start[r];
       const f1 = start[r + 1];
       if (f0 === f1) continue;
-      const { name, material, smooth } = ranges[r];
+      const smooth = table[3 * r + 2] !== 0;
       if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], true);
-      box.fill(Infinity, 0, 3);
-      box.fill(-Infinity, 3, 6);
+      box[0] = box[1] = box[2] = Infinity;
+      box[3] = box[4] = box[5] = -Infinity;
       this.rangeFirstVertex = this.vertexCount;
       const first = this.indexCount;
       for (let k = f0; k < f1; k++) this.writeFace(byRange[k]);
       // Clear only what this range touched, so many ranges stay linear in total.
       if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], false);
-      const group: ObjGroup = { name, first, count: this.indexCount - first };
-      if (material !== null) group.material = material;
-      groups.push(group);
-      let b = boundsByName.get(name);
-      if (b === undefined) {
-        b = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
-        boundsByName.set(name, b);
-      }
+      const name = table[3 * r];
+      const material = table[3 * r + 1];
+      const count = this.indexCount - first;
+      groups.push(material < 0 ? { name: names[name], first, count } : { name: names[name], first, count, material: ranges.materials[material] });
+      const o = 6 * name;
       for (let j = 0; j < 3; j++) {
-        b.min[j] = Math.min(b.min[j], box[j]);
-        b.max[j] = Math.max(b.max[j], box[j + 3]);
-        all.min[j] = Math.min(all.min[j], box[j]);
-        all.max[j] = Math.max(all.max[j], box[j + 3]);
+        if (box[j] < nameBox[o + j]) nameBox[o + j] = box[j];
+        if (box[j + 3] > nameBox[o + j + 3]) nameBox[o + j + 3] = box[j + 3];
+        if (box[j] < all[j]) all[j] = box[j];
+        if (box[j + 3] > all[j + 3]) all[j + 3] = box[j + 3];
       }
     }
 
     const n = this.vertexCount;
-    const copy = (b: ObjBounds): ObjBounds => ({ min: [b.min[0], b.min[1], b.min[2]], max: [b.max[0], b.max[1], b.max[2]] });
+    const nameTable = ranges.names;
     return {
       name: file,
       vertices: this.out.slice(0, 8 * n),
@@ -148,10 +162,13 @@ class MeshWriter {
       // 16-bit whenever the vertices allow: half the memory for the same draw.
       indices: n <= 0x10000 ? Uint16Array.from(this.indices) : this.indices,
       groups,
-      bounds: all,
+      bounds: { min: [all[0], all[1], all[2]], max: [all[3], all[4], all[5]] },
       groupBounds(name: string): ObjBounds | null {
-        const b = boundsByName.get(name);
-        return b === undefined ? null : copy(b);
+        const id = nameTable.find(name);
+        if (id < 0) return null;
+        const o = 6 * id;
+        if (!(nameBox[o] <= nameBox[o + 3])) return null;
+        return { min: [nameBox[o], nameBox[o + 1], nameBox[o + 2]], max: [nameBox[o + 3], nameBox[o + 4], nameBox[o + 5]] };
       },
     };
   }
@@ -288,7 +305,13 @@ class MeshWriter {
       h ^= h >>> 15;
       slot = h & this.mask;
       for (let v = table[slot]; v >= 0; v = table[slot]) {
-        if (v >= this.rangeFirstVertex && keys[3 * v] === p && keys[3 * v + 1] === t && keys[3 * v + 2] === q) return v;
+        if (keys[3 * v] === p && keys[3 * v + 1] === t && keys[3 * v + 2] === q) {
+          if (v >= this.rangeFirstVertex) return v;
+          // An earlier range's vertex with these indices is never reused again: the new one
+          // takes its slot. Kept, every range sharing the same indices (many one-face groups
+          // on the same vertices) lengthened one probe chain, and the time grew as its square.
+          break;
+        }
         slot = (slot + 1) & this.mask;
       }
     }
