@@ -4,7 +4,7 @@ import { createInputState } from './input/input-state.ts';
 import { Listeners, NOTICE_FADE_MS, Notices } from './listeners.ts';
 import { SLOW_MS } from './governor.ts';
 import { FpsMeter, Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
-import { loadBoatModel, modelUrl } from './boat-model.ts';
+import { loadBoatModel, modelUrl } from './model/boat-model.ts';
 import { progressNotice } from './model/load.ts';
 import { AUTO_MIN_SIM_SIZE, resolveOptions, type ResolvedOptions } from './options.ts';
 import type { BoatInput, BoatState, CameraState, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';

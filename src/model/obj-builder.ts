@@ -1,11 +1,12 @@
 /**
  * The OBJ reader's second half: it keeps what the statements say (positions, texture
- * coordinates, normals, faces, which group and material each face is in) and builds the indexed
- * mesh from it. The scanner (`obj-scanner.ts`) supplies the statements and words the errors.
+ * coordinates, normals, faces, which group and material each face is in) and hands them to
+ * `mesh-builder.ts`, which builds the indexed mesh. The scanner (`obj-scanner.ts`) supplies the
+ * statements and words the errors.
  */
 import type { ObjMesh } from './obj.ts';
 import { NameTable } from './name-table.ts';
-import { writeMesh, type RangeTable } from './obj-writer.ts';
+import { buildMesh, type RangeTable } from './mesh-builder.ts';
 import {
   INDEX_NORMAL,
   INDEX_POSITION,
@@ -127,7 +128,7 @@ class ObjBuilder {
       throw new ObjParseError(sc.file, sc.lastLine, 'the file has no faces (f statements), so there is nothing to draw');
     }
     const ranges: RangeTable = { names: this.names, materials: this.materials.names, ranges: this.ranges.data, count: this.ranges.length / 3 };
-    return writeMesh(sc.file, this.positions, this.uvs, this.normals, this.corners, this.faces, ranges, this.sortedRanges());
+    return buildMesh(sc.file, this.positions, this.uvs, this.normals, this.corners, this.faces, ranges, this.sortedRanges());
   }
 
   /** Faces now go to the group named s[a, b) (the whole of s when b is -1). */

@@ -1,7 +1,7 @@
 /**
  * A Wavefront OBJ reader producing indexed, interleaved triangles ready for
  * `gl.drawElements(gl.TRIANGLES, …)`: the scanner (`obj-scanner.ts`) reads the statements, the
- * builder (`obj-builder.ts`) keeps what they say, and `obj-writer.ts` makes the vertices.
+ * builder (`obj-builder.ts`) keeps what they say, and `mesh-builder.ts` makes the vertices and triangles.
  *
  * Time is linear in the length of the text whatever the text holds, and every problem is an
  * {@link ObjParseError} naming file, line and what was wrong.

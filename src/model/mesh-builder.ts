@@ -1,5 +1,5 @@
 /**
- * The last step of reading an OBJ: the faces the builder kept become distinct interleaved
+ * The mesh builder, the last step of reading an OBJ: the faces `obj-builder.ts` kept become distinct interleaved
  * vertices and triangle indices, range by range, with normals smoothed where the file gave none.
  */
 import type { Growable } from './obj-builder.ts';
@@ -24,7 +24,7 @@ export interface RangeTable {
  * holds position, uv and normal indices (-1 when absent) per corner; `order` lists range ids in
  * output order.
  */
-export function writeMesh(
+export function buildMesh(
   file: string,
   positions: Growable<Float32Array>,
   uvs: Growable<Float32Array>,
@@ -34,7 +34,7 @@ export function writeMesh(
   ranges: RangeTable,
   order: Int32Array,
 ): ObjMesh {
-  return new MeshWriter(positions, uvs, normals, corners, faces).write(file, ranges, order);
+  return new MeshBuilder(positions, uvs, normals, corners, faces).write(file, ranges, order);
 }
 
 /**
@@ -44,7 +44,7 @@ export function writeMesh(
  * normals that cancel out) gets a vertex of its own: the same indices then mean a different
  * normal on each face. Ranges never share: their normals are smoothed apart.
  */
-class MeshWriter {
+class MeshBuilder {
   private readonly pos: Float32Array;
   private readonly uv: Float32Array;
   private readonly nrm: Float32Array;
@@ -157,7 +157,8 @@ class MeshWriter {
     const nameTable = ranges.names;
     return {
       name: file,
-      vertices: this.out.slice(0, 8 * n),
+      // Whole when every corner made a vertex (no copy of what may be tens of megabytes).
+      vertices: 8 * n === this.out.length ? this.out : this.out.slice(0, 8 * n),
       vertexCount: n,
       // 16-bit whenever the vertices allow: half the memory for the same draw.
       indices: n <= 0x10000 ? Uint16Array.from(this.indices) : this.indices,

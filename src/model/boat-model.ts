@@ -1,8 +1,8 @@
-import { LoadError } from './errors.ts';
-import { loadObj, type LoadProgress } from './model/load.ts';
-import type { ObjMesh } from './model/obj.ts';
-import { findParts, missingPartsNotice } from './model/parts.ts';
-import { hullFromBounds, type HullShape } from './sim/hull.ts';
+import { LoadError } from '../errors.ts';
+import { loadObj, type LoadProgress } from './load.ts';
+import type { ObjMesh } from './obj.ts';
+import { findParts, missingPartsNotice } from './parts.ts';
+import { hullFromBounds, type HullShape } from '../sim/hull.ts';
 
 /** A boat the water can carry: its mesh and the footprint the sim feels. */
 export interface BoatModel {
