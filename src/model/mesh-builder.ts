@@ -1,6 +1,7 @@
 /**
- * The mesh builder, the last step of reading an OBJ: the faces `obj-builder.ts` kept become distinct interleaved
- * vertices and triangle indices, range by range, with normals smoothed where the file gave none.
+ * The mesh builder, the last step of reading an OBJ: the faces `obj-builder.ts` kept become
+ * distinct interleaved vertices and triangle indices, range by range, with normals smoothed
+ * where the file gave none.
  */
 import type { Growable } from './obj-builder.ts';
 import type { NameTable } from './name-table.ts';
