@@ -5,7 +5,7 @@
  */
 import type { Growable } from './obj-builder.ts';
 import type { NameTable } from './name-table.ts';
-import type { ObjBounds, ObjGroup, ObjMesh } from './obj.ts';
+import type { MeshData } from './mesh-data.ts';
 
 /**
  * The ranges: the faces of one group name under one material, the unit of output and
@@ -20,12 +20,16 @@ export interface RangeTable {
   count: number;
 }
 
+/** Faces the builder writes between chances to pause (see {@link buildMeshSteps}). */
+export const FACES_PER_STEP = 8192;
+
 /**
- * Builds the mesh. `faces` holds first corner, corner count and range id per face; `corners`
- * holds position, uv and normal indices (-1 when absent) per corner; `order` lists range ids in
- * output order.
+ * Builds the mesh, yielding after every {@link FACES_PER_STEP} faces or so, so that a reader on
+ * the page's thread can pause there; run to its end it returns the mesh. `faces` holds first
+ * corner, corner count and range id per face; `corners` holds position, uv and normal indices
+ * (-1 when absent) per corner; `order` lists range ids in output order.
  */
-export function buildMesh(
+export function buildMeshSteps(
   file: string,
   positions: Growable<Float32Array>,
   uvs: Growable<Float32Array>,
@@ -34,7 +38,7 @@ export function buildMesh(
   faces: Growable<Int32Array>,
   ranges: RangeTable,
   order: Int32Array,
-): ObjMesh {
+): Generator<void, MeshData, void> {
   return new MeshBuilder(positions, uvs, normals, corners, faces).write(file, ranges, order);
 }
 
@@ -104,7 +108,7 @@ class MeshBuilder {
     this.mask = size - 1;
   }
 
-  write(file: string, ranges: RangeTable, order: Int32Array): ObjMesh {
+  *write(file: string, ranges: RangeTable, order: Int32Array): Generator<void, MeshData, void> {
     const faces = this.faces;
     const faceCount = this.faceCount;
     const rangeCount = ranges.count;
@@ -116,46 +120,63 @@ class MeshBuilder {
     const byRange = new Int32Array(faceCount);
     const fill = start.slice(0, rangeCount);
     for (let f = 0; f < faceCount; f++) byRange[fill[faces[3 * f + 2]]++] = f;
+    yield;
 
-    const groups: ObjGroup[] = [];
+    // Per output range: name, material, first index, index count.
+    const groups = new Int32Array(4 * rangeCount);
+    let groupCount = 0;
     const names = ranges.names.names;
     // Per name: min x y z, max x y z of its ranges; min > max for a name without faces.
-    const nameBox = new Float64Array(6 * names.length);
-    for (let k = 0; k < nameBox.length; k += 6) {
-      nameBox[k] = nameBox[k + 1] = nameBox[k + 2] = Infinity;
-      nameBox[k + 3] = nameBox[k + 4] = nameBox[k + 5] = -Infinity;
+    const nameBoxes = new Float64Array(6 * names.length);
+    for (let k = 0; k < nameBoxes.length; k += 6) {
+      nameBoxes[k] = nameBoxes[k + 1] = nameBoxes[k + 2] = Infinity;
+      nameBoxes[k + 3] = nameBoxes[k + 4] = nameBoxes[k + 5] = -Infinity;
     }
     const all = new Float64Array([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
     const box = this.box;
+    // Faces written since the last pause, counting the smoothing passes.
+    let work = 0;
     for (let i = 0; i < order.length; i++) {
       const r = order[i];
       const f0 = start[r];
       const f1 = start[r + 1];
       if (f0 === f1) continue;
+      if (work >= FACES_PER_STEP) {
+        work = 0;
+        yield;
+      }
       const smooth = table[3 * r + 2] !== 0;
       if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], true);
       box[0] = box[1] = box[2] = Infinity;
       box[3] = box[4] = box[5] = -Infinity;
       this.rangeFirstVertex = this.vertexCount;
       const first = this.indexCount;
-      for (let k = f0; k < f1; k++) this.writeFace(byRange[k]);
+      // A range of many faces pauses inside; its smoothing sums are all made by then.
+      for (let k = f0; k < f1; k++) {
+        this.writeFace(byRange[k]);
+        if (++work >= FACES_PER_STEP) {
+          work = 0;
+          yield;
+        }
+      }
       // Clear only what this range touched, so many ranges stay linear in total.
       if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], false);
       const name = table[3 * r];
-      const material = table[3 * r + 1];
-      const count = this.indexCount - first;
-      groups.push(material < 0 ? { name: names[name], first, count } : { name: names[name], first, count, material: ranges.materials[material] });
-      const o = 6 * name;
+      const o = 4 * groupCount++;
+      groups[o] = name;
+      groups[o + 1] = table[3 * r + 1];
+      groups[o + 2] = first;
+      groups[o + 3] = this.indexCount - first;
+      const nb = 6 * name;
       for (let j = 0; j < 3; j++) {
-        if (box[j] < nameBox[o + j]) nameBox[o + j] = box[j];
-        if (box[j + 3] > nameBox[o + j + 3]) nameBox[o + j + 3] = box[j + 3];
+        if (box[j] < nameBoxes[nb + j]) nameBoxes[nb + j] = box[j];
+        if (box[j + 3] > nameBoxes[nb + j + 3]) nameBoxes[nb + j + 3] = box[j + 3];
         if (box[j] < all[j]) all[j] = box[j];
         if (box[j + 3] > all[j + 3]) all[j + 3] = box[j + 3];
       }
     }
 
     const n = this.vertexCount;
-    const nameTable = ranges.names;
     return {
       name: file,
       // Whole when every corner made a vertex (no copy of what may be tens of megabytes).
@@ -163,15 +184,11 @@ class MeshBuilder {
       vertexCount: n,
       // 16-bit whenever the vertices allow: half the memory for the same draw.
       indices: n <= 0x10000 ? Uint16Array.from(this.indices) : this.indices,
-      groups,
-      bounds: { min: [all[0], all[1], all[2]], max: [all[3], all[4], all[5]] },
-      groupBounds(name: string): ObjBounds | null {
-        const id = nameTable.find(name);
-        if (id < 0) return null;
-        const o = 6 * id;
-        if (!(nameBox[o] <= nameBox[o + 3])) return null;
-        return { min: [nameBox[o], nameBox[o + 1], nameBox[o + 2]], max: [nameBox[o + 3], nameBox[o + 4], nameBox[o + 5]] };
-      },
+      names,
+      materials: ranges.materials.slice(),
+      groups: groupCount === rangeCount ? groups : groups.slice(0, 4 * groupCount),
+      nameBoxes,
+      bounds: all,
     };
   }
 

@@ -4,9 +4,9 @@
  * `mesh-builder.ts`, which builds the indexed mesh. The scanner (`obj-scanner.ts`) supplies the
  * statements and words the errors.
  */
-import type { ObjMesh } from './obj.ts';
+import type { MeshData } from './mesh-data.ts';
 import { NameTable } from './name-table.ts';
-import { buildMesh, type RangeTable } from './mesh-builder.ts';
+import { buildMeshSteps, type RangeTable } from './mesh-builder.ts';
 import {
   INDEX_NORMAL,
   INDEX_POSITION,
@@ -44,8 +44,24 @@ export class Growable<T extends Float32Array | Int32Array> {
 const AXES: Record<string, string[]> = { v: ['x', 'y', 'z'], vt: ['u', 'v'], vn: ['x', 'y', 'z'] };
 const WHAT: Record<string, string> = { v: 'a vertex (v)', vt: 'a texture coordinate (vt)', vn: 'a normal (vn)' };
 
+/** Statements read between chances to pause (see {@link buildObjSteps}). */
+export const STATEMENTS_PER_STEP = 16384;
+
 /** Reads the statements `scanner` yields and returns the mesh; throws ObjParseError. */
-export function buildObj(scanner: ObjScanner): ObjMesh {
+export function buildObj(scanner: ObjScanner): MeshData {
+  const steps = buildObjSteps(scanner);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+/**
+ * {@link buildObj} in steps: the generator yields every {@link STATEMENTS_PER_STEP} statements
+ * while reading, then as the mesh builder does, and returns the mesh; a reader on the page's
+ * thread pauses at the yields, so a big file never holds the thread for long.
+ */
+export function buildObjSteps(scanner: ObjScanner): Generator<void, MeshData, void> {
   return new ObjBuilder(scanner).read();
 }
 
@@ -83,9 +99,14 @@ class ObjBuilder {
     this.sc = scanner;
   }
 
-  read(): ObjMesh {
+  *read(): Generator<void, MeshData, void> {
     const sc = this.sc;
+    let budget = STATEMENTS_PER_STEP;
     while (sc.next()) {
+      if (--budget === 0) {
+        budget = STATEMENTS_PER_STEP;
+        yield;
+      }
       switch (sc.keyword()) {
         case KW_V:
           this.coords('v', 3, 3, this.positions);
@@ -128,7 +149,7 @@ class ObjBuilder {
       throw new ObjParseError(sc.file, sc.lastLine, 'the file has no faces (f statements), so there is nothing to draw');
     }
     const ranges: RangeTable = { names: this.names, materials: this.materials.names, ranges: this.ranges.data, count: this.ranges.length / 3 };
-    return buildMesh(sc.file, this.positions, this.uvs, this.normals, this.corners, this.faces, ranges, this.sortedRanges());
+    return yield* buildMeshSteps(sc.file, this.positions, this.uvs, this.normals, this.corners, this.faces, ranges, this.sortedRanges());
   }
 
   /** Faces now go to the group named s[a, b) (the whole of s when b is -1). */

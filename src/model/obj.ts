@@ -8,6 +8,7 @@
  */
 import { ObjScanner } from './obj-scanner.ts';
 import { buildObj } from './obj-builder.ts';
+import { meshFromData } from './mesh-data.ts';
 
 export { ObjParseError } from './obj-scanner.ts';
 
@@ -81,5 +82,5 @@ export interface ObjMesh {
  *   anything else.
  */
 export function parseObj(text: string, name = 'model.obj'): ObjMesh {
-  return buildObj(new ObjScanner(text, name));
+  return meshFromData(buildObj(new ObjScanner(text, name)));
 }
