@@ -13,10 +13,17 @@ import { glslStrip } from './scripts/glsl-strip.ts';
 // the /* @__PURE__ */ annotations survive and importing the file defines <wake-field>, which
 // reaches all of it. Class names do not survive mangling (they did not before either), so an
 // error's `name` must be a fixed string, not `new.target.name` (issue 12, item 5).
+//
+// The OBJ worker is not in this file: it is dist/wakefield-obj-worker.js (vite.worker.config.ts),
+// started from beside wakefield.js; the alias swaps in the module that starts it so (the page's
+// build lets Vite bundle the worker instead). docs/models.md says why.
 export default defineConfig({
   publicDir: false,
   plugins: [glslStrip()],
   define: { __WAKEFIELD_LIBRARY__: 'true' },
+  resolve: {
+    alias: [{ find: /^\.\/obj-worker-start\.ts$/, replacement: resolve(import.meta.dirname, 'src/model/obj-worker-start.lib.ts') }],
+  },
   build: {
     outDir: 'dist',
     emptyOutDir: false,

@@ -51,6 +51,8 @@ export class Wakefield {
   /** What the HUD is told of the loop's policy (src/governor.ts), reused each frame. */
   private readonly slowState = { timeScale: 1, slowed: false };
   private destroyed = false;
+  /** Aborted by destroy(): cancels a model still being fetched or read. */
+  private readonly modelRead = new AbortController();
   private failure: unknown = null;
   /** The open sea's waves (CPU fields; the GPU draws the same numbers). */
   private readonly windSea: WindSea;
@@ -88,7 +90,7 @@ export class Wakefield {
     try {
       // A download that takes over a second says how far it has come, until it ends; neither
       // it nor the parts notice may hide or clear the notice of a lost context.
-      const model = await loadBoatModel(url, progressNotice((message) => this.gpu.lost || this.notices.show(message)));
+      const model = await loadBoatModel(url, progressNotice((message) => this.gpu.lost || this.notices.show(message)), this.modelRead.signal);
       // A canvas whose context an earlier Wakefield gave back: ready waits for its return.
       await this.gpu.arrived;
       if (this.destroyed) return;
@@ -96,6 +98,7 @@ export class Wakefield {
       this.world.boat.setHull(model.hull);
       if (model.lacking && !this.gpu.lost) this.notices.show(model.lacking, NOTICE_FADE_MS);
     } catch (e) {
+      if (this.destroyed) return;
       this.fail(e);
       throw e;
     }
@@ -250,6 +253,7 @@ export class Wakefield {
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
+    this.modelRead.abort();
     this.loop.stop();
     this.dom.dispose();
     this.notices.dispose();

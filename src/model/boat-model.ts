@@ -1,5 +1,6 @@
 import { LoadError } from '../errors.ts';
-import { loadObj, type LoadProgress } from './load.ts';
+import type { LoadProgress } from './load.ts';
+import { readObj } from './read-model.ts';
 import type { ObjMesh } from './obj.ts';
 import { findParts, missingPartsNotice } from './parts.ts';
 import { hullFromBounds, type HullShape } from '../sim/hull.ts';
@@ -26,12 +27,14 @@ export function modelUrl(model: string, given: boolean, doc: Document): string {
 /**
  * Fetches and reads the boat's OBJ and derives its hull footprint, checked, from its hull part
  * (model/parts.ts: the outer hull, else the inner, else the largest group), so a motor reaching
- * deeper than the keel does not deepen the wake. `onProgress` hears how the download goes.
+ * deeper than the keel does not deepen the wake. The fetch and the parse run in a worker where
+ * one starts (read-model.ts), so the page keeps drawing. `onProgress` hears how the download
+ * and the parse go; aborting `signal` cancels the read (the promise rejects with its reason).
  * @throws {LoadError} when the model cannot be fetched, or parses but cannot float (naming the
  *   URL, what is wrong and what a model should look like); {ObjParseError} for malformed text.
  */
-export async function loadBoatModel(url: string, onProgress?: (p: LoadProgress) => void): Promise<BoatModel> {
-  const mesh = await loadObj(url, { onProgress });
+export async function loadBoatModel(url: string, onProgress?: (p: LoadProgress) => void, signal?: AbortSignal): Promise<BoatModel> {
+  const mesh = await readObj(url, { onProgress, signal });
   const parts = findParts(mesh);
   try {
     return { mesh, hull: hullFromBounds(parts.hullBounds), lacking: missingPartsNotice(mesh.name, parts) };

@@ -10,7 +10,9 @@ export interface LoadProgress {
   totalBytes: number | null;
   /** Milliseconds since loadObj was called. */
   elapsedMs: number;
-  /** True once, last, whether the load succeeded or failed. */
+  /** True once the download is over and the text is being read (the parse). */
+  parsing: boolean;
+  /** True once, last, when the load succeeded or failed (after the parse). */
   done: boolean;
 }
 
@@ -24,6 +26,8 @@ export interface LoadObjOptions {
   timeoutMs?: number;
   /** Told how the download goes; see {@link LoadProgress}. */
   onProgress?: (progress: LoadProgress) => void;
+  /** Aborting it stops the download (the promise rejects with the signal's reason). */
+  signal?: AbortSignal;
 }
 
 /** How long loadObj waits for an answer, or between pieces of it, by default (ms). */
@@ -41,25 +45,43 @@ export const LOAD_TIMEOUT_MS = 30_000;
  *   missing file with their index page), or it is UTF-32 text.
  * @throws {ObjParseError} when the text is not a valid OBJ file.
  * @throws {RangeError} for a timeoutMs that is not a positive number.
+ * @throws the signal's reason (an `AbortError` by default) when `options.signal` aborts.
  */
-export async function loadObj(url: string, options: LoadObjOptions | typeof fetch = {}): Promise<ObjMesh> {
+export function loadObj(url: string, options: LoadObjOptions | typeof fetch = {}): Promise<ObjMesh> {
+  return loadObjWith(url, options, parseObj);
+}
+
+/**
+ * {@link loadObj} with the parse left to `parse` (given the text and the file name): a worker
+ * parses at once, the page's thread in slices. What `parse` returns is returned.
+ */
+export async function loadObjWith<T>(url: string, options: LoadObjOptions | typeof fetch, parse: (text: string, name: string) => T | Promise<T>): Promise<T> {
   const opts = typeof options === 'function' ? { fetch: options } : options;
   // Called as a plain function: window.fetch called as a method of opts throws "Illegal invocation".
   const fetchImpl = opts.fetch ?? fetch;
   const timeoutMs = opts.timeoutMs ?? LOAD_TIMEOUT_MS;
   if (!(timeoutMs > 0)) throw new RangeError(`loadObj: timeoutMs must be a positive number of milliseconds (got ${String(timeoutMs)}).`);
   const started = performance.now();
-  const progress: LoadProgress = { loadedBytes: 0, totalBytes: null, elapsedMs: 0, done: false };
+  const progress: LoadProgress = { loadedBytes: 0, totalBytes: null, elapsedMs: 0, parsing: false, done: false };
   const report = (done: boolean) => {
     if (!opts.onProgress) return;
     progress.elapsedMs = performance.now() - started;
     progress.done = done;
     opts.onProgress({ ...progress });
   };
-
   // The timer is armed for the answer and re-armed by every piece; when it fires the request
   // is aborted and the load fails, even with a fetch that ignores the signal.
   const controller = new AbortController();
+  const signal = opts.signal;
+  signal?.throwIfAborted();
+  let cancel!: (e: unknown) => void;
+  const cancelled = new Promise<never>((_, reject) => (cancel = reject));
+  cancelled.catch(() => undefined);
+  const onAbort = () => {
+    cancel(signal!.reason);
+    controller.abort();
+  };
+  signal?.addEventListener('abort', onAbort, { once: true });
   let answered = false;
   let timer: ReturnType<typeof setTimeout> | undefined;
   let expire!: (e: LoadError) => void;
@@ -109,22 +131,28 @@ export async function loadObj(url: string, options: LoadObjOptions | typeof fetc
     }
   };
 
-  let bytes: Uint8Array;
   try {
-    arm();
+    let bytes: Uint8Array;
+    try {
+      arm();
+      report(false);
+      const pending = download();
+      // The loser of the race must not surface as an unhandled rejection.
+      pending.catch(() => undefined);
+      bytes = await Promise.race([pending, expired, cancelled]);
+    } finally {
+      clearTimeout(timer);
+    }
+    // Bytes, not response.text(): that reads UTF-8 whatever the file is.
+    const text = decodeText(bytes, url);
+    if (looksLikeHtml(text)) throw notObj(url);
+    progress.parsing = true;
     report(false);
-    const pending = download();
-    // The loser of the race must not surface as an unhandled rejection.
-    pending.catch(() => undefined);
-    bytes = await Promise.race([pending, expired]);
+    return await parse(text, fileName(url));
   } finally {
-    clearTimeout(timer);
+    signal?.removeEventListener('abort', onAbort);
     report(true);
   }
-  // Bytes, not response.text(): that reads UTF-8 whatever the file is.
-  const text = decodeText(bytes, url);
-  if (looksLikeHtml(text)) throw notObj(url);
-  return parseObj(text, fileName(url));
 }
 
 /** Bytes in words: `850 KB`, `12.3 MB`, `50 MB` (decimal units, as download sizes are told). */
@@ -135,8 +163,9 @@ export function formatBytes(n: number): string {
 
 /**
  * An `onProgress` for {@link loadObj} that tells `show` how the download goes, in words
- * ("Loading the boat model… 12.3 MB of 50 MB"), but only once it has taken longer than
- * `afterMs` (a quick load shows nothing), and clears it (`show(null)`) when the load ends.
+ * ("Loading the boat model… 12.3 MB of 50 MB", then "Reading the boat model (50 MB)…" while it
+ * is parsed), but only once it has taken longer than `afterMs` (a quick load shows nothing),
+ * and clears it (`show(null)`) when the load ends.
  */
 export function progressNotice(show: (message: string | null) => void, afterMs = 1000): (p: LoadProgress) => void {
   let last: LoadProgress | null = null;
@@ -145,7 +174,9 @@ export function progressNotice(show: (message: string | null) => void, afterMs =
   const tell = () => {
     if (!last) return;
     const total = last.totalBytes === null ? '' : ` of ${formatBytes(last.totalBytes)}`;
-    const message = `Loading the boat model… ${formatBytes(last.loadedBytes)}${total}`;
+    const message = last.parsing
+      ? `Reading the boat model (${formatBytes(last.loadedBytes)})…`
+      : `Loading the boat model… ${formatBytes(last.loadedBytes)}${total}`;
     if (message !== shown) show((shown = message));
   };
   return (p) => {

@@ -75,8 +75,15 @@ export interface BoatParts {
 
 /** Matches each of the mesh's groups to a part. */
 export function findParts(mesh: ObjMesh): BoatParts {
-  const ofGroup = mesh.groups.map((g) => partOf(g.name));
-  const missing = PARTS.filter((p) => !ofGroup.includes(p));
+  // Once per name: a model can have a range per face, under a handful of names.
+  const known = new Map<string, Part | null>();
+  const ofGroup = mesh.groups.map((g) => {
+    let part = known.get(g.name);
+    if (part === undefined) known.set(g.name, (part = partOf(g.name)));
+    return part;
+  });
+  const found = new Set(known.values());
+  const missing = PARTS.filter((p) => !found.has(p));
   const bounds = (part: Part): ObjBounds | null => {
     let out: ObjBounds | null = null;
     const seen = new Set<string>();
@@ -100,12 +107,12 @@ export function findParts(mesh: ObjMesh): BoatParts {
     let best = '';
     let bestVolume = -1;
     let bestArea = -1;
-    for (const g of mesh.groups) {
-      const b = mesh.groupBounds(g.name)!;
+    for (const name of known.keys()) {
+      const b = mesh.groupBounds(name)!;
       const area = (b.max[0] - b.min[0]) * (b.max[2] - b.min[2]);
       const volume = area * (b.max[1] - b.min[1]);
       if (volume > bestVolume || (volume === bestVolume && area > bestArea)) {
-        best = g.name;
+        best = name;
         bestVolume = volume;
         bestArea = area;
       }

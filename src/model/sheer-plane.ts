@@ -11,6 +11,18 @@ export interface SheerPlane {
   indices: Uint32Array;
 }
 
+/** Planes made before they were asked for (by the worker that read the mesh), per mesh. */
+const made = new WeakMap<ObjMesh, { groups: readonly number[]; plane: SheerPlane | null }>();
+
+/**
+ * Records `plane` as the sheer plane of `mesh`'s `groups`, made elsewhere (the OBJ worker makes
+ * it beside the mesh: for a big hull it takes as long as reading a big part of the file), so
+ * that {@link sheerPlane} returns it rather than making it again on the page's thread.
+ */
+export function rememberSheerPlane(mesh: ObjMesh, groups: readonly number[], plane: SheerPlane | null): void {
+  made.set(mesh, { groups: groups.slice(), plane });
+}
+
 /**
  * The plane over the opening of the hull drawn by `groups` (indices into `mesh.groups`), or null
  * when they have fewer than three distinct points in plan.
@@ -24,6 +36,8 @@ export interface SheerPlane {
  * `clip_plane` of its own.
  */
 export function sheerPlane(mesh: ObjMesh, groups: readonly number[]): SheerPlane | null {
+  const known = made.get(mesh);
+  if (known && known.groups.length === groups.length && known.groups.every((g, i) => g === groups[i])) return known.plane;
   const v = mesh.vertices;
   // One id per distinct position: the parser keeps corners with other normals or uvs apart.
   const posId = new Int32Array(mesh.vertexCount).fill(-1);

@@ -2,6 +2,7 @@ import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
 import { blenderStyle, noParts } from '../boat-variants.ts';
+import { gridObj } from '../obj-scale.ts';
 
 // Models other than the shipped boat, made from it here: the boat as Blender exports it (each
 // part an `o` with Blender's suffixes, then a usemtl), and the boat with no part names at all.
@@ -146,5 +147,101 @@ test.describe('models from elsewhere', () => {
     // The notice fades on a real-time timer, so whether it still shows is left out of the picture.
     await page.addStyleTag({ content: '.wf-notice { display: none !important; }' });
     await expect(page.locator('canvas')).toHaveScreenshot('no-parts-from-above.png');
+  });
+});
+
+/**
+ * Records, from navigation until the page is ready (or failed), the longest gap between
+ * requestAnimationFrame callbacks, and how many there were: how long the page's thread was held.
+ */
+async function watchFrames(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { frameGaps: { maxMs: number; frames: number; over: boolean; long: string[] } };
+    const gaps: { maxMs: number; frames: number; over: boolean; long: string[] } = { maxMs: 0, frames: 0, over: false, long: [] };
+    w.frameGaps = gaps;
+    let last = performance.now();
+    const tick = () => {
+      const now = performance.now();
+      if (now - last > 100) gaps.long.push(`${last.toFixed(0)}+${(now - last).toFixed(0)}`);
+      gaps.maxMs = Math.max(gaps.maxMs, now - last);
+      gaps.frames++;
+      last = now;
+      const state = document.documentElement.dataset.state;
+      if (state === 'ready' || state === 'error') gaps.over = true;
+      else requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+}
+
+async function frameGaps(page: Page): Promise<{ maxMs: number; frames: number; long: string[] }> {
+  await page.waitForFunction(() => (window as unknown as { frameGaps: { over: boolean } }).frameGaps.over);
+  return page.evaluate(() => (window as unknown as { frameGaps: { maxMs: number; frames: number; long: string[] } }).frameGaps);
+}
+
+const LOW = { clock: 'manual', quality: 'low', hud: false, controls: false } as const;
+
+test.describe('reading a model off the page\u2019s thread', () => {
+  test('a 30 MB model holds the page\u2019s thread at most 100 ms longer than the default model', async ({ page, open }) => {
+    test.setTimeout(600_000);
+    const big = gridObj(30e6);
+    expect(big.length).toBeGreaterThanOrEqual(30e6);
+    await page.route('**/test-models/grid.obj', (route) => route.fulfill({ body: big, contentType: 'text/plain' }));
+    await watchFrames(page);
+    const stall = async (params: Record<string, string>) => {
+      await open({ ...LOW, ...params });
+      await expectReady(page);
+      return frameGaps(page);
+    };
+    // Best of three each, alternating: the machine may be busy with something else for a moment.
+    const base: number[] = [];
+    const grid: number[] = [];
+    for (let round = 0; round < 3; round++) {
+      const d = await stall({});
+      base.push(d.maxMs);
+      const g = await stall({ model: 'test-models/grid.obj' });
+      grid.push(g.maxMs);
+      console.log('long gaps (start+ms): default', d.long.join(' '), '| grid', g.long.join(' '));
+    }
+    const b = Math.min(...base);
+    const g = Math.min(...grid);
+    console.log(`longest frame gap to ready: default model ${base.map((x) => x.toFixed(0)).join(', ')} ms; 30 MB grid ${grid.map((x) => x.toFixed(0)).join(', ')} ms`);
+    expect(g - b, `30 MB grid ${g.toFixed(0)} ms against the default model's ${b.toFixed(0)} ms`).toBeLessThanOrEqual(100);
+  });
+
+  test('where the worker cannot start, the page reads the model itself, in slices, and draws meanwhile', async ({ page, open }) => {
+    test.setTimeout(300_000);
+    let workerAsked = 0;
+    await page.route('**/obj-worker-*.js', (route) => {
+      workerAsked++;
+      return route.fulfill({ status: 404, body: 'no worker here' });
+    });
+    const text = gridObj(8e6, true);
+    await page.route('**/test-models/grid-parts.obj', (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
+    await watchFrames(page);
+    const started = Date.now();
+    await open({ ...LOW, model: 'test-models/grid-parts.obj' });
+    await expectReady(page);
+    const tookMs = Date.now() - started;
+    const gaps = await frameGaps(page);
+    expect(workerAsked).toBeGreaterThan(0);
+    console.log(`page's-thread read of 8 MB: ${tookMs} ms to ready, ${gaps.frames} frames, longest gap ${gaps.maxMs.toFixed(0)} ms`);
+    // Many frames were drawn while it read: the read paused again and again.
+    expect(gaps.frames).toBeGreaterThan(10);
+  });
+
+  test('under the strict Content Security Policy the model is read in a worker, and nothing is refused', async ({ page }) => {
+    const workers: string[] = [];
+    page.on('worker', (w) => workers.push(w.url()));
+    await page.addInitScript(() => {
+      const w = window as unknown as { violations: string[] };
+      w.violations = [];
+      document.addEventListener('securitypolicyviolation', (e) => w.violations.push(`${e.violatedDirective} ${e.blockedURI}`));
+    });
+    await page.goto('examples/csp.html');
+    await page.waitForFunction(() => (document.getElementById('csp') as unknown as { wakefield?: { ready: Promise<void> } }).wakefield !== undefined);
+    await page.evaluate(() => (document.getElementById('csp') as unknown as { wakefield: { ready: Promise<void> } }).wakefield.ready);
+    expect(workers.some((u) => /obj-worker-.*\.js$/.test(u)), workers.join(', ')).toBe(true);
+    expect(await page.evaluate(() => (window as unknown as { violations: string[] }).violations)).toEqual([]);
   });
 });

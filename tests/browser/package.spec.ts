@@ -17,12 +17,13 @@ import { test, expect } from './fixtures.ts';
 type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | null };
 
 const root = resolve(import.meta.dirname, '../..');
-const BUILT = ['dist/wakefield.js', 'dist/wakefield.js.map', 'dist/types/index.d.ts', 'dist/models/boat.obj'];
+const BUILT = ['dist/wakefield.js', 'dist/wakefield.js.map', 'dist/wakefield-obj-worker.js', 'dist/types/index.d.ts', 'dist/models/boat.obj'];
 /**
  * The library's gzipped budget (BENCHMARKS.md: issue 8's 40 KB, raised for issue 14's dispersive
- * water and issue 15's wind sea and buoyancy), in bytes.
+ * water and issue 15's wind sea and buoyancy, and for the page's side of the OBJ worker with
+ * its fallback), in bytes. The worker itself is a file of its own, not counted here.
  */
-const GZIP_BUDGET = 56 * 1024;
+const GZIP_BUDGET = 58 * 1024;
 
 let scratch = '';
 let tarball = '';
@@ -61,7 +62,7 @@ test.afterAll(() => {
 test.describe('the npm package', () => {
   test('ships the library, its source map and types, the default model, README and LICENSE: nothing else', () => {
     const types = walk(join(root, 'dist/types')).map((p) => relative(root, p).split(sep).join('/'));
-    const expected = ['LICENSE', 'README.md', 'package.json', 'dist/wakefield.js', 'dist/wakefield.js.map', 'dist/models/boat.obj', ...types].sort();
+    const expected = ['LICENSE', 'README.md', 'package.json', 'dist/wakefield.js', 'dist/wakefield.js.map', 'dist/wakefield-obj-worker.js', 'dist/wakefield-obj-worker.js.map', 'dist/models/boat.obj', ...types].sort();
     expect(packed).toEqual(expected);
     expect(types.every((t) => t.endsWith('.d.ts'))).toBe(true);
     for (const p of packed) expect(p, 'the page build, sources and tests stay out').not.toMatch(/^(src|tests|shaders|examples|scripts|public|docs)\/|^dist\/(index\.html|assets|examples)/);
@@ -164,6 +165,8 @@ test.describe('the npm package', () => {
       expect(new Set(models)).toEqual(new Set(['200 /dist/models/boat.obj']));
       expect(requests.filter((q) => !q.startsWith('200 '))).toEqual([]);
       expect(requests).toContain('200 /dist/wakefield.js');
+      // The model was read in the worker beside it.
+      expect(requests).toContain('200 /dist/wakefield-obj-worker.js');
     } finally {
       await new Promise((res) => server.close(res));
     }

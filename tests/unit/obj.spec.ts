@@ -723,13 +723,14 @@ test.describe('loadObj', () => {
       onProgress: (p) => calls.push(p),
     });
     expect(mesh.indices.length).toBe(3);
-    expect(calls.map((c) => [c.loadedBytes, c.totalBytes, c.done])).toEqual([
-      [0, null, false],
-      [1000, size, false],
-      [2000, size, false],
-      [3000, size, false],
-      [size, size, false],
-      [size, size, true],
+    expect(calls.map((c) => [c.loadedBytes, c.totalBytes, c.parsing, c.done])).toEqual([
+      [0, null, false, false],
+      [1000, size, false, false],
+      [2000, size, false, false],
+      [3000, size, false, false],
+      [size, size, false, false],
+      [size, size, true, false], // downloaded: now the parse
+      [size, size, true, true],
     ]);
     expect(calls[calls.length - 1].elapsedMs).toBeGreaterThanOrEqual(150);
   });
@@ -753,7 +754,7 @@ test.describe('loadObj', () => {
 
   test('progressNotice: nothing for a quick load; past the delay, how far in MB; cleared at the end', async () => {
     const seen: (string | null)[] = [];
-    const at = (loadedBytes: number, elapsedMs: number, done = false): LoadProgress => ({ loadedBytes, totalBytes: 50e6, elapsedMs, done });
+    const at = (loadedBytes: number, elapsedMs: number, done = false, parsing = false): LoadProgress => ({ loadedBytes, totalBytes: 50e6, elapsedMs, parsing, done });
     const quick = progressNotice((m) => seen.push(m), 30);
     quick(at(0, 0));
     quick(at(1e6, 10));
@@ -767,11 +768,13 @@ test.describe('loadObj', () => {
     slow(at(12.34e6, 70));
     slow(at(12.35e6, 71)); // the same words: not said again
     slow(at(50e6, 90));
-    slow(at(50e6, 91, true));
+    slow(at(50e6, 91, false, true)); // downloaded: the parse is told too
+    slow(at(50e6, 95, true));
     expect(seen).toEqual([
       'Loading the boat model… 0 KB of 50 MB',
       'Loading the boat model… 12.3 MB of 50 MB',
       'Loading the boat model… 50 MB of 50 MB',
+      'Reading the boat model (50 MB)…',
       null,
     ]);
     expect([formatBytes(860_000), formatBytes(99_999), formatBytes(1_260_000)]).toEqual(['0.9 MB', '100 KB', '1.3 MB']);
