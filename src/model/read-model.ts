@@ -52,7 +52,11 @@ function readInWorker(worker: Worker, url: string, options: ReadObjOptions): Pro
   const { signal, onProgress } = options;
   return new Promise<ObjMesh>((resolve, reject) => {
     let settled = false;
-    let last: LoadProgress | null = null;
+    // Told here from the start, and timed here: the worker's first word waits for a page
+    // thread that may be busy starting up, and a notice's delay must not wait with it.
+    const started = performance.now();
+    let last: LoadProgress = { loadedBytes: 0, totalBytes: null, elapsedMs: 0, parsing: false, done: false };
+    const tell = (p: LoadProgress) => onProgress?.({ ...p, elapsedMs: performance.now() - started });
     const end = (): boolean => {
       if (settled) return false;
       settled = true;
@@ -60,9 +64,7 @@ function readInWorker(worker: Worker, url: string, options: ReadObjOptions): Pro
       signal?.removeEventListener('abort', onAbort);
       return true;
     };
-    const done = () => {
-      if (last && onProgress) onProgress({ ...last, done: true });
-    };
+    const done = () => tell({ ...last, done: true });
     const onAbort = () => {
       if (end()) reject(signal!.reason);
     };
@@ -75,7 +77,7 @@ function readInWorker(worker: Worker, url: string, options: ReadObjOptions): Pro
       const reply = e.data;
       if (reply.type === 'progress') {
         last = reply.progress;
-        onProgress?.(reply.progress);
+        tell(last);
       } else if (end()) {
         done();
         if (reply.type === 'mesh') {
@@ -92,6 +94,7 @@ function readInWorker(worker: Worker, url: string, options: ReadObjOptions): Pro
     };
     worker.onerror = failed;
     worker.onmessageerror = failed;
+    tell(last);
     const request: ReadRequest = { url, timeoutMs: options.timeoutMs };
     worker.postMessage(request);
   });
