@@ -5,7 +5,7 @@ import { GpuBundle } from './gpu.ts';
 import { createInputState } from './input/input-state.ts';
 import { Listeners, NOTICE_FADE_MS, Notices } from './listeners.ts';
 import { Loop, MAX_STEPS_PER_CALL, STEP_SECONDS } from './loop.ts';
-import { loadBoatModel, modelUrl } from './boat-model.ts';
+import { loadBoatModel, modelUrl } from './model/boat-model.ts';
 import { progressNotice } from './model/load.ts';
 import { resolveOptions, type ResolvedOptions } from './options.ts';
 import type { BoatInput, BoatState, CameraState, SoundControl, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
@@ -37,6 +37,8 @@ export class Wakefield {
   /** Whether the user wants the real-time loop (start/stop); pausing does not change it. */
   private wantRunning = false;
   private destroyed = false;
+  /** Aborted by destroy(): cancels a model still being fetched or read. */
+  private readonly modelRead = new AbortController();
   private failure: unknown = null;
 
   constructor(canvas: HTMLCanvasElement, options?: WakefieldOptions) {
@@ -57,9 +59,8 @@ export class Wakefield {
   private async init(modelGiven: boolean): Promise<void> {
     const url = modelUrl(this.options.model, modelGiven, this.canvas.ownerDocument);
     try {
-      // A download that takes over a second says how far it has come, until it ends; neither
-      // it nor the parts notice may hide or clear the notice of a lost context.
-      const model = await loadBoatModel(url, progressNotice((message) => this.gpu.lost || this.notices.show(message)));
+      // Progress shows after a second; neither it nor the parts notice hides a lost context's.
+      const model = await loadBoatModel(url, progressNotice((message) => this.gpu.lost || this.notices.show(message)), this.modelRead.signal);
       // A canvas whose context an earlier Wakefield gave back: ready waits for its return.
       await this.gpu.arrived;
       if (this.destroyed) return;
@@ -67,6 +68,7 @@ export class Wakefield {
       this.world.boat.setHull(model.hull);
       if (model.lacking && !this.gpu.lost) this.notices.show(model.lacking, NOTICE_FADE_MS);
     } catch (e) {
+      if (this.destroyed) return;
       this.fail(e);
       throw e;
     }
@@ -201,6 +203,7 @@ export class Wakefield {
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
+    this.modelRead.abort();
     this.loop.stop();
     this.dom.dispose();
     this.notices.dispose();

@@ -1,13 +1,14 @@
 /**
  * A Wavefront OBJ reader producing indexed, interleaved triangles ready for
  * `gl.drawElements(gl.TRIANGLES, …)`: the scanner (`obj-scanner.ts`) reads the statements, the
- * builder (`obj-builder.ts`) keeps what they say, and `obj-writer.ts` makes the vertices.
+ * builder (`obj-builder.ts`) keeps what they say, and `mesh-builder.ts` makes the vertices and triangles.
  *
  * Time is linear in the length of the text whatever the text holds, and every problem is an
  * {@link ObjParseError} naming file, line and what was wrong.
  */
 import { ObjScanner } from './obj-scanner.ts';
 import { buildObj } from './obj-builder.ts';
+import { meshFromData } from './mesh-data.ts';
 
 export { ObjParseError } from './obj-scanner.ts';
 
@@ -81,5 +82,5 @@ export interface ObjMesh {
  *   anything else.
  */
 export function parseObj(text: string, name = 'model.obj'): ObjMesh {
-  return buildObj(new ObjScanner(text, name));
+  return meshFromData(buildObj(new ObjScanner(text, name)));
 }

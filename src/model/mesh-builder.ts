@@ -1,34 +1,45 @@
 /**
- * The last step of reading an OBJ: the faces the builder kept become distinct interleaved
- * vertices and triangle indices, range by range, with normals smoothed where the file gave none.
+ * The mesh builder, the last step of reading an OBJ: the faces `obj-builder.ts` kept become
+ * distinct interleaved vertices and triangle indices, range by range, with normals smoothed
+ * where the file gave none.
  */
 import type { Growable } from './obj-builder.ts';
-import type { ObjBounds, ObjGroup, ObjMesh } from './obj.ts';
-
-/** A range: the faces of one group name under one material, the unit of output and smoothing. */
-export interface RangeInfo {
-  name: string;
-  material: string | null;
-  /** Whether some corner lacks a normal, so the range's normals are smoothed. */
-  smooth: boolean;
-}
+import type { NameTable } from './name-table.ts';
+import type { MeshData } from './mesh-data.ts';
 
 /**
- * Builds the mesh. `faces` holds first corner, corner count and range id per face; `corners`
- * holds position, uv and normal indices (-1 when absent) per corner; `order` lists range ids in
- * output order.
+ * The ranges: the faces of one group name under one material, the unit of output and
+ * smoothing. Names and materials are numbered (a name's number is its order of first
+ * appearance); per range, `ranges` holds its name's number, its material's (-1 for none), and 1
+ * where some corner lacks a normal, so the range's normals are smoothed.
  */
-export function writeMesh(
+export interface RangeTable {
+  names: NameTable;
+  materials: readonly string[];
+  ranges: Int32Array;
+  count: number;
+}
+
+/** Faces the builder writes between chances to pause (see {@link buildMeshSteps}). */
+export const FACES_PER_STEP = 8192;
+
+/**
+ * Builds the mesh, yielding after every {@link FACES_PER_STEP} faces or so, so that a reader on
+ * the page's thread can pause there; run to its end it returns the mesh. `faces` holds first
+ * corner, corner count and range id per face; `corners` holds position, uv and normal indices
+ * (-1 when absent) per corner; `order` lists range ids in output order.
+ */
+export function buildMeshSteps(
   file: string,
   positions: Growable<Float32Array>,
   uvs: Growable<Float32Array>,
   normals: Growable<Float32Array>,
   corners: Growable<Int32Array>,
   faces: Growable<Int32Array>,
-  ranges: RangeInfo[],
-  order: number[],
-): ObjMesh {
-  return new MeshWriter(positions, uvs, normals, corners, faces).write(file, ranges, order);
+  ranges: RangeTable,
+  order: Int32Array,
+): Generator<void, MeshData, void> {
+  return new MeshBuilder(positions, uvs, normals, corners, faces).write(file, ranges, order);
 }
 
 /**
@@ -38,7 +49,7 @@ export function writeMesh(
  * normals that cancel out) gets a vertex of its own: the same indices then mean a different
  * normal on each face. Ranges never share: their normals are smoothed apart.
  */
-class MeshWriter {
+class MeshBuilder {
   private readonly pos: Float32Array;
   private readonly uv: Float32Array;
   private readonly nrm: Float32Array;
@@ -53,7 +64,10 @@ class MeshWriter {
   private indexCount = 0;
   /** Per vertex: the indices it was made from (position, uv, normal). */
   private readonly keys: Int32Array;
-  /** Open addressing with linear probing; a slot holds a vertex id or -1. */
+  /**
+   * Open addressing with linear probing; a slot holds a vertex id or -1, and each distinct
+   * (position, uv, normal) at most once: the latest vertex made from it.
+   */
   private readonly table: Int32Array;
   private readonly mask: number;
   /** Vertices below this id belong to earlier ranges and are never reused. */
@@ -94,10 +108,11 @@ class MeshWriter {
     this.mask = size - 1;
   }
 
-  write(file: string, ranges: RangeInfo[], order: number[]): ObjMesh {
+  *write(file: string, ranges: RangeTable, order: Int32Array): Generator<void, MeshData, void> {
     const faces = this.faces;
     const faceCount = this.faceCount;
-    const rangeCount = ranges.length;
+    const rangeCount = ranges.count;
+    const table = ranges.ranges;
     // Bucket faces by range, stably, so file order is kept within each range.
     const start = new Int32Array(rangeCount + 1);
     for (let f = 0; f < faceCount; f++) start[faces[3 * f + 2] + 1]++;
@@ -105,54 +120,75 @@ class MeshWriter {
     const byRange = new Int32Array(faceCount);
     const fill = start.slice(0, rangeCount);
     for (let f = 0; f < faceCount; f++) byRange[fill[faces[3 * f + 2]]++] = f;
+    yield;
 
-    const groups: ObjGroup[] = [];
-    const boundsByName = new Map<string, ObjBounds>();
-    const all: ObjBounds = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+    // Per output range: name, material, first index, index count.
+    const groups = new Int32Array(4 * rangeCount);
+    let groupCount = 0;
+    const names = ranges.names.names;
+    // Per name: min x y z, max x y z of its ranges; min > max for a name without faces.
+    const nameBoxes = new Float64Array(6 * names.length);
+    for (let k = 0; k < nameBoxes.length; k += 6) {
+      nameBoxes[k] = nameBoxes[k + 1] = nameBoxes[k + 2] = Infinity;
+      nameBoxes[k + 3] = nameBoxes[k + 4] = nameBoxes[k + 5] = -Infinity;
+    }
+    const all = new Float64Array([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
     const box = this.box;
-    for (const r of order) {
+    // Faces written since the last pause, counting the smoothing passes.
+    let work = 0;
+    for (let i = 0; i < order.length; i++) {
+      const r = order[i];
       const f0 = start[r];
       const f1 = start[r + 1];
       if (f0 === f1) continue;
-      const { name, material, smooth } = ranges[r];
+      if (work >= FACES_PER_STEP) {
+        work = 0;
+        yield;
+      }
+      const smooth = table[3 * r + 2] !== 0;
       if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], true);
-      box.fill(Infinity, 0, 3);
-      box.fill(-Infinity, 3, 6);
+      box[0] = box[1] = box[2] = Infinity;
+      box[3] = box[4] = box[5] = -Infinity;
       this.rangeFirstVertex = this.vertexCount;
       const first = this.indexCount;
-      for (let k = f0; k < f1; k++) this.writeFace(byRange[k]);
+      // A range of many faces pauses inside; its smoothing sums are all made by then.
+      for (let k = f0; k < f1; k++) {
+        this.writeFace(byRange[k]);
+        if (++work >= FACES_PER_STEP) {
+          work = 0;
+          yield;
+        }
+      }
       // Clear only what this range touched, so many ranges stay linear in total.
       if (smooth) for (let k = f0; k < f1; k++) this.sums(byRange[k], false);
-      const group: ObjGroup = { name, first, count: this.indexCount - first };
-      if (material !== null) group.material = material;
-      groups.push(group);
-      let b = boundsByName.get(name);
-      if (b === undefined) {
-        b = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
-        boundsByName.set(name, b);
-      }
+      const name = table[3 * r];
+      const o = 4 * groupCount++;
+      groups[o] = name;
+      groups[o + 1] = table[3 * r + 1];
+      groups[o + 2] = first;
+      groups[o + 3] = this.indexCount - first;
+      const nb = 6 * name;
       for (let j = 0; j < 3; j++) {
-        b.min[j] = Math.min(b.min[j], box[j]);
-        b.max[j] = Math.max(b.max[j], box[j + 3]);
-        all.min[j] = Math.min(all.min[j], box[j]);
-        all.max[j] = Math.max(all.max[j], box[j + 3]);
+        if (box[j] < nameBoxes[nb + j]) nameBoxes[nb + j] = box[j];
+        if (box[j + 3] > nameBoxes[nb + j + 3]) nameBoxes[nb + j + 3] = box[j + 3];
+        if (box[j] < all[j]) all[j] = box[j];
+        if (box[j + 3] > all[j + 3]) all[j + 3] = box[j + 3];
       }
     }
 
     const n = this.vertexCount;
-    const copy = (b: ObjBounds): ObjBounds => ({ min: [b.min[0], b.min[1], b.min[2]], max: [b.max[0], b.max[1], b.max[2]] });
     return {
       name: file,
-      vertices: this.out.slice(0, 8 * n),
+      // Whole when every corner made a vertex (no copy of what may be tens of megabytes).
+      vertices: 8 * n === this.out.length ? this.out : this.out.slice(0, 8 * n),
       vertexCount: n,
       // 16-bit whenever the vertices allow: half the memory for the same draw.
       indices: n <= 0x10000 ? Uint16Array.from(this.indices) : this.indices,
-      groups,
+      names,
+      materials: ranges.materials.slice(),
+      groups: groupCount === rangeCount ? groups : groups.slice(0, 4 * groupCount),
+      nameBoxes,
       bounds: all,
-      groupBounds(name: string): ObjBounds | null {
-        const b = boundsByName.get(name);
-        return b === undefined ? null : copy(b);
-      },
     };
   }
 
@@ -288,7 +324,13 @@ class MeshWriter {
       h ^= h >>> 15;
       slot = h & this.mask;
       for (let v = table[slot]; v >= 0; v = table[slot]) {
-        if (v >= this.rangeFirstVertex && keys[3 * v] === p && keys[3 * v + 1] === t && keys[3 * v + 2] === q) return v;
+        if (keys[3 * v] === p && keys[3 * v + 1] === t && keys[3 * v + 2] === q) {
+          if (v >= this.rangeFirstVertex) return v;
+          // An earlier range's vertex with these indices is never reused again: the new one
+          // takes its slot. Kept, every range sharing the same indices (many one-face groups
+          // on the same vertices) lengthened one probe chain, and the time grew as its square.
+          break;
+        }
         slot = (slot + 1) & this.mask;
       }
     }
