@@ -19,11 +19,11 @@ type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | nu
 const root = resolve(import.meta.dirname, '../..');
 const BUILT = ['dist/wakefield.js', 'dist/wakefield.js.map', 'dist/wakefield-obj-worker.js', 'dist/types/index.d.ts', 'dist/models/boat.obj'];
 /**
- * The library's gzipped budget (BENCHMARKS.md: issue 8's 40 KB, raised for issue 14's dispersive
- * water and issue 15's wind sea and buoyancy, and for the page's side of the OBJ worker with
- * its fallback), in bytes. The worker itself is a file of its own, not counted here.
+ * The library's gzipped budget, in bytes: the water, the wind sea and the buoyancy, the OBJ
+ * reader's page side with its fallback, and the synthesised sound (61.5 KB built). The worker is
+ * a file of its own, not counted here.
  */
-const GZIP_BUDGET = 58 * 1024;
+const GZIP_BUDGET = 64 * 1024;
 
 let scratch = '';
 let tarball = '';
