@@ -1,5 +1,5 @@
 import { defineConfig } from 'vite';
-import { resolve } from 'node:path';
+import { libraryFile } from './vite.lib.config.ts';
 
 // The library's OBJ worker: dist/wakefield-obj-worker.js, one self-contained ES module (the
 // parser is in it, as it is in wakefield.js), which wakefield.js starts from beside itself.
@@ -8,18 +8,5 @@ import { resolve } from 'node:path';
 export default defineConfig({
   publicDir: false,
   define: { __WAKEFIELD_LIBRARY__: 'true' },
-  build: {
-    outDir: 'dist',
-    emptyOutDir: false,
-    target: 'es2022',
-    sourcemap: true,
-    lib: {
-      entry: resolve(import.meta.dirname, 'src/model/obj-worker.ts'),
-      formats: ['es'],
-      fileName: () => 'wakefield-obj-worker.js',
-    },
-    rolldownOptions: {
-      output: { minify: { compress: true, mangle: true, codegen: { removeWhitespace: true } } },
-    },
-  },
+  build: libraryFile('src/model/obj-worker.ts', 'wakefield-obj-worker.js'),
 });
