@@ -5,19 +5,41 @@ import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 
 /**
+ * A CPU twin's state: height (m), vertical velocity (m/s) and spray (0..1) per cell, row-major,
+ * i along +x, j along +z; a step writes the next state into `nh`, `nv`, `ns`, then swaps.
+ */
+export class CpuFields {
+  height: Float32Array;
+  velocity: Float32Array;
+  spray: Float32Array;
+  protected nh: Float32Array;
+  protected nv: Float32Array;
+  protected ns: Float32Array;
+
+  constructor(cells: number) {
+    this.height = new Float32Array(cells);
+    this.velocity = new Float32Array(cells);
+    this.spray = new Float32Array(cells);
+    this.nh = new Float32Array(cells);
+    this.nv = new Float32Array(cells);
+    this.ns = new Float32Array(cells);
+  }
+
+  protected swap(): void {
+    [this.height, this.nh] = [this.nh, this.height];
+    [this.velocity, this.nv] = [this.nv, this.velocity];
+    [this.spray, this.ns] = [this.ns, this.spray];
+  }
+}
+
+/**
  * The same step as shaders/sim-step.frag, on the CPU, term for term, with the wave operator
  * taken from the same place as the GPU's (its `cpuVelocity` twin of its GLSL chunk).
  * It is the reference the GPU is tested against, and the place to read the scheme in plain code.
  * Arrays are row-major, i along +x, j along +z, each N×N.
  */
-export class ReferenceSim {
+export class ReferenceSim extends CpuFields {
   readonly p: SimParams;
-  height: Float32Array;
-  velocity: Float32Array;
-  spray: Float32Array;
-  private nh: Float32Array;
-  private nv: Float32Array;
-  private ns: Float32Array;
   private readonly kernel: Float32Array;
 
   private readonly operator: WaveOperator;
@@ -26,15 +48,9 @@ export class ReferenceSim {
   constructor(p: SimParams, operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(p);
     operator.validate(p);
+    super(p.size * p.size);
     this.p = p;
     this.operator = operator;
-    const n = p.size * p.size;
-    this.height = new Float32Array(n);
-    this.velocity = new Float32Array(n);
-    this.spray = new Float32Array(n);
-    this.nh = new Float32Array(n);
-    this.nv = new Float32Array(n);
-    this.ns = new Float32Array(n);
     this.kernel = displacementKernel(p.displacementSigmaCells);
   }
 
@@ -75,9 +91,7 @@ export class ReferenceSim {
         this.ns[k] = Number.isNaN(s) ? 0 : Math.min(Math.max(s, 0), 1);
       }
     }
-    [this.height, this.nh] = [this.nh, this.height];
-    [this.velocity, this.nv] = [this.nv, this.velocity];
-    [this.spray, this.ns] = [this.ns, this.spray];
+    this.swap();
   }
 
   private displacement(x: number, z: number, dx: number, radius: number, hull: HullShape, now: HullPose, prev: HullPose): number {

@@ -1,5 +1,5 @@
 import { SNAPSHOT_RANGES } from './snapshot.ts';
-import { cellAt } from './reference.ts';
+import { CpuFields, cellAt } from './reference.ts';
 import { forcingBox, hullDepthAt, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { fftSize, shortWaveDecay, shortWaveK } from './spectral-grid.ts';
@@ -20,17 +20,11 @@ import { Fft2 } from '../math/fft.ts';
  * Each mode's turn over a step depends only on its wavenumber, so it is tabled once (c, s/ω,
  * ω·s with the step's decay); a step is then two transforms and three passes over the cells.
  */
-export class SpectralReference {
+export class SpectralReference extends CpuFields {
   readonly p: SimParams;
   readonly m: number;
-  height: Float32Array;
-  velocity: Float32Array;
-  spray: Float32Array;
   /** Σ height over the cells (m), which the step keeps: set it after changing `height`. */
   volume = 0;
-  private nh: Float32Array;
-  private nv: Float32Array;
-  private ns: Float32Array;
   private readonly re: Float64Array;
   private readonly im: Float64Array;
   private readonly fft: Fft2;
@@ -44,15 +38,10 @@ export class SpectralReference {
 
   constructor(p: SimParams) {
     validateSimParams(p);
+    super(p.size * p.size);
     this.p = p;
     this.m = fftSize(p.size);
-    const n = p.size * p.size, mm = this.m * this.m;
-    this.height = new Float32Array(n);
-    this.velocity = new Float32Array(n);
-    this.spray = new Float32Array(n);
-    this.nh = new Float32Array(n);
-    this.nv = new Float32Array(n);
-    this.ns = new Float32Array(n);
+    const mm = this.m * this.m;
     this.re = new Float64Array(mm);
     this.im = new Float64Array(mm);
     this.fft = new Fft2(this.m);
@@ -174,9 +163,7 @@ export class SpectralReference {
         ns[k] = s !== s ? 0 : Math.min(Math.max(s, 0), 1);
       }
     }
-    [this.height, this.nh] = [nh, this.height];
-    [this.velocity, this.nv] = [nv, this.velocity];
-    [this.spray, this.ns] = [ns, this.spray];
+    this.swap();
   }
 
   /** The hull's white water at (x, z): the stern's trail and the bow's spray (spectral-post.frag). */
