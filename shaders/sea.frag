@@ -74,20 +74,23 @@ void main() {
   vec3 V = toEye / dist;
 
   // Every cell's slope (level 0), also where the wake's geometry is drawn smoothed (sea.vert).
+  // A is the white water above 0 and the slick it leaves below (sim-surface.frag): one field,
+  // so filtering across the foam's edge stays right.
   vec4 surf = textureLod(uSurface, vSimUv, 0.0);
   vec2 slope = surf.gb * vSimFade;
-  // Two layers of small ripples: one drifting, one still and eight times finer, so their sum
-  // keeps changing and the sea is never a mirror. Their strength is an open-ocean calm; the
-  // wake's slopes from the simulation add on top. The still layer's tap also holds the foam
-  // noise (period uDetailTileM / 8 = 8 m, which divides the render origin's spacing, so the
-  // pattern never jumps).
+  float spray = max(surf.a, 0.0) * vSimFade;
+  float slick = (clamp(-surf.a, 0.0, 1.0) + smoothstep(0.0, 0.05, surf.a)) * vSimFade;
+  // The still detail layer: its tap holds the foam's lace (B) and, under wind, the ripples
+  // shorter than any cascade (period uDetailTileM / 8 = 8 m, which divides the render origin's
+  // spacing, so the pattern never jumps).
   vec4 fine = texture(uDetail, vPos.xz * (8.0 / uDetailTileM));
   float whitecap = 0.0;
 #if WIND_SEA
   // The wind sea's slopes from every cascade (mip-mapped: far away, averaged), and whitecaps
-  // where their summed compression nears a fold (src/sea/wind-sea.ts); the still fine layer
-  // adds the ripples shorter than any cascade.
-  vec3 ws = vWindSlope + (texture(uSeaSum, uSum.xy + vRest * uSum.z).xyz * (255.0 / 127.0) - 1.0) * uSumRange.xxy;
+  // where their summed compression nears a fold (src/sea/wind-sea.ts). The slick damps the
+  // short waves (the finest cascades' sum and the ripples), not the long ones.
+  float calm = 1.0 - 0.85 * slick;
+  vec3 ws = vWindSlope + (texture(uSeaSum, uSum.xy + vRest * uSum.z).xyz * (255.0 / 127.0) - 1.0) * uSumRange.xxy * calm;
   for (int c = 0; c < 4; c++) {
     if (c >= uCascades) break;
     if (c < uVertexCascades) continue;
@@ -97,11 +100,9 @@ void main() {
   slope += ws.xy;
   float squeeze = ws.z;
   whitecap = smoothstep(uWhitecap.x, uWhitecap.y, squeeze);
-  slope += (fine.rg * 2.0 - 1.0) * 0.05;
-#else
-  vec4 coarse = texture(uDetail, vPos.xz / uDetailTileM + vec2(0.011, 0.004) * uTime);
-  slope += (coarse.rg * 2.0 - 1.0) * 0.09 + (fine.rg * 2.0 - 1.0) * 0.05;
+  slope += (fine.rg * 2.0 - 1.0) * 0.05 * calm;
 #endif
+  // Without wind the sea is glassy: the wake's slopes alone, the sky mirrored.
   vec3 N = normalize(vec3(-slope.x, 1.0, -slope.y));
 
   vec3 R = reflect(-V, N);
@@ -109,10 +110,13 @@ void main() {
   R.y = abs(R.y);
   vec3 sky = texture(uSkyDome, domeUv(R)).rgb;
 
-  float cosV = max(dot(N, V), 0.0);
-  float f1 = 1.0 - cosV;
-  float f2 = f1 * f1;
-  float fresnel = 0.02 + 0.98 * f2 * f2 * f1;
+  // Fresnel's reflectance of unpolarised light on water (n = 1.333), not Schlick's fit, which
+  // gives half of it at 50–65° from the normal, the angles a chase camera sees (docs/wake.md).
+  float cosV = clamp(dot(N, V), 1e-4, 1.0);
+  float g = sqrt(0.7769 + cosV * cosV);
+  float fa = (g - cosV) / (g + cosV);
+  float fb = (cosV * (g + cosV) - 1.0) / (cosV * (g - cosV) + 1.0);
+  float fresnel = 0.5 * fa * fa * (1.0 + fb * fb);
 
   float diffuse = max(dot(N, uSunDir), 0.0);
   // Light scattered back out of the water: a little sun, a little sky.
@@ -126,12 +130,12 @@ void main() {
   float spec = exp2(nh * (-1600.0 * 1.442695)) * 40.0 + exp2(nh * (-160.0 * 1.442695)) * 0.4;
   col += uSunColor * spec * fresnel * 4.0;
 
-  // Foam and spray: white where the spray passes the threshold, broken up by the noise.
-  float spray = surf.a * vSimFade;
-  float f = 2.0 * fine.b;
-  float foam = smoothstep(uFoamThreshold, uFoamThreshold + 0.3, max(spray, whitecap) * f);
-  // Even dense foam is mottled, water showing through where the noise is low.
-  foam *= 0.5 + 0.5 * smoothstep(0.25, 1.1, f);
+  // White water: dense where the spray is near 1 (churned, all white), and as it ages and
+  // thins only on the lace's ridges (B: ridged noise, thin threads), so the lane breaks into
+  // streaks and lace rather than clumps. Whitecaps take the same lace.
+  float lace = 2.0 * fine.b;
+  float w = max(spray, whitecap);
+  float foam = smoothstep(1.0 - w, 1.25 - w, lace) * smoothstep(uFoamThreshold * 0.5, uFoamThreshold, w);
   vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
   col = mix(col, foamColor, foam);
 

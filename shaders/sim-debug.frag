@@ -20,7 +20,7 @@ void main() {
     float t = clamp(s.r / uRange, -1.0, 1.0);
     col = t > 0.0 ? mix(vec3(0.5), vec3(0.95, 0.12, 0.08), t) : mix(vec3(0.5), vec3(0.08, 0.28, 0.95), -t);
   } else {
-    col = vec3(s.a);
+    col = vec3(max(s.a, 0.0));
   }
   vec2 e = min(uv, 1.0 - uv);
   if (min(e.x, e.y) < uSpongeFraction) col = col * 0.8 + 0.04;

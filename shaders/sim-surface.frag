@@ -3,7 +3,9 @@
 // half-float tap per fragment instead of five 32-bit ones).
 //   R  height (m)
 //   G  ∂h/∂x, B  ∂h/∂z (central differences, dimensionless)
-//   A  spray (0..1)
+//   A  white water and slick in one field: the spray (0..1) where there is any, else minus the
+//      slick it left (−1..0), blended over the foam's last 5 % so the field has no step
+//      (sea.frag reads both back; the sim's state keeps them apart, B and A)
 precision highp float;
 precision highp int;
 
@@ -23,5 +25,6 @@ void main() {
   vec4 c = texelFetch(uState, ij, 0);
   float dx = (heightAt(ij + ivec2(1, 0), n) - heightAt(ij - ivec2(1, 0), n)) / (2.0 * max(uCellSize, 1e-3));
   float dz = (heightAt(ij + ivec2(0, 1), n) - heightAt(ij - ivec2(0, 1), n)) / (2.0 * max(uCellSize, 1e-3));
-  outSurface = vec4(c.r, dx, dz, c.b);
+  float white = c.b - c.a * (1.0 - smoothstep(0.0, 0.05, c.b));
+  outSurface = vec4(c.r, dx, dz, white);
 }

@@ -2,7 +2,8 @@
 // Dispersive step, 4 of 4 (src/sim/spectral.ts): real space out. Unpacks (height, velocity)
 // from the inverse transform, updates the spray as the springs' step does, and guards the
 // state (no NaN, nothing beyond the writeWater ranges).
-//   State texture: R height (m) · G vertical velocity (m/s) · B spray (0..1) · A unused.
+//   State texture: R height (m) · G vertical velocity (m/s) · B spray (0..1) · A slick (0..1):
+//   the smooth band the white water leaves, which outlasts the foam (docs/wake.md).
 precision highp float;
 precision highp int;
 
@@ -20,6 +21,8 @@ uniform float uCellSize;
 // beyond it, 1/s), and the hull's own: the stern's trail (growth 1/s at full strength) and the
 // bow's spray at planing speed (growth per m/s the hull's bottom rises into the water).
 uniform vec4 uWhite;
+// The slick: its decay (1/s) and how much of the foam it takes up (per unit of spray).
+uniform vec2 uSlick;
 // Hull poses, relative to the new domain's texel (0,0) centre: x, z (m), cos, sin of heading.
 uniform vec4 uPoseNow;
 uniform vec4 uPosePrev;
@@ -43,7 +46,8 @@ void main() {
   float h = hv.x;
   float v = hv.y;
   ivec2 src = ij + uShift;
-  float s0 = fetchState(src).b;
+  vec4 c0 = fetchState(src);
+  float s0 = c0.b;
   vec4 xp = fetchState(src + ivec2(1, 0));
   vec4 xn = fetchState(src - ivec2(1, 0));
   vec4 zp = fetchState(src + ivec2(0, 1));
@@ -51,9 +55,10 @@ void main() {
   float sprayMean = 0.25 * (xp.b + xn.b + zp.b + zn.b);
   float s = s0 + uSpray.w * (sprayMean - s0);
   s += uDt * uSpray.y * max(abs(v) - uSpray.x, 0.0);
-  // Foam where the surface is steep: the crests along the wake's arms.
+  // Foam where the surface is steep, on the crests (a wave breaks at its top): the crests
+  // along the wake's arms, left behind as the boat passes (foam stays with the water).
   float slope = length(vec2(xp.r - xn.r, zp.r - zn.r)) / (2.0 * max(uCellSize, 1e-3));
-  s += uDt * uWhite.y * max(slope - uWhite.x, 0.0);
+  s += uDt * uWhite.y * max(slope - uWhite.x, 0.0) * clamp(c0.r * 100.0, 0.0, 1.0);
 #if FORCING
   // The hull's white water, in its own frame (forward, starboard), from its motion this step.
   vec2 p = vec2(ij) * uCellSize;
@@ -71,8 +76,13 @@ void main() {
   s += uDt * uWhite.w * smoothstep(5.0, 9.0, speed) * rise;
 #endif
   s *= 1.0 - uSpray.z * uDt;
+  // The slick: taken up from the foam, spread a little (the band widens), fading slowly.
+  float k0 = c0.a;
+  float k = k0 + uSpray.w * (0.25 * (xp.a + xn.a + zp.a + zn.a) - k0);
+  k = max(k, min(1.0, uSlick.y * s)) * (1.0 - uSlick.x * uDt);
   h = isnan(h) || isinf(h) ? 0.0 : clamp(h, -MAX_HEIGHT_M, MAX_HEIGHT_M);
   v = isnan(v) || isinf(v) ? 0.0 : clamp(v, -MAX_SPEED_MPS, MAX_SPEED_MPS);
   s = isnan(s) ? 0.0 : clamp(s, 0.0, 1.0);
-  outState = vec4(h, v, s, 0.0);
+  k = isnan(k) ? 0.0 : clamp(k, 0.0, 1.0);
+  outState = vec4(h, v, s, k);
 }

@@ -4,9 +4,10 @@ import { mulberry32 } from '../math/scalar.ts';
  * The sea's detail texture, generated once at start-up from the seed (so screenshots are
  * stable): a tileable fractal height field of small ripples and an independent foam noise.
  *   R, G  slope ∂h/∂x, ∂h/∂z of the ripple field, 0.5 = flat (scaled to ±1 over 0..1)
- *   B     foam noise ÷ 2: f = 0.1 + 1.1·n₁² + 0.5·n₂, where n₂ is the same fBm at four times the
- *         frequency (offset 0.37): two scales of break-up, read by the same tap as the finer,
- *         still ripple layer (sea.frag), so foam costs no tap of its own
+ *   B     the foam's lace ÷ 2: ridged noise, (1 − |2n − 1|)³ of an fBm n, averaged with the
+ *         same at four times the frequency (offset 0.37): thin threads about the noise's
+ *         middle, so thinning foam keeps them and breaks into streaks and lace, not clumps;
+ *         read by the same tap as the still ripple layer (sea.frag), so it costs no tap
  *   A     ripple height 0..1
  * Everything is periodic over the texture, so it tiles without seams.
  */
@@ -37,14 +38,15 @@ export function makeDetailTexels(size: number, seed: number): Uint8Array {
   return out;
 }
 
-/** The foam's two scales at texel k: n₁ there, n₂ at four times the frequency, offset 0.37. */
+/** The lace at texel k (0..1): ridges of n₁ there and of n₂ at four times the frequency, offset 0.37. */
 function foamNoise(foam: Float32Array, size: number, k: number): number {
   const i = k % size;
   const j = (k - i) / size;
   const off = Math.round(0.37 * size);
   const n1 = foam[k];
   const n2 = foam[((4 * j + off) % size) * size + ((4 * i + off) % size)];
-  return 0.1 + 1.1 * n1 * n1 + 0.5 * n2;
+  const ridge = (n: number): number => (1 - Math.abs(2 * n - 1)) ** 3;
+  return Math.min(1, 0.65 * ridge(n1) + 0.45 * ridge(n2));
 }
 
 /** Periodic value-noise fBm: `cells` lattice cells across the texture per octave. */

@@ -46,6 +46,15 @@ export interface SimParams {
   trailGrowthPerS: number;
   /** the bow's spray at planing speed, per m/s the hull's bottom moves down into the water. */
   bowSprayGrowth: number;
+  /**
+   * The dispersive mode's white water fades at this rate (1/s): foam lasts seconds, not the
+   * springs' spray's one (docs/wake.md, "White water").
+   */
+  foamDecayPerS: number;
+  /** The slick the foam leaves (the ripples damped): its fading rate (1/s)… */
+  slickDecayPerS: number;
+  /** …and how fully it takes up the foam (slick ≥ uptake × spray). */
+  slickUptake: number;
 }
 
 export function defaultSimParams(size: number): SimParams {
@@ -64,10 +73,13 @@ export function defaultSimParams(size: number): SimParams {
     displacementSigmaCells: 1.2,
     gravityMps2: 9.81,
     shortWaveDampingPerS: 3,
-    foamSlope: 0.22,
-    foamGrowthPerS: 12,
+    foamSlope: 0.14,
+    foamGrowthPerS: 40,
     trailGrowthPerS: 3,
     bowSprayGrowth: 1.5,
+    foamDecayPerS: 0.3,
+    slickDecayPerS: 1 / 90,
+    slickUptake: 3,
   };
 }
 

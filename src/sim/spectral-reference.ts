@@ -89,9 +89,9 @@ export class SpectralReference {
         let s = s0 + diffusion * (mean - s0);
         s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
         const slope = Math.hypot(at(H, si + 1, sj) - at(H, si - 1, sj), at(H, si, sj + 1) - at(H, si, sj - 1)) / (2 * dx);
-        s += dt * this.p.foamGrowthPerS * Math.max(slope - this.p.foamSlope, 0);
+        s += dt * this.p.foamGrowthPerS * Math.max(slope - this.p.foamSlope, 0) * Math.min(Math.max(at(H, si, sj) * 100, 0), 1);
         if (inBox && i >= box[0] && j >= box[1] && i < box[0] + box[2] && j < box[1] + box[3]) s += dt * this.hullWhiteWater(i * dx, j * dx, hull, now, prev);
-        s *= 1 - this.p.sprayDecayPerS * dt;
+        s *= 1 - this.p.foamDecayPerS * dt;
         const k = j * n + i;
         nh[k] = clampTo(h, maxH);
         nv[k] = clampTo(v, maxV);

@@ -184,8 +184,9 @@ export class SpectralStepper implements WaveStepper {
         .int('uM', m)
         .float('uDt', dt)
         .float('uCellSize', p.cellSizeM)
-        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.sprayDecayPerS, p.sprayDiffusion)
-        .vec4('uWhite', p.foamSlope, p.foamGrowthPerS, p.trailGrowthPerS, p.bowSprayGrowth);
+        .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.foamDecayPerS, p.sprayDiffusion)
+        .vec4('uWhite', p.foamSlope, p.foamGrowthPerS, p.trailGrowthPerS, p.bowSprayGrowth)
+        .vec2('uSlick', p.slickDecayPerS, p.slickUptake);
     }
   }
 

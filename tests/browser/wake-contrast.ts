@@ -1,0 +1,145 @@
+import type { Page } from '@playwright/test';
+
+/**
+ * How much the simulated wake changes the picture: the frame as drawn, then the same frame with
+ * the wake taken out, and the spread (standard deviation, in 8-bit grey levels) of their
+ * luminance difference over the pixels whose sea lies in a region of the boat's frame. Each
+ * pixel's world place comes from two more pages run with the same calls under
+ * debug=surface-xz and debug=surface-y (README, options).
+ *
+ * The wake is taken out by one of two ways:
+ * - 'clear': writeWater of calm water at the same instant (the fine simulation's part);
+ * - 'rest': a page whose boat stayed at rest for the same time and was then put where the
+ *   moving one ended (for the part of the wake that lies beyond the fine simulation).
+ */
+
+type Open = (params?: Record<string, string | number | boolean>) => Promise<void>;
+
+export interface ContrastCase {
+  wind: number;
+  /** Steps at `throttle` from rest, straight ahead. */
+  steps: number;
+  throttle: number;
+  camera: { mode: 'chase' | 'first'; yawRad: number; pitchRad: number; distanceM?: number };
+  /** The region: metres behind the bow's position (along the track) and across it. */
+  behindM: [number, number];
+  minAcrossM: number;
+  /** Half-angle of the wedge from the boat (°). */
+  wedgeDeg: number;
+  reference: 'clear' | 'rest';
+  quality?: string;
+}
+
+export interface ContrastResult {
+  /** Standard deviation of the luminance difference (grey levels). */
+  spread: number;
+  /** Its 5–95 % range. */
+  range90: number;
+  pixels: number;
+  /** The two pictures' luminance spreads in the region (for the notes). */
+  spreadWith: number;
+  spreadWithout: number;
+}
+
+interface Pixels { w: number; h: number; data: number[] }
+
+async function pixels(page: Page): Promise<Pixels> {
+  return page.evaluate(async () => {
+    window.wakefield!.step(0);
+    const url = document.querySelector('canvas')!.toDataURL('image/png');
+    const img = new Image();
+    img.src = url;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d')!;
+    g.drawImage(img, 0, 0);
+    return { w: img.width, h: img.height, data: Array.from(g.getImageData(0, 0, img.width, img.height).data) };
+  });
+}
+
+/** Runs the drive; returns the boat at its end. */
+async function drive(page: Page, c: ContrastCase, atRest: boolean): Promise<{ x: number; z: number; headingRad: number; speedMps: number }> {
+  return page.evaluate(([c, atRest]) => {
+    const wf = window.wakefield!;
+    if (atRest) {
+      wf.step(c.steps);
+      return wf.boat;
+    }
+    wf.setBoat({ throttle: c.throttle });
+    wf.step(c.steps);
+    wf.setCamera(c.camera as never);
+    wf.step(0);
+    return wf.boat;
+  }, [c, atRest] as const);
+}
+
+/** Puts the resting page's boat where the moving one ended, with its speed, and the camera. */
+async function place(page: Page, c: ContrastCase, b: { x: number; z: number; headingRad: number; speedMps: number }): Promise<void> {
+  await page.evaluate(([c, b]) => {
+    const wf = window.wakefield!;
+    wf.setBoat({ x: b.x, z: b.z, headingRad: b.headingRad, speedMps: b.speedMps, throttle: c.throttle });
+    wf.setCamera(c.camera as never);
+    wf.step(0);
+  }, [c, b] as const);
+}
+
+const lum = (d: number[], k: number): number => 0.2126 * d[k]! + 0.7152 * d[k + 1]! + 0.0722 * d[k + 2]!;
+
+function std(v: number[]): number {
+  const m = v.reduce((a, b) => a + b, 0) / v.length;
+  return Math.sqrt(v.reduce((a, b) => a + (b - m) ** 2, 0) / v.length);
+}
+
+export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Promise<ContrastResult> {
+  const base = { clock: 'manual', quality: c.quality ?? 'low', hud: false, controls: false, wind: c.wind, seed: 1 };
+  const run = async (debug: string | null): Promise<{ px: Pixels; boat: { x: number; z: number; headingRad: number; speedMps: number } }> => {
+    await open(debug ? { ...base, debug } : base);
+    const boat = await drive(page, c, false);
+    return { px: await pixels(page), boat };
+  };
+  const xz = (await run('surface-xz')).px;
+  const y = (await run('surface-y')).px;
+  const main = await run(null);
+  const boat = main.boat;
+  let without: Pixels;
+  if (c.reference === 'clear') {
+    await page.evaluate(() => {
+      const wf = window.wakefield!;
+      const w = wf.readWater();
+      w.height.fill(0);
+      w.velocity.fill(0);
+      w.spray.fill(0);
+      wf.writeWater(w);
+    });
+    without = await pixels(page);
+  } else {
+    await open(base);
+    await drive(page, c, true);
+    await place(page, c, boat);
+    without = await pixels(page);
+  }
+  const unpack = (hi: number, lo: number): number => (hi * 256 + lo) / 65535;
+  const unwrap = (v: number, ref: number): number => v + 256 * Math.round((ref - v) / 256);
+  const fx = -Math.sin(boat.headingRad), fz = -Math.cos(boat.headingRad);
+  const tan = Math.tan((c.wedgeDeg * Math.PI) / 180);
+  const diff: number[] = [], a: number[] = [], b: number[] = [];
+  const { w, h } = xz;
+  for (let k = 0; k < w * h * 4; k += 4) {
+    if (xz.data[k]! + xz.data[k + 1]! + xz.data[k + 2]! === 0) continue;
+    const x = unwrap(unpack(xz.data[k]!, xz.data[k + 1]!) * 256, boat.x);
+    const z = unwrap(unpack(xz.data[k + 2]!, y.data[k + 2]!) * 256, boat.z);
+    const dx = x - boat.x, dz = z - boat.z;
+    const behind = -(dx * fx + dz * fz);
+    const across = Math.abs(dx * -fz + dz * fx);
+    if (behind < c.behindM[0] || behind > c.behindM[1] || across < c.minAcrossM || across > behind * tan) continue;
+    const la = lum(main.px.data, k), lb = lum(without.data, k);
+    diff.push(la - lb);
+    a.push(la);
+    b.push(lb);
+  }
+  const sorted = [...diff].sort((p, q) => p - q);
+  const q = (f: number): number => sorted[Math.min(sorted.length - 1, Math.floor(f * sorted.length))] ?? 0;
+  return { spread: diff.length ? std(diff) : 0, range90: q(0.95) - q(0.05), pixels: diff.length, spreadWith: a.length ? std(a) : 0, spreadWithout: b.length ? std(b) : 0 };
+}

@@ -1,0 +1,28 @@
+import { test, expect, expectReady } from './fixtures.ts';
+import { wakeContrast, type ContrastCase } from './wake-contrast.ts';
+
+// The wake must show: the luminance the simulated wake adds to the picture inside its wedge,
+// away from the propeller's lane (tests/browser/wake-contrast.ts has the measure), at 'low' and
+// 1280×720, chase camera 40 m ahead of the boat looking back.
+
+const near = (wind: number): ContrastCase => ({
+  wind,
+  steps: 900,
+  throttle: 0.6,
+  camera: { mode: 'chase', yawRad: Math.PI, pitchRad: -0.8, distanceM: 40 },
+  behindM: [10, 60],
+  minAcrossM: 4,
+  wedgeDeg: 19.47,
+  reference: 'clear',
+});
+
+for (const wind of [0, 5]) {
+  test(`wind ${wind}: the wake 10–60 m behind changes the picture by ≥ 12 grey levels (spread in its wedge)`, async ({ page, open }) => {
+    test.setTimeout(600_000);
+    await page.setViewportSize({ width: 1280, height: 720 });
+    const r = await wakeContrast(page, async (p) => { await open(p); await expectReady(page); }, near(wind));
+    console.log(`wind ${wind}, 10–60 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}`);
+    expect(r.pixels).toBeGreaterThan(2000);
+    expect(r.spread).toBeGreaterThanOrEqual(12);
+  });
+}
