@@ -5,7 +5,7 @@ import { GLState } from './gl/state.ts';
 import type { ObjMesh } from './model/obj.ts';
 import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
-import { drawnWakeLod } from './render/sea.ts';
+import { DrawnWake, drawnWakeLod } from './render/drawn-wake.ts';
 import type { HullShape } from './sim/hull.ts';
 import { defaultSimParams, type SimParams } from './sim/params.ts';
 import { checkSnapshot, packSnapshot, unpackRaw, type RawWater } from './sim/snapshot.ts';
@@ -46,6 +46,8 @@ export class GpuBundle {
   private tri!: FullscreenTriangle;
   /** Private; tests reach it (through a cast) to write state the public API refuses. */
   private sim!: WaterSim;
+  /** Under a wind sea the wake as the sea's vertices draw it, made from the sim's surface; else null. */
+  private drawn: DrawnWake | null = null;
   private renderer!: Renderer;
   private mesh: ObjMesh | null = null;
   private hull: HullShape | null = null;
@@ -116,13 +118,17 @@ export class GpuBundle {
       // No timer queries in software rendering: figures not usable, and a cost to each frame.
       this.timer = new GpuTimer(this.ctx, !isSoftwareRenderer(this.canvas.ownerDocument));
       this.tri = new FullscreenTriangle(this.ctx);
-      // Under a wind sea the wake is drawn smoothed (src/sim/drawn-wake.ts, src/render/sea.ts).
-      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.drawnLod());
+      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
+      // Under a wind sea the wake is drawn smoothed (src/render/drawn-wake.ts).
+      const lod = this.drawnLod();
+      this.drawn = lod === null ? null : new DrawnWake(this.ctx, this.tri, this.params.size, lod);
       this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri, this.windSea);
+      this.renderer.drawn = this.drawn;
       if (this.mesh) this.renderer.setBoatMesh(this.mesh);
       if (this.hull) this.sim.hull = this.hull;
     } catch (e) {
       this.renderer?.dispose();
+      this.drawn?.dispose();
       this.sim?.dispose();
       this.tri?.dispose();
       this.timer?.dispose();
@@ -225,7 +231,8 @@ export class GpuBundle {
     this.oneX[0] = x;
     this.oneZ[0] = z;
     // As drawn: under a wind sea smoothed as the sea's vertices draw it.
-    this.sim.heightsDrawn(this.oneX, this.oneZ, 1, this.one);
+    this.updateSurface();
+    this.sim.heightsDrawn(this.drawn, this.oneX, this.oneZ, 1, this.one);
     return this.one[0]!;
   }
 
@@ -269,10 +276,15 @@ export class GpuBundle {
     clearTimeout(this.copyTimer);
     this.copyTimer = undefined;
     if (!this.built) return;
-    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.drawnLod());
+    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
+    const lod = this.drawnLod();
+    const drawn = lod === null ? null : new DrawnWake(this.ctx, this.tri, size, lod);
     this.sim.dispose();
+    this.drawn?.dispose();
     this.sim = sim;
+    this.drawn = drawn;
     this.renderer.surface = sim.view;
+    this.renderer.drawn = drawn;
     if (this.hull) sim.hull = this.hull;
     sim.reset(x, z);
   }
@@ -327,8 +339,13 @@ export class GpuBundle {
   render(camera: CameraState, pose: BoatPose, followRad: number, timeS: number): void {
     this.applySize();
     this.timer.poll();
-    this.sim.updateSurface();
+    this.updateSurface();
     this.renderer.render(this.canvas.width, this.canvas.height, camera, pose, followRad, timeS);
+  }
+
+  /** The sim's surface for the water as it is now, and the drawn wake made from it. */
+  private updateSurface(): void {
+    if (this.sim.updateSurface()) this.drawn?.update(this.sim.view.texture);
   }
 
   private applySize(): void {
@@ -362,6 +379,8 @@ export class GpuBundle {
     this.built = false;
     this.timer.dispose();
     this.renderer.dispose();
+    this.drawn?.dispose();
+    this.drawn = null;
     this.sim.dispose();
     this.tri.dispose();
   }

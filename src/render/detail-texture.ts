@@ -4,8 +4,8 @@ import { mulberry32 } from '../math/scalar.ts';
  * The sea's detail texture, generated once at start-up from the seed (so screenshots are
  * stable): a tileable fractal height field of small ripples and an independent foam noise.
  *   R, G  slope ∂h/∂x, ∂h/∂z of the ripple field, 0.5 = flat (scaled to ±1 over 0..1)
- *   B     the foam's lace ÷ 2: ridged noise, (1 − |2n − 1|)³ of an fBm n, averaged with the
- *         same at four times the frequency (offset 0.37): thin threads about the noise's
+ *   B     the foam's lace ÷ 2: ridged noise, (1 − |2n − 1|)⁶ of an fBm n, the larger of it and
+ *         0.8 × the same at four times the frequency (offset 0.37): thin threads about the noise's
  *         middle, so thinning foam keeps them and breaks into streaks and lace, not clumps;
  *         read by the same tap as the still ripple layer (sea.frag), so it costs no tap
  *   A     ripple height 0..1
@@ -45,8 +45,8 @@ function foamNoise(foam: Float32Array, size: number, k: number): number {
   const off = Math.round(0.37 * size);
   const n1 = foam[k];
   const n2 = foam[((4 * j + off) % size) * size + ((4 * i + off) % size)];
-  const ridge = (n: number): number => (1 - Math.abs(2 * n - 1)) ** 3;
-  return Math.min(1, 0.65 * ridge(n1) + 0.45 * ridge(n2));
+  const ridge = (n: number): number => (1 - Math.abs(2 * n - 1)) ** 6;
+  return Math.max(ridge(n1), 0.8 * ridge(n2));
 }
 
 /** Periodic value-noise fBm: `cells` lattice cells across the texture per octave. */

@@ -8,7 +8,7 @@ import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
 import type { PassState } from '../gl/state.ts';
-import type { WaterSurface } from '../sim/surface.ts';
+import type { DrawnWakeView, WaterSurface } from '../sim/surface.ts';
 import * as mat4 from '../math/mat4.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import { BoatRenderer } from './boat.ts';
@@ -40,6 +40,8 @@ export class Renderer {
   private readonly up = new Float32Array([0, 1, 0]);
   /** The sim's surface texture; replaced when 'auto' halves the sim (GpuBundle.resizeSim). */
   surface: WaterSurface;
+  /** Under a wind sea the wake as the sea's vertices draw it (src/render/drawn-wake.ts), else null. */
+  drawn: DrawnWakeView | null = null;
   private readonly tri: FullscreenTriangle;
   private readonly debugProgram: Program | null;
   private readonly windSea: WindSea;
@@ -110,7 +112,7 @@ export class Renderer {
     }
 
     this.timer.begin('sea');
-    this.sea.draw(this.view, this.surface, this.sky.dome.handle, timeS);
+    this.sea.draw(this.view, this.surface, this.drawn, this.sky.dome.handle, timeS);
     this.timer.end();
 
     if (this.debugSurface) return;

@@ -5,7 +5,7 @@ import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import * as mat4 from '../math/mat4.ts';
-import type { WaterSurface } from '../sim/surface.ts';
+import type { DrawnWakeView, WaterSurface } from '../sim/surface.ts';
 import type { QualityProfile } from '../options.ts';
 import type { View } from '../world/camera.ts';
 import type { Scene } from '../world/scene.ts';
@@ -28,17 +28,6 @@ const DETAIL_SIZE = 256;
 const SEA_PASS: PassState = {};
 /** The wake's bound on the surface height (m), before the wind sea's is added. */
 const WAKE_MAX_M = 1.5;
-
-/**
- * Under a wind sea, the mip level of the sim's surface texture the wake is drawn at (made by
- * src/sim/drawn-wake.ts): half a level past the one whose cell is the grid's finest spacing, so
- * the wake's geometry holds the waves the grid can draw and `seaHeightAt` (which samples the
- * same textures) is what is drawn; the fragments shade with every cell.
- */
-export function drawnWakeLod(profile: QualityProfile, simCellM: number): number {
-  const cfg = seaGridConfig(profile.seaPatchWind);
-  return Math.max(0, Math.log2(cfg.leafSizeM / cfg.patch / simCellM) + 0.5);
-}
 
 /**
  * The shortest wave (m) the sea grid draws as geometry: 4 of its finest spacings, and never
@@ -163,7 +152,7 @@ export class SeaRenderer {
     selectSea(this.cfg, { eye: view.eye, dir: view.dir, planes: this.planes }, this.selection);
   }
 
-  draw(view: View, surface: WaterSurface, skyDome: WebGLTexture | null, timeS: number): void {
+  draw(view: View, surface: WaterSurface, drawn: DrawnWakeView | null, skyDome: WebGLTexture | null, timeS: number): void {
     const { gl } = this.ctx;
     const sel = this.selection;
     this.select(view);
@@ -215,7 +204,6 @@ export class SeaRenderer {
       u[0] = (((ox / sumTile) % 1) + 1) % 1 + sumHalf;
       u[1] = (((oz / sumTile) % 1) + 1) % 1 + sumHalf;
       u[2] = 1 / sumTile;
-      const drawn = surface.drawn;
       p.texture('uWakeFine', gl.TEXTURE_2D, drawn ? drawn.fine : null)
         .texture('uWakeCoarse', gl.TEXTURE_2D, drawn ? drawn.coarse : null)
         .float('uWakeBlend', drawn ? drawn.blend : 0);

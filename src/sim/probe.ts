@@ -6,7 +6,7 @@ import { AsyncReadback } from '../gl/readback.ts';
 import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
-import type { DrawnWakeView } from './drawn-wake.ts';
+import type { DrawnWakeView } from './surface.ts';
 
 /** Points one probe draws at most (shaders/sim-probe.frag's uPoints). */
 export const PROBE_MAX = 16;

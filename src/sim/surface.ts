@@ -1,5 +1,3 @@
-import type { DrawnWakeView } from './drawn-wake.ts';
-
 /**
  * What the renderer may see of the water: the surface texture the sim writes once a frame and
  * where it lies in the world. Read-only; the renderer never calls into the sim.
@@ -15,6 +13,17 @@ export interface WaterSurface {
   readonly size: number;
   /** Cells over which the sim calms the water at its border (the sponge band). */
   readonly edgeCells: number;
-  /** Under a wind sea: the wake smoothed as the sea's vertices draw it (src/sim/drawn-wake.ts). Null without. */
-  readonly drawn: DrawnWakeView | null;
+}
+
+/**
+ * The wake smoothed as the sea's vertices draw it under a wind sea (made by the renderer,
+ * src/render/drawn-wake.ts, from the surface texture): what `WaterSim.heightsDrawn` samples
+ * so that `seaHeightAt` is what is drawn.
+ */
+export interface DrawnWakeView {
+  /** R16F, LINEAR: the wake's height (m) box-filtered over 2^level cells, and over twice that. */
+  readonly fine: WebGLTexture | null;
+  readonly coarse: WebGLTexture | null;
+  /** How far (0…1) from fine to coarse: mix(fine, coarse, blend) is the wake at mip level `lod`. */
+  readonly blend: number;
 }

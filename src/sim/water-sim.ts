@@ -14,10 +14,9 @@ import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 import type { WaterSnapshot } from '../types.ts';
 import { packSnapshot, SNAPSHOT_RANGES, unpackRaw, type RawWater } from './snapshot.ts';
-import type { WaterSurface } from './surface.ts';
+import type { DrawnWakeView, WaterSurface } from './surface.ts';
 import { AsyncReadback } from '../gl/readback.ts';
 import { PROBE_MAX, WaterProbe } from './probe.ts';
-import { DrawnWake } from './drawn-wake.ts';
 import type { PassState } from '../gl/state.ts';
 
 
@@ -116,16 +115,7 @@ export class WaterSim {
   private readonly probeX = new Float32Array(PROBE_MAX);
   private readonly probeZ = new Float32Array(PROBE_MAX);
 
-  /** The wake smoothed as the sea's vertices draw it under a wind sea (see `drawnLod`); null without. */
-  private readonly drawn: DrawnWake | null;
-
-  /**
-   * `drawnLod`: the surface texture's mip level at which the sea draws the wake smoothed to what
-   * its grid carries (under a wind sea, src/render/sea.ts, drawnWakeLod) while its fragments
-   * still shade with every cell; made each frame (src/sim/drawn-wake.ts), and `heightsDrawn`
-   * reads it the same way. null: the sea draws the surface itself.
-   */
-  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR, drawnLod: number | null = null) {
+  constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(params);
     operator.validate(params);
     this.ctx = ctx;
@@ -146,7 +136,6 @@ export class WaterSim {
       type: gl.HALF_FLOAT,
       filter: gl.LINEAR,
     });
-    this.drawn = drawnLod === null ? null : new DrawnWake(ctx, tri, params.size, drawnLod);
     this.surfaceFb = new Framebuffer(ctx, 'water surface', [this.surface]);
     this.surfacePass = { target: this.surfaceFb, depth: false };
     this.stepper =
@@ -170,7 +159,6 @@ export class WaterSim {
       cellSizeM: params.cellSizeM,
       size: params.size,
       edgeCells: params.spongeCells,
-      drawn: this.drawn,
     };
     this.setConstantUniforms();
     this.clear();
@@ -223,15 +211,15 @@ export class WaterSim {
     this.surfaceDirty = true;
   }
 
-  /** Writes the surface texture from the current state, once per frame at most. */
-  updateSurface(): void {
-    if (!this.surfaceDirty) return;
+  /** Writes the surface texture from the current state, once per frame at most; whether it did. */
+  updateSurface(): boolean {
+    if (!this.surfaceDirty) return false;
     const { gl } = this.ctx;
     this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
     this.ctx.state.apply(this.surfacePass);
     this.tri.draw();
-    this.drawn?.update(this.surface.handle);
     this.surfaceDirty = false;
+    return true;
   }
 
   /**
@@ -348,17 +336,16 @@ export class WaterSim {
 
   /**
    * The wake's height (m) at world points as the sea's vertices draw it: under a wind sea the
-   * drawn wake (as last made, at its mip level), else the surface; faded over the band; waits for
-   * the GPU (seaHeightAt).
+   * drawn wake `drawn` (made from the current surface by the caller), else the state; faded
+   * over the band; waits for the GPU (seaHeightAt).
    */
-  heightsDrawn(xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, out: Float64Array | Float32Array): void {
-    if (!this.drawn) {
+  heightsDrawn(drawn: DrawnWakeView | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, out: Float64Array | Float32Array): void {
+    if (!drawn) {
       this.heightsNow(xs, zs, count, out);
       return;
     }
-    this.updateSurface();
     const n = this.toProbe(xs, zs, count);
-    const v = this.probe.readDrawn(this.drawn, this.params.size, this.probeX, this.probeZ, n);
+    const v = this.probe.readDrawn(drawn, this.params.size, this.probeX, this.probeZ, n);
     for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
   }
 
@@ -382,7 +369,6 @@ export class WaterSim {
   dispose(): void {
     this.copy.dispose();
     this.probe.dispose();
-    this.drawn?.dispose();
     this.state.dispose();
     this.surfaceFb.dispose();
     this.surface.dispose();

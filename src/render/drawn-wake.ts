@@ -6,20 +6,26 @@ import type { PassState } from '../gl/state.ts';
 import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 
-/** What the sea's vertices read of the drawn wake (src/render/sea.ts, shaders/sea.vert). */
-export interface DrawnWakeView {
-  /** R16F, LINEAR: the wake's height (m) box-filtered over 2^level cells, and over twice that. */
-  readonly fine: WebGLTexture | null;
-  readonly coarse: WebGLTexture | null;
-  /** How far (0…1) from fine to coarse: mix(fine, coarse, blend) is the wake at mip level `lod`. */
-  readonly blend: number;
+import type { QualityProfile } from '../options.ts';
+import type { DrawnWakeView } from '../sim/surface.ts';
+import { seaGridConfig } from './sea-grid.ts';
+
+/**
+ * Under a wind sea, the mip level of the sim's surface texture the wake is drawn at: half a
+ * level past the one whose cell is the grid's finest spacing, so the wake's geometry holds the
+ * waves the grid can draw and `seaHeightAt` (which samples the same textures) is what is drawn;
+ * the fragments shade with every cell.
+ */
+export function drawnWakeLod(profile: QualityProfile, simCellM: number): number {
+  const cfg = seaGridConfig(profile.seaPatchWind);
+  return Math.max(0, Math.log2(cfg.leafSizeM / cfg.patch / simCellM) + 0.5);
 }
 
 /**
  * The wake smoothed to what the sea's grid carries under a wind sea: the surface texture's
  * height at fractional mip level `lod`, as a trilinear tap of a box-filtered mip chain gives it,
  * from two small textures (levels floor(lod) and floor(lod) + 1) that two passes make once a
- * frame. generateMipmap on the 256² half-float surface cost 4–6 ms a frame here, the two passes
+ * frame (the renderer's work, after the sim's surface pass: src/gpu.ts). generateMipmap on the 256² half-float surface cost 4–6 ms a frame here, the two passes
  * next to nothing (docs/performance.md, "The drawn wake, and the wind sea's CPU work beside
  * the sim"). A vertex, or the probe that `heightsDrawn` uses, blends the two taps by `blend`.
  */
