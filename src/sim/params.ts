@@ -75,7 +75,7 @@ export function defaultSimParams(size: number): SimParams {
     shortWaveDampingPerS: 3,
     foamSlope: 0.18,
     foamGrowthPerS: 25,
-    trailGrowthPerS: 3,
+    trailGrowthPerS: 8,
     bowSprayGrowth: 1.5,
     foamDecayPerS: 0.3,
     slickDecayPerS: 1 / 90,
