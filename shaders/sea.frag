@@ -134,8 +134,8 @@ void main() {
   // thins only on the lace's ridges (B: ridged noise, thin threads), so the lane breaks into
   // streaks and lace rather than clumps. Whitecaps take the same lace.
   float lace = 2.0 * fine.b;
-  float w = max(spray, whitecap);
-  float foam = smoothstep(1.0 - w, 1.25 - w, lace) * smoothstep(uFoamThreshold * 0.5, uFoamThreshold, w);
+  float white = max(spray, whitecap);
+  float foam = smoothstep(1.0 - white, 1.25 - white, lace) * smoothstep(uFoamThreshold * 0.5, uFoamThreshold, white);
   vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
   col = mix(col, foamColor, foam);
 
