@@ -7,7 +7,8 @@ import { HullWater } from './hull-water.ts';
 import type { ObjMesh } from './model/obj.ts';
 import { MAX_PIXEL_RATIO, type ResolvedOptions } from './options.ts';
 import { Renderer } from './render/renderer.ts';
-import { drawnWakeLod, geoWavelengthM } from './render/sea.ts';
+import { DrawnWake, drawnWakeLod } from './render/drawn-wake.ts';
+import { geoWavelengthM } from './render/sea.ts';
 import type { HullShape } from './sim/hull.ts';
 import { defaultSimParams, type SimParams } from './sim/params.ts';
 import { checkSnapshot, packSnapshot, unpackRaw, type RawWater } from './sim/snapshot.ts';
@@ -48,6 +49,8 @@ export class GpuBundle {
   private tri!: FullscreenTriangle;
   /** Private; tests reach it (through a cast) to write state the public API refuses. */
   private sim!: WaterSim;
+  /** Under a wind sea the wake as the sea's vertices draw it, made from the sim's surface; else null. */
+  private drawn: DrawnWake | null = null;
   private renderer!: Renderer;
   private mesh: ObjMesh | null = null;
   private hull: HullShape | null = null;
@@ -74,7 +77,10 @@ export class GpuBundle {
   constructor(canvas: HTMLCanvasElement, options: ResolvedOptions, scene: Scene, notices: Notices, x = 0, z = 0) {
     this.canvas = canvas;
     this.windSea = new WindSea({ windMps: options.wind, windFromDeg: options.windFromDeg, seed: options.seed, geoWavelengthM: geoWavelengthM(options.profile) });
-    this.water = new HullWater(this.windSea, () => (this.lost || !this.built ? null : this.sim));
+    this.water = new HullWater(this.windSea, () => (this.lost || !this.built ? null : this.sim), () => {
+      this.surface();
+      return this.drawn;
+    });
     this.notices = notices;
     this.options = options;
     this.scene = scene;
@@ -116,13 +122,17 @@ export class GpuBundle {
       // No timer queries in software rendering: figures not usable, and a cost to each frame.
       this.timer = new GpuTimer(this.ctx, !isSoftwareRenderer(this.canvas.ownerDocument));
       this.tri = new FullscreenTriangle(this.ctx);
-      // Under a wind sea the wake is drawn smoothed (src/sim/drawn-wake.ts, src/render/sea.ts).
-      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.drawnLod());
+      this.sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
+      // Under a wind sea the wake is drawn smoothed (src/render/drawn-wake.ts).
+      const lod = this.drawnLod();
+      this.drawn = lod === null ? null : new DrawnWake(this.ctx, this.tri, this.params.size, lod);
       this.renderer = new Renderer(this.ctx, this.scene, this.options, this.timer, this.sim.view, this.tri, this.windSea);
+      this.renderer.drawn = this.drawn;
       if (this.mesh) this.renderer.setBoatMesh(this.mesh);
       if (this.hull) this.sim.hull = this.hull;
     } catch (e) {
       this.renderer?.dispose();
+      this.drawn?.dispose();
       this.sim?.dispose();
       this.tri?.dispose();
       this.timer?.dispose();
@@ -225,10 +235,15 @@ export class GpuBundle {
     clearTimeout(this.copyTimer);
     this.copyTimer = undefined;
     if (!this.built) return;
-    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves, undefined, this.drawnLod());
+    const sim = new WaterSim(this.ctx, this.params, this.tri, this.options.waves);
+    const lod = this.drawnLod();
+    const drawn = lod === null ? null : new DrawnWake(this.ctx, this.tri, size, lod);
     this.sim.dispose();
+    this.drawn?.dispose();
     this.sim = sim;
+    this.drawn = drawn;
     this.renderer.surface = sim.view;
+    this.renderer.drawn = drawn;
     if (this.hull) sim.hull = this.hull;
     sim.reset(x, z);
   }
@@ -287,7 +302,7 @@ export class GpuBundle {
 
   /** The surface pass: the sim's state into the texture the sea samples (once a frame at most). */
   surface(): void {
-    this.sim.updateSurface();
+    if (this.sim.updateSurface()) this.drawn?.update(this.sim.view.texture);
   }
 
   /** The picture: boat, clip plane, sea, sky (src/render/renderer.ts). */
@@ -326,6 +341,8 @@ export class GpuBundle {
     this.built = false;
     this.timer.dispose();
     this.renderer.dispose();
+    this.drawn?.dispose();
+    this.drawn = null;
     this.sim.dispose();
     this.tri.dispose();
   }

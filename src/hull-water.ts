@@ -1,6 +1,7 @@
 import type { WindSea } from './sea/wind-sea.ts';
 import { PROBE_MAX } from './sim/probe.ts';
 import type { WaterSim } from './sim/water-sim.ts';
+import type { DrawnWakeView } from './sim/surface.ts';
 import type { WaterSampler } from './world/world.ts';
 
 /**
@@ -20,15 +21,18 @@ export class HullWater implements WaterSampler {
   private readonly windSea: WindSea;
   /** The sim to sample, or null while there is none (the context lost, not yet built). */
   private readonly sim: () => WaterSim | null;
+  /** The wake as the sea's vertices draw it, brought up to date (null: the sea draws the state). */
+  private readonly drawn: () => DrawnWakeView | null;
   /** The wake under the hull as last taken (the real-time loop's arrive a frame or two late). */
   private readonly wake = new Float64Array(PROBE_MAX);
   private readonly one = new Float64Array(1);
   private readonly oneX = new Float64Array(1);
   private readonly oneZ = new Float64Array(1);
 
-  constructor(windSea: WindSea, sim: () => WaterSim | null) {
+  constructor(windSea: WindSea, sim: () => WaterSim | null, drawn: () => DrawnWakeView | null) {
     this.windSea = windSea;
     this.sim = sim;
+    this.drawn = drawn;
   }
 
   /** Heights (m) of the wind sea at `timeS` plus the wake as last taken, at n world points, into `out`. */
@@ -62,7 +66,7 @@ export class HullWater implements WaterSampler {
     this.one[0] = 0;
     this.oneX[0] = x;
     this.oneZ[0] = z;
-    sim?.heightsDrawn(this.oneX, this.oneZ, 1, this.one);
+    sim?.heightsDrawn(this.drawn(), this.oneX, this.oneZ, 1, this.one);
     return this.windSea.heightAt(x, z) + this.one[0]!;
   }
 

@@ -137,9 +137,9 @@ export class SpectralReference extends CpuFields {
     const H = this.height, S = this.spray, re = this.re, im = this.im;
     const nh = this.nh, nv = this.nv, ns = this.ns;
     const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
-    const { sprayDiffusion: diffusion, sprayGrowthPerS, sprayThresholdMps, foamGrowthPerS, foamSlope, sprayDecayPerS } = this.p;
+    const { sprayDiffusion: diffusion, sprayGrowthPerS, sprayThresholdMps, foamGrowthPerS, foamSlope, foamDecayPerS } = this.p;
     const norm = 1 / (m * m);
-    const keepSpray = 1 - sprayDecayPerS * dt;
+    const keepSpray = 1 - foamDecayPerS * dt;
     const [x0, z0, w, h] = this.box;
     const slopeScale = 1 / (2 * dx);
     for (let j = 0; j < n; j++) {
@@ -154,7 +154,8 @@ export class SpectralReference extends CpuFields {
         s += dt * sprayGrowthPerS * Math.max(Math.abs(v) - sprayThresholdMps, 0);
         const gx = cellAt(H, n, si + 1, sj) - cellAt(H, n, si - 1, sj), gz = cellAt(H, n, si, sj + 1) - cellAt(H, n, si, sj - 1);
         const slope = Math.sqrt(gx * gx + gz * gz) * slopeScale;
-        s += dt * foamGrowthPerS * Math.max(slope - foamSlope, 0);
+        // Foam on crests only: where the slope is steep and the water stands above the mean.
+        s += dt * foamGrowthPerS * Math.max(slope - foamSlope, 0) * Math.min(Math.max(cellAt(H, n, si, sj) * 100, 0), 1);
         if (inBox && i >= x0 && j >= z0 && i < x0 + w && j < z0 + h) s += dt * this.hullWhiteWater(i * dx, j * dx, hull, now, prev);
         s *= keepSpray;
         const k = j * n + i;

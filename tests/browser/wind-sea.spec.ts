@@ -109,7 +109,7 @@ test('under a wind sea the wake is drawn box-filtered to the grid\'s spacing, as
   // A 1 m spike in one cell, 10 m abeam of the boat, against calm water, both at the same
   // instant (so the wind sea cancels out): seaHeightAt's difference is the drawn wake, which at
   // 'low' is level 2.5 of the surface's box-filtered chain (1 m grid / 0.5 m cells = 4 cells, half
-  // a level more: src/render/sea.ts, drawnWakeLod), a blend of 4×4 and 8×8 means, bilinear.
+  // a level more: src/render/drawn-wake.ts, drawnWakeLod), a blend of 4×4 and 8×8 means, bilinear.
   test.setTimeout(120_000);
   await open({ clock: 'manual', quality: 'low', hud: false, controls: false, wind: 5, simSize: 128 });
   await expectReady(page);
