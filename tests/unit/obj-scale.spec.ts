@@ -95,18 +95,20 @@ test.describe('reading at scale', () => {
     expect(ratio('10⁵ alternating usemtl/o', bestTimes([text, one.join('\n')]))).toBeLessThanOrEqual(GAP_RATIO);
   });
 
-  test('a 30 MB grid reads in at most 2× the time per byte of a 3 MB grid (linear in size)', () => {
+  test('a 30 MB grid reads in at most 2.5× the time per byte of a 3 MB grid (linear in size)', () => {
     const big = gridObj(30e6);
     const small = gridObj(3e6);
     expect(big.length).toBeGreaterThanOrEqual(30e6);
     const mesh: ObjMesh = parseObj(big);
     expect(mesh.groups.length).toBe(1);
     expect(mesh.vertexCount).toBeGreaterThan(180_000);
-    const [tBig, tSmall] = bestTimes([big, small], 2);
+    // Four runs each: a collection inside the big file's only good run would double its time.
+    const [tBig, tSmall] = bestTimes([big, small], 4);
     const perByte = tBig / big.length / (tSmall / small.length);
     console.log(`30 MB grid ${tBig.toFixed(0)} ms, 3 MB grid ${tSmall.toFixed(0)} ms: ${perByte.toFixed(2)}× the time per byte`);
-    // Not 1×: the small grid's arrays fit the caches, the big one's do not.
-    expect(perByte).toBeLessThanOrEqual(2);
+    // Not 1×: the small grid's arrays fit the caches, the big one's do not (1.2–1.8× measured
+    // on an idle machine). A quadratic reader would be 10× here.
+    expect(perByte).toBeLessThanOrEqual(2.5);
   });
 });
 
