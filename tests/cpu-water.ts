@@ -46,9 +46,10 @@ export class CpuWater {
   private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
 
   /** `boat` may be another room's (a World's), which then moves it; `water()` only forces the water. */
-  constructor(readonly mode: WaveMode, size: number, readonly hull: HullShape = PAGE_HULL, params?: Partial<SimParams>, readonly boat = new Boat()) {
+  constructor(readonly mode: WaveMode, size: number, readonly hull: HullShape = PAGE_HULL, params?: Partial<SimParams>, readonly boat = new Boat(), whiteWater = true) {
     this.p = { ...defaultSimParams(size), ...params };
-    this.sim = mode === 'springs' ? new ReferenceSim(this.p) : new SpectralReference(this.p);
+    // The deep-water twin may leave its spray out: the physics tests read only the waves.
+    this.sim = mode === 'springs' ? new ReferenceSim(this.p) : new SpectralReference(this.p, whiteWater);
     this.domain = new Domain(size, this.p.cellSizeM);
     this.domain.reset(0, 0);
   }

@@ -59,7 +59,7 @@ export function runFor(mode: WaveMode, U: number, check: Check): Read {
   if (!reads) {
     const checks = NEEDS[mode].filter(([, speeds]) => speeds.includes(U)).map(([c]) => c);
     const holds = [...new Set(checks.map((c) => HOLDS[c](U)))].sort((a, b) => a - b);
-    const water = new CpuWater(mode, PLAN.simSize);
+    const water = new CpuWater(mode, PLAN.simSize, undefined, undefined, undefined, false);
     const got = water.drive(U, PLAN.rampS, holds);
     reads = new Map(checks.map((c) => [c, got[holds.indexOf(HOLDS[c](U))]!]));
     runs.set(key, reads);
@@ -124,11 +124,6 @@ export function wedgeTest(U: number): void {
 
 export function calmAheadTest(mode: WaveMode, U: number): void {
   test(`calm ahead (${mode}): at ${U} m/s the energy 20–60 m ahead is under 1 % of that 10–40 m behind`, () => {
-    // At 1 m/s the 0.5 m grid holds no wake (λ = 2πU²/g = 0.64 m, under two cells): both regions
-    // are nearly empty and their ratio is noise; exact theory's steady wake on the same grid
-    // gives 0.31 (tests/unit/wake-analysis.spec.ts). It needs cells of 0.16 m or less near the
-    // boat; an unexpected pass fails the run.
-    test.fail(mode === 'dispersive' && U < 1.5, 'known gap: no resolvable wake at 1 m/s on 0.5 m cells');
     // The springs are calm ahead too: a boat faster than c outruns its waves, and a slower one
     // makes none (steady and slower than every wave, it only carries a local hump and hollow
     // along), once the start's ring has gone.

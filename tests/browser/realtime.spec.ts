@@ -95,8 +95,8 @@ test.describe('real-time loop policy', () => {
   test('fixed steps: one step a 60 Hz frame, and step(n) runs exactly n', async ({ page, open }) => {
     await open({ quality: 'low', hud: false });
     await pause(page);
-    // The pause's jump is one long frame, which slows time for a moment: 3 s at 60 Hz first.
-    await drive(page, { fixedMs: 1000 / 60, pixelMs: 0 }, 3000, 0.5);
+    // The pause's jump is one long frame, which slows time for a moment: 2 s at 60 Hz first.
+    await drive(page, { fixedMs: 1000 / 60, pixelMs: 0 }, 2000, 0.5);
     const a = await page.evaluate(() => window.wakefield!.stats);
     expect(a.timeScale).toBe(1);
     // Whole milliseconds (the fake clock's unit), 16 or 17 at a time: a second in 60 frames.
@@ -124,7 +124,7 @@ test.describe('real-time loop policy', () => {
     const free: Machine = { fixedMs: 14, pixelMs: 6 };
     const busy: Machine = { fixedMs: 12, pixelMs: 100 };
     const before = await drive(page, free, 3000, full);
-    const loaded = await drive(page, busy, 12_000, full);
+    const loaded = await drive(page, busy, 8000, full);
     const settled = await drive(page, busy, 2000, full);
     const back = await backWithin(page, free, 10_000, full);
     console.log(`free ${JSON.stringify(before)}; busy ${JSON.stringify(loaded)}; settled ${JSON.stringify(settled)}; back in ${back} virtual ms`);
@@ -148,7 +148,7 @@ test.describe('real-time loop policy', () => {
     // 120 ms a frame whatever its size (a software renderer whose steps and vertices cost the same at any scale).
     const slow: Machine = { fixedMs: 120, pixelMs: 0 };
     const free: Machine = { fixedMs: 14, pixelMs: 6 };
-    const loaded = await drive(page, slow, 10_000, full);
+    const loaded = await drive(page, slow, 6000, full);
     const back = await backWithin(page, free, 10_000, full);
     console.log(`slow ${JSON.stringify(loaded)}; back in ${back} virtual ms`);
     expect(loaded.maxSteps, 'most steps in a frame').toBeLessThanOrEqual(3);

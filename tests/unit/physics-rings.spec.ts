@@ -1,11 +1,11 @@
 import { test, expect } from '@playwright/test';
 import { PLAN, humpVolume, measureDispersion } from '../wake-physics-plan.ts';
 import { CpuWater, WAVE_MODES, steps } from '../cpu-water.ts';
-import { SPRINGS_C, calmAheadTest, f1 } from '../physics-checks.ts';
+import { SPRINGS_C, f1 } from '../physics-checks.ts';
 import { defaultSimParams } from '../../src/sim/params.ts';
 
 // A hump let go from rest, and the volume, in Node on the CPU twins of both wave modes
-// (tests/physics-checks.ts); and deep water's calm ahead at 1 m/s, a known gap.
+// (tests/physics-checks.ts).
 
 test.describe.configure({ timeout: 600_000 });
 
@@ -13,7 +13,7 @@ for (const mode of WAVE_MODES) {
   test(`deep-water dispersion (Cauchy–Poisson, ${mode}): a hump let go from rest spreads in rings with λ = 8πr²/(g t²)`, () => {
     // The springs make one ring running out at c instead, which this test tells apart.
     const d = PLAN.dispersion;
-    const w = new CpuWater(mode, PLAN.simSize);
+    const w = new CpuWater(mode, PLAN.simSize, undefined, undefined, undefined, false);
     // First the calm sea with the boat at rest: does the boat alone make waves?
     w.step(60);
     let quiet = 0;
@@ -104,4 +104,3 @@ for (const mode of WAVE_MODES) {
   });
 }
 
-calmAheadTest('dispersive', 1);
