@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { test, expect, noCanvasExpected, problemExpected } from './fixtures.ts';
+import { test, expect, noCanvasExpected } from './fixtures.ts';
 
 type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | null };
 
@@ -190,7 +190,7 @@ test.describe('embedding', () => {
     await page.goto('examples/embed.html'); // a page one folder down from dist/wakefield.js
     await loaded(page, '#left');
     models.length = 0;
-    problemExpected(/404 \(Not Found\) \(.*\/examples\/no-such-boat\.obj\)$/);
+    // The model is fetched in the OBJ worker, whose failed request the page's console does not log.
     const r = await page.evaluate(async () => {
       const lib = (await import(new URL('../wakefield.js', location.href).href)) as typeof import('../../src/index.ts');
       const canvas = document.createElement('canvas');
@@ -232,7 +232,7 @@ test.describe('embedding', () => {
   });
 
   test('a model that 404s or is an HTML page gives a message in the element and an error event', async ({ page }) => {
-    problemExpected(/404 \(Not Found\) \(.*\/models\/missing\.obj\)$/);
+    // The model is fetched in the OBJ worker, whose failed request the page's console does not log.
     await page.goto('examples/csp.html');
     await loaded(page, '#csp');
     for (const [model, words] of [
@@ -491,7 +491,7 @@ test.describe('context loss, the edges', () => {
   test('after a failure, fixing the attribute builds the element again', async ({ page }) => {
     await page.goto('examples/csp.html');
     await loaded(page, '#csp');
-    problemExpected(/404 \(Not Found\) \(.*\/models\/no-such-boat\.obj\)$/);
+    // The model is fetched in the OBJ worker, whose failed request the page's console does not log.
     const r = await page.evaluate(async () => {
       const el = document.getElementById('csp') as El;
       const failed = new Promise<string>((res) => el.addEventListener('error', (e) => res(((e as unknown as CustomEvent).detail as Error).message), { once: true }));
