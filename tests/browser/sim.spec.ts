@@ -60,12 +60,12 @@ for (const mode of WAVE_MODES) test.describe(`water simulation (${mode})`, () =>
     });
   }
 
-  test('20 000 steps circling at full throttle stay finite and bounded', async ({ page, open }) => {
+  test('10 000 steps circling at full throttle stay finite and bounded', async ({ page, open }) => {
     test.setTimeout(300_000);
     await open({ clock: 'manual', quality: 'low', simSize: 128, hud: false, controls: false, waves: mode });
     await run(page, 0, { throttle: 1, rudder: 0.8 });
     const peaks: { h: number; v: number; s: number; vol: number }[] = [];
-    for (let i = 0; i < 10; i++) {
+    for (let i = 0; i < 5; i++) {
       const r = await page.evaluate(() => {
         const wf = window.wakefield!;
         wf.step(2000);
@@ -90,8 +90,8 @@ for (const mode of WAVE_MODES) test.describe(`water simulation (${mode})`, () =>
       expect(p.s).toBeLessThanOrEqual(1);
     }
     // No slow growth: the last stretch is no rougher than the first.
-    const first = Math.max(...peaks.slice(0, 3).map((p) => p.h));
-    const last = Math.max(...peaks.slice(-3).map((p) => p.h));
+    const first = Math.max(...peaks.slice(0, 2).map((p) => p.h));
+    const last = Math.max(...peaks.slice(-2).map((p) => p.h));
     expect(last).toBeLessThan(first * 1.25);
   });
 

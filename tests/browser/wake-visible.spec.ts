@@ -19,7 +19,9 @@ const near = (wind: number): ContrastCase => ({
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 10–60 m behind changes the picture by ≥ 12 grey levels (spread in its wedge)`, async ({ page, open }) => {
     // A known gap: measured 1.8 at wind 0 and 2.6 at wind 5 (docs/wake.md, "Why the wake did
-    // not show").
+    // not show"). Two minutes each here, for a bound not met yet, so it runs on request:
+    // WAKEFIELD_WAKE_VISIBLE=1 npx playwright test tests/browser/wake-visible.spec.ts
+    test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
     test.fail();
     test.setTimeout(600_000);
     await page.setViewportSize({ width: 1280, height: 720 });
