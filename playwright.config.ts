@@ -27,9 +27,7 @@ export default defineConfig({
     toHaveScreenshot: { maxDiffPixelRatio: 0.002, threshold: 0.1, animations: 'disabled' },
   },
   snapshotPathTemplate: '{testDir}/baselines/{testFileName}/{arg}{ext}',
-  // Tests, not files, are shared out, so a long file at the end does not leave a worker idle;
-  // files whose tests share work run theirs in order in one worker (mode: 'default').
-  fullyParallel: true,
+  fullyParallel: false,
   // Two workers, CI too: the Node physics files and the browser files share the two cores (a
   // software-rendered page leaves a core idle much of the time). No test depends on the machine
   // being idle: the real-time tests run the page on a virtual clock.

@@ -6,8 +6,7 @@ import { HOLDS, HULL, SPRINGS_C, calmAheadTest, expectWedge, f1, machDeg, margin
 // Deep water in Node (tests/physics-checks.ts): the page's dispersive step on its CPU twin at
 // 512² (the 'medium' grid), which tests/browser/sim.spec.ts holds the GPU to.
 
-// In order, in one worker: the tests share the file's runs (tests/physics-checks.ts, runFor).
-test.describe.configure({ mode: 'default', timeout: 600_000 });
+test.describe.configure({ timeout: 600_000 });
 
 test('Kelvin: the largest waves lie 19.5° ± 2° from the track at 3 m/s, nearer it at 9 m/s and nearer still at 12; each wake exact linear theory\'s', () => {
   const k = PLAN.kelvin;

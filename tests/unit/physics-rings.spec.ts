@@ -7,8 +7,7 @@ import { defaultSimParams } from '../../src/sim/params.ts';
 // A hump let go from rest, and the volume, in Node on the CPU twins of both wave modes
 // (tests/physics-checks.ts).
 
-// In order, in one worker: the tests share the file's runs (tests/physics-checks.ts, runFor).
-test.describe.configure({ mode: 'default', timeout: 600_000 });
+test.describe.configure({ timeout: 600_000 });
 
 for (const mode of WAVE_MODES) {
   test(`deep-water dispersion (Cauchy–Poisson, ${mode}): a hump let go from rest spreads in rings with λ = 8πr²/(g t²)`, () => {

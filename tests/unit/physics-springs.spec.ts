@@ -6,8 +6,7 @@ import { HULL, MACH_EDGE, MACH_SPEEDS, calmAheadTest, f1, machDeg, marginM, runF
 // The report's springs in Node (tests/physics-checks.ts): the page's spring step on its CPU twin
 // at 512², which tests/browser/sim.spec.ts holds the GPU to.
 
-// In order, in one worker: the tests share the file's runs (tests/physics-checks.ts, runFor).
-test.describe.configure({ mode: 'default', timeout: 600_000 });
+test.describe.configure({ timeout: 600_000 });
 
 test('Mach cone: the springs\' wake ends asin(c/U) from the track at 6, 9 and 12 m/s, its largest waves just inside', () => {
   // The finders checked on the sim's own water, where the answer is known: the springs' front

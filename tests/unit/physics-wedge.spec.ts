@@ -5,8 +5,7 @@ import { calmAheadTest, wedgeTest } from '../physics-checks.ts';
 // Deep water in Node (tests/physics-checks.ts): the wake against exact linear theory at 2 and
 // 6 m/s, and calm ahead at 2 m/s, on the dispersive step's CPU twin at 512².
 
-// In order, in one worker: the tests share the file's runs (tests/physics-checks.ts, runFor).
-test.describe.configure({ mode: 'default', timeout: 600_000 });
+test.describe.configure({ timeout: 600_000 });
 
 for (const U of PLAN.wedge.speeds) wedgeTest(U);
 calmAheadTest('dispersive', 2);
