@@ -45,11 +45,19 @@ export class CpuWater {
   private readonly now: HullPose = { x: 0, z: 0, headingRad: 0 };
   private readonly prev: HullPose = { x: 0, z: 0, headingRad: 0 };
 
-  /** `boat` may be another room's (a World's), which then moves it; `water()` only forces the water. */
-  constructor(readonly mode: WaveMode, size: number, readonly hull: HullShape = PAGE_HULL, params?: Partial<SimParams>, readonly boat = new Boat(), whiteWater = true) {
-    this.p = { ...defaultSimParams(size), ...params };
-    // The deep-water twin may leave its spray out: the physics tests read only the waves.
-    this.sim = mode === 'springs' ? new ReferenceSim(this.p) : new SpectralReference(this.p, whiteWater);
+  readonly hull: HullShape;
+  readonly boat: Boat;
+
+  /**
+   * `boat` may be another room's (a World's), which then moves it; `water()` only forces the
+   * water. `whiteWater: false` leaves the deep-water twin's spray out (the physics tests read
+   * only the waves).
+   */
+  constructor(readonly mode: WaveMode, size: number, o: { hull?: HullShape; params?: Partial<SimParams>; boat?: Boat; whiteWater?: boolean } = {}) {
+    this.hull = o.hull ?? PAGE_HULL;
+    this.boat = o.boat ?? new Boat();
+    this.p = { ...defaultSimParams(size), ...o.params };
+    this.sim = mode === 'springs' ? new ReferenceSim(this.p) : new SpectralReference(this.p, o.whiteWater ?? true);
     this.domain = new Domain(size, this.p.cellSizeM);
     this.domain.reset(0, 0);
   }

@@ -59,7 +59,7 @@ export function runFor(mode: WaveMode, U: number, check: Check): Read {
   if (!reads) {
     const checks = NEEDS[mode].filter(([, speeds]) => speeds.includes(U)).map(([c]) => c);
     const holds = [...new Set(checks.map((c) => HOLDS[c](U)))].sort((a, b) => a - b);
-    const water = new CpuWater(mode, PLAN.simSize, undefined, undefined, undefined, false);
+    const water = new CpuWater(mode, PLAN.simSize, { whiteWater: false });
     const got = water.drive(U, PLAN.rampS, holds);
     reads = new Map(checks.map((c) => [c, got[holds.indexOf(HOLDS[c](U))]!]));
     runs.set(key, reads);

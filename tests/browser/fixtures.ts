@@ -265,3 +265,27 @@ export async function readWater(page: Page): Promise<WaterRead> {
   };
   return { field: { size: r.size, cellSizeM: r.cellSizeM, originX: r.originX, originZ: r.originZ, height: f32(r.height), velocity: f32(r.velocity), spray: f32(r.spray) }, boat: r.boat };
 }
+
+/** A drawing buffer's pixels as RGBA bytes, its width and height. */
+export interface DrawnPixels { w: number; h: number; data: number[] }
+
+/**
+ * The page's canvas's drawing buffer at its own size: drawn again (step(0) runs no step) and read
+ * in the same task. A screenshot would be the canvas scaled to its CSS size, which blends
+ * neighbouring codes (the debug views' position encoding).
+ */
+export async function drawnPixels(page: Page): Promise<DrawnPixels> {
+  return page.evaluate(async () => {
+    window.wakefield!.step(0);
+    const url = document.querySelector('canvas')!.toDataURL('image/png');
+    const img = new Image();
+    img.src = url;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d')!;
+    g.drawImage(img, 0, 0);
+    return { w: img.width, h: img.height, data: Array.from(g.getImageData(0, 0, img.width, img.height).data) };
+  });
+}

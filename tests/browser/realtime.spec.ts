@@ -20,6 +20,9 @@ interface Machine {
   pixelMs: number;
 }
 
+/** A frame's length on `machine` at render scale `scale`, in the fake clock's whole milliseconds. */
+const frameMsOn = (machine: Machine, scale: number, fullScale: number): number => Math.round(machine.fixedMs + machine.pixelMs * (scale / fullScale) ** 2);
+
 interface Window_ {
   frames: number;
   fps: number;
@@ -41,9 +44,9 @@ async function drive(page: Page, machine: Machine, ms: number, fullScale: number
   let s = await page.evaluate(() => window.wakefield!.stats);
   const start = s.frames;
   while (t < ms) {
-    const frameMs = machine.fixedMs + machine.pixelMs * (s.renderScale / fullScale) ** 2;
-    await page.clock.fastForward(Math.round(frameMs));
-    t += Math.round(frameMs);
+    const frameMs = frameMsOn(machine, s.renderScale, fullScale);
+    await page.clock.fastForward(frameMs);
+    t += frameMs;
     s = await page.evaluate(() => window.wakefield!.stats);
     frames = s.frames - start;
     steps += s.stepsLastFrame;
@@ -60,7 +63,7 @@ async function backWithin(page: Page, machine: Machine, ms: number, fullScale: n
   while (t <= ms) {
     const s = await page.evaluate(() => window.wakefield!.stats);
     if (s.renderScale === fullScale && s.timeScale === 1) return t;
-    const frameMs = Math.round(machine.fixedMs + machine.pixelMs * (s.renderScale / fullScale) ** 2);
+    const frameMs = frameMsOn(machine, s.renderScale, fullScale);
     await page.clock.fastForward(frameMs);
     t += frameMs;
   }

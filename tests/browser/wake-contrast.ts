@@ -1,4 +1,5 @@
 import type { Page } from '@playwright/test';
+import { drawnPixels, type DrawnPixels } from './fixtures.ts';
 
 /**
  * How much the simulated wake changes the picture: the frame as drawn, then the same frame with
@@ -41,23 +42,6 @@ export interface ContrastResult {
   spreadWithout: number;
 }
 
-interface Pixels { w: number; h: number; data: number[] }
-
-async function pixels(page: Page): Promise<Pixels> {
-  return page.evaluate(async () => {
-    window.wakefield!.step(0);
-    const url = document.querySelector('canvas')!.toDataURL('image/png');
-    const img = new Image();
-    img.src = url;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d')!;
-    g.drawImage(img, 0, 0);
-    return { w: img.width, h: img.height, data: Array.from(g.getImageData(0, 0, img.width, img.height).data) };
-  });
-}
 
 /** Runs the drive; returns the boat at its end. */
 async function drive(page: Page, c: ContrastCase, atRest: boolean): Promise<{ x: number; z: number; headingRad: number; speedMps: number }> {
@@ -94,16 +78,16 @@ function std(v: number[]): number {
 
 export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Promise<ContrastResult> {
   const base = { clock: 'manual', quality: c.quality ?? 'low', hud: false, controls: false, wind: c.wind, seed: 1 };
-  const run = async (debug: string | null): Promise<{ px: Pixels; boat: { x: number; z: number; headingRad: number; speedMps: number } }> => {
+  const run = async (debug: string | null): Promise<{ px: DrawnPixels; boat: { x: number; z: number; headingRad: number; speedMps: number } }> => {
     await open(debug ? { ...base, debug } : base);
     const boat = await drive(page, c, false);
-    return { px: await pixels(page), boat };
+    return { px: await drawnPixels(page), boat };
   };
   const xz = (await run('surface-xz')).px;
   const y = (await run('surface-y')).px;
   const main = await run(null);
   const boat = main.boat;
-  let without: Pixels;
+  let without: DrawnPixels;
   if (c.reference === 'clear') {
     await page.evaluate(() => {
       const wf = window.wakefield!;
@@ -113,12 +97,12 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
       w.spray.fill(0);
       wf.writeWater(w);
     });
-    without = await pixels(page);
+    without = await drawnPixels(page);
   } else {
     await open(base);
     await drive(page, c, true);
     await place(page, c, boat);
-    without = await pixels(page);
+    without = await drawnPixels(page);
   }
   const unpack = (hi: number, lo: number): number => (hi * 256 + lo) / 65535;
   const unwrap = (v: number, ref: number): number => v + 256 * Math.round((ref - v) / 256);

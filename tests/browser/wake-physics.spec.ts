@@ -33,7 +33,7 @@ test('Kelvin end to end: at 3 m/s the GPU\'s wake lies at 19.5° ± 2°, and is 
   await page.evaluate(([u, t]) => window.wakefield!.setBoat({ speedMps: u, throttle: t }), [U, holdThrottle(U)] as const);
   for (let left = steps(hold); left > 0; left -= 600) await page.evaluate((k) => window.wakefield!.step(k), Math.min(600, left));
   const { field, boat } = await readWater(page);
-  const twin = new CpuWater('dispersive', e.simSize, undefined, undefined, undefined, false).drive(U, PLAN.rampS, [hold])[0]!;
+  const twin = new CpuWater('dispersive', e.simSize, { whiteWater: false }).drive(U, PLAN.rampS, [hold])[0]!;
   const exact = dispersiveReference(U, HULL);
   const margin = marginM(e.simSize);
   const angle = W.largestAmplitudeAngle(field, boat, { fromM: e.fromM, toM: e.toM, apexAheadM: -HULL.halfLengthM, windowM: kelvinWindowM(U), maxAngleDeg: 60, marginM: margin });

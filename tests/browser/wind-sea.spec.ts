@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { test, expect, expectReady } from './fixtures.ts';
+import { test, expect, expectReady, drawnPixels } from './fixtures.ts';
 
 // The wind sea on the page: wind 0 flat, seaHeightAt against the drawn surface, and the
 // pictures. Its statistics against Pierson–Moskowitz are unit-tested on the same CPU fields
@@ -28,27 +28,6 @@ test('wind 0 is a flat sea away from the wake (σ < 1 mm)', async ({ page, open 
   expect(sigma).toBeLessThan(1e-3);
 });
 
-/** The canvas's pixels as RGBA bytes. */
-/**
- * The drawing buffer's pixels as RGBA bytes, at its own size: drawn again (step(0) runs no step)
- * and read in the same task. A screenshot would be the canvas scaled to its CSS size, which
- * blends neighbouring codes.
- */
-async function pixels(page: Page): Promise<{ w: number; h: number; data: number[] }> {
-  return page.evaluate(async () => {
-    window.wakefield!.step(0);
-    const url = document.querySelector('canvas')!.toDataURL('image/png');
-    const img = new Image();
-    img.src = url;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d')!;
-    g.drawImage(img, 0, 0);
-    return { w: img.width, h: img.height, data: Array.from(g.getImageData(0, 0, img.width, img.height).data) };
-  });
-}
 
 test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near a low camera, wind 8 and a spreading wake, within 2 cm', async ({ page, open }) => {
   test.setTimeout(240_000);
@@ -68,11 +47,11 @@ test('seaHeightAt is the drawn surface: the drawn positions under 20 pixels near
   await open({ ...base, debug: 'surface-xz' });
   await expectReady(page);
   await run(page, script);
-  const xz = await pixels(page);
+  const xz = await drawnPixels(page);
   await open({ ...base, debug: 'surface-y' });
   await expectReady(page);
   await run(page, script);
-  const y = await pixels(page);
+  const y = await drawnPixels(page);
   const boat = await run(page, (wf) => wf.boat);
   const points: { x: number; z: number; y: number }[] = [];
   const unpack = (hi: number, lo: number) => (hi * 256 + lo) / 65535;

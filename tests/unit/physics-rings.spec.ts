@@ -13,7 +13,7 @@ for (const mode of WAVE_MODES) {
   test(`deep-water dispersion (Cauchy–Poisson, ${mode}): a hump let go from rest spreads in rings with λ = 8πr²/(g t²)`, () => {
     // The springs make one ring running out at c instead, which this test tells apart.
     const d = PLAN.dispersion;
-    const w = new CpuWater(mode, PLAN.simSize, undefined, undefined, undefined, false);
+    const w = new CpuWater(mode, PLAN.simSize, { whiteWater: false });
     // First the calm sea with the boat at rest: does the boat alone make waves?
     w.step(60);
     let quiet = 0;

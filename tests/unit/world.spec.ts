@@ -174,7 +174,7 @@ test.describe('the world', () => {
   test('wind 0, 8 m/s: after a full circle the boat runs into its own wake and its pitch shows it (> 1° peak to peak within 3 s)', () => {
     // The page at 'low': the dispersive sim at 256², stepped between the world's two halves.
     const w = new World();
-    const water = new CpuWater('dispersive', 256, undefined, undefined, w.boat, false);
+    const water = new CpuWater('dispersive', 256, { boat: w.boat, whiteWater: false });
     const input = createInputState();
     const wake: WaterSampler = {
       heights(xs, zs, n, out) {
