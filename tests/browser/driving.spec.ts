@@ -3,12 +3,16 @@ import { test, expect, expectReady } from './fixtures.ts';
 // Real input events (Playwright keyboard, mouse and touch); the manual clock advances the
 // fixed steps that read the input state.
 
+// The page these tests drive: the wave mode is not what they test, and the springs' first frame
+// costs a fraction of the dispersive step's under the software renderer (docs/testing.md).
+const INPUT_PAGE = { clock: 'manual', quality: 'low', simSize: 128, waves: 'springs' } as const;
+
 const boat = (page: import('@playwright/test').Page) => page.evaluate(() => window.wakefield!.boat);
 const step = (page: import('@playwright/test').Page, n: number) => page.evaluate((n) => window.wakefield!.step(n), n);
 
 test.describe('driving', () => {
   test.beforeEach(async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await open(INPUT_PAGE);
     await expectReady(page);
     await page.locator('canvas').focus();
   });
@@ -162,7 +166,7 @@ test.describe('touch', () => {
   test.use({ hasTouch: true, isMobile: true, viewport: { width: 400, height: 300 } });
 
   test('on-screen throttle and rudder drive the boat; a drag looks around', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await open(INPUT_PAGE);
     await expectReady(page);
     await expect(page.locator('.wf-touch')).toHaveCount(1);
     const tracks = page.locator('.wf-touch > div');
@@ -197,7 +201,7 @@ test.describe('touch', () => {
   });
 
   test('the lever shows the throttle set some other way (the keys, setBoat)', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await open(INPUT_PAGE);
     await expectReady(page);
     const knobTop = () => page.locator('.wf-touch > div').nth(0).locator('div').evaluate((k) => (k as HTMLElement).offsetTop);
     await step(page, 1);
@@ -225,7 +229,7 @@ test.describe('touch buttons', () => {
   const box = async (page: import('@playwright/test').Page, sel: string) => (await page.locator(sel).first().boundingBox({ timeout: 5_000 }))!;
 
   test.beforeEach(async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 128 });
+    await open(INPUT_PAGE);
     await expectReady(page);
     await page.locator('canvas').focus();
     await step(page, 1);

@@ -8,6 +8,8 @@ import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
 // by rendering its graph offline (src/audio/synth.ts on an OfflineAudioContext, fed the engine
 // states src/audio/engine.ts makes) and watched on the page (no context before a gesture or
 // with sound=off; suspended with the page hidden; closed by destroy()). Figures are logged.
+// The pages run the springs: the wave mode is not what these test, and the springs' first frame
+// costs a fraction of the dispersive step's under the software renderer (docs/testing.md).
 
 const G = GRAVITY_MPS2;
 type WF = NonNullable<Window['wakefield']>;
@@ -35,7 +37,7 @@ function significantHeight(wf: WF): number {
 test.describe('settings panel', () => {
   test('wind 5 → 12 by clicks: the sea follows 0.21·U²/g, the URL follows, the boat and the wake survive; a reload keeps it', async ({ page, open }) => {
     test.setTimeout(300_000);
-    await open({ clock: 'manual', quality: 'low', simSize: 64, wind: 5, seed: 3 });
+    await open({ clock: 'manual', quality: 'low', simSize: 64, waves: 'springs', wind: 5, seed: 3 });
     await expectReady(page);
     const before = await run(page, (wf) => {
       wf.setBoat({ throttle: 1 });
@@ -96,7 +98,7 @@ test.describe('settings panel', () => {
   });
 
   test('closed, the panel takes no keys from the boat; with hud=false there is none', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', simSize: 64 });
+    await open({ clock: 'manual', quality: 'low', simSize: 64, waves: 'springs' });
     await expectReady(page);
     await page.locator('canvas').focus();
     await page.keyboard.down('KeyW');
@@ -108,7 +110,7 @@ test.describe('settings panel', () => {
     expect(b.throttle).toBeGreaterThan(0.3);
     expect(b.rudder).toBeLessThan(-0.5);
     await expect(page.locator('.wf-help')).toContainText('settings');
-    await open({ clock: 'manual', quality: 'low', simSize: 64, hud: false });
+    await open({ clock: 'manual', quality: 'low', simSize: 64, waves: 'springs', hud: false });
     await expectReady(page);
     await page.locator('canvas').focus();
     await page.keyboard.press('KeyO');
@@ -130,7 +132,7 @@ test.describe('gamepad', () => {
   test('the pad turns and drives the boat exactly as the keys do; the dead zone holds the rudder at 0; the help shows the pad', async ({ page, open }) => {
     test.setTimeout(240_000);
     await page.addInitScript(fakeGamepad);
-    const opts = { clock: 'manual', quality: 'low', simSize: 64 };
+    const opts = { clock: 'manual', quality: 'low', simSize: 64, waves: 'springs' };
     // Full tilt left and the right trigger, then full right alone, then a stick at rest.
     const phases = [90, 45, 60];
     await open(opts);
@@ -318,19 +320,19 @@ test.describe('sound', () => {
       };
     });
     const made = () => page.evaluate(() => (window as unknown as { audioMade: number }).audioMade);
-    await open({ clock: 'manual', quality: 'low', simSize: 64 });
+    await open({ clock: 'manual', quality: 'low', simSize: 64, waves: 'springs' });
     await expectReady(page);
     expect(await run(page, (wf) => [wf.options.sound, wf.sound.state])).toEqual(['off', 'off']);
     await page.locator('canvas').click();
     expect(await made()).toBe(0);
 
-    await open({ clock: 'manual', quality: 'low', simSize: 64, sound: 'off' });
+    await open({ clock: 'manual', quality: 'low', simSize: 64, waves: 'springs', sound: 'off' });
     await page.locator('canvas').click();
     await page.keyboard.press('KeyW');
     expect(await made()).toBe(0);
     expect(await run(page, (wf) => wf.sound.state)).toBe('off');
 
-    await open({ clock: 'manual', quality: 'low', simSize: 64, sound: 'on' });
+    await open({ clock: 'manual', quality: 'low', simSize: 64, waves: 'springs', sound: 'on' });
     await expectReady(page);
     await run(page, (wf) => wf.step(10));
     expect(await run(page, (wf) => [wf.sound.state, wf.sound.context === null])).toEqual(['waiting', true]);

@@ -60,7 +60,7 @@ test.describe('models that parse but cannot float', () => {
 
 test.describe('values that are finite but absurd', () => {
   test('setBoat and setCamera refuse values outside their ranges, all or nothing, naming the field', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', hud: false });
+    await open({ clock: 'manual', quality: 'low', hud: false, waves: 'springs' });
     await expectReady(page);
     const r = await page.evaluate(() => {
       const wf = window.wakefield!;
@@ -149,7 +149,7 @@ test.describe('values that are finite but absurd', () => {
   });
 
   test('a null canvas, or one holding another kind of context, is named as the problem', async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'low', hud: false });
+    await open({ clock: 'manual', quality: 'low', hud: false, waves: 'springs' });
     await expectReady(page);
     const r = await page.evaluate(() => {
       const Ctor = window.wakefield!.constructor as new (c: unknown, o?: unknown) => { destroy(): void };
