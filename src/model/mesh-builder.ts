@@ -47,7 +47,9 @@ export function buildMeshSteps(
  * normal indices (found through a hash table keyed on them), so a shared vertex is stored, and
  * shaded, once. A corner whose normal comes from its own face (a zero-length `vn`, or smoothed
  * normals that cancel out) gets a vertex of its own: the same indices then mean a different
- * normal on each face. Ranges never share: their normals are smoothed apart.
+ * normal on each face. A later range reuses an earlier range's vertex only where it is the same
+ * vertex (same indices and the same normal): ranges' normals are smoothed apart, so they often
+ * differ, but a file of many parts on shared vertices with given normals stores each once.
  */
 class MeshBuilder {
   private readonly pos: Float32Array;
@@ -58,18 +60,21 @@ class MeshBuilder {
   private readonly faceCount: number;
   /** Per position: the summed area vectors of the current range's faces using it. */
   private readonly acc: Float64Array;
-  private readonly out: Float32Array;
+  private out: Float32Array;
   private vertexCount = 0;
   private readonly indices: Uint32Array;
   private indexCount = 0;
-  /** Per vertex: the indices it was made from (position, uv, normal). */
-  private readonly keys: Int32Array;
+  /** Per vertex: the indices it was made from (position, uv, normal); -1 for one never shared. */
+  private keys: Int32Array;
+  /** Vertices `out` and `keys` have room for; at most one per corner. */
+  private capacity: number;
+  private readonly cornerCount: number;
   /**
    * Open addressing with linear probing; a slot holds a vertex id or -1, and each distinct
    * (position, uv, normal) at most once: the latest vertex made from it.
    */
-  private readonly table: Int32Array;
-  private readonly mask: number;
+  private table: Int32Array;
+  private mask: number;
   /** Vertices below this id belong to earlier ranges and are never reused. */
   private rangeFirstVertex = 0;
   /** The vertex of each corner of the face being written. */
@@ -99,13 +104,17 @@ class MeshBuilder {
     let tris = 0;
     for (let f = 0; f < this.faceCount; f++) tris += this.faces[3 * f + 1] - 2;
     this.indices = new Uint32Array(3 * tris);
-    // At most one vertex per corner; a table at most half full keeps the probes short.
-    this.out = new Float32Array(8 * cornerCount);
-    this.keys = new Int32Array(3 * cornerCount);
-    let size = 16;
-    while (size < 2 * cornerCount) size *= 2;
-    this.table = new Int32Array(size).fill(-1);
-    this.mask = size - 1;
+    // At most one vertex per corner, but most files share: room for about one per position to
+    // start with, grown as needed. Allocated at one per corner, a file of a few shared vertices
+    // and many faces made tens of megabytes it never used, and the collections they caused
+    // cost more than the reading.
+    this.cornerCount = cornerCount;
+    this.capacity = Math.min(cornerCount, Math.ceil(1.25 * (pos.length / 3)) + 1024);
+    this.out = new Float32Array(8 * this.capacity);
+    this.keys = new Int32Array(3 * this.capacity);
+    this.table = new Int32Array(0);
+    this.mask = 0;
+    this.rehash();
   }
 
   *write(file: string, ranges: RangeTable, order: Int32Array): Generator<void, MeshData, void> {
@@ -126,12 +135,10 @@ class MeshBuilder {
     const groups = new Int32Array(4 * rangeCount);
     let groupCount = 0;
     const names = ranges.names.names;
-    // Per name: min x y z, max x y z of its ranges; min > max for a name without faces.
-    const nameBoxes = new Float64Array(6 * names.length);
-    for (let k = 0; k < nameBoxes.length; k += 6) {
-      nameBoxes[k] = nameBoxes[k + 1] = nameBoxes[k + 2] = Infinity;
-      nameBoxes[k + 3] = nameBoxes[k + 4] = nameBoxes[k + 5] = -Infinity;
-    }
+    // Per name: min x y z, max x y z of its ranges, NaN for a name without faces (the first
+    // range's box is taken whole: no comparison with NaN holds). Single floats hold the
+    // positions' own values exactly.
+    const nameBoxes = new Float32Array(6 * names.length).fill(NaN);
     const all = new Float64Array([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
     const box = this.box;
     // Faces written since the last pause, counting the smoothing passes.
@@ -169,8 +176,8 @@ class MeshBuilder {
       groups[o + 3] = this.indexCount - first;
       const nb = 6 * name;
       for (let j = 0; j < 3; j++) {
-        if (box[j] < nameBoxes[nb + j]) nameBoxes[nb + j] = box[j];
-        if (box[j + 3] > nameBoxes[nb + j + 3]) nameBoxes[nb + j + 3] = box[j + 3];
+        if (!(box[j] >= nameBoxes[nb + j])) nameBoxes[nb + j] = box[j];
+        if (!(box[j + 3] <= nameBoxes[nb + j + 3])) nameBoxes[nb + j + 3] = box[j + 3];
         if (box[j] < all[j]) all[j] = box[j];
         if (box[j + 3] > all[j + 3]) all[j + 3] = box[j + 3];
       }
@@ -318,45 +325,46 @@ class MeshBuilder {
     if (shared) {
       const keys = this.keys;
       const table = this.table;
-      let h = Math.imul(p, 0x9e3779b1) ^ Math.imul(t + 2, 0x85ebca77) ^ Math.imul(q + 2, 0xc2b2ae3d);
-      h ^= h >>> 16;
-      h = Math.imul(h, 0x7feb352d);
-      h ^= h >>> 15;
-      slot = h & this.mask;
+      slot = this.hash(p, t, q);
       for (let v = table[slot]; v >= 0; v = table[slot]) {
         if (keys[3 * v] === p && keys[3 * v + 1] === t && keys[3 * v + 2] === q) {
           if (v >= this.rangeFirstVertex) return v;
-          // An earlier range's vertex with these indices is never reused again: the new one
-          // takes its slot. Kept, every range sharing the same indices (many one-face groups
-          // on the same vertices) lengthened one probe chain, and the time grew as its square.
+          // An earlier range's vertex: the same position and uv, so it is this corner's vertex
+          // too where its normal is the same (an explicit vn, or smoothing that came out alike).
+          // Otherwise the new vertex takes its slot and the old one is never found again: kept,
+          // every range on the same indices would lengthen one probe chain (many one-face
+          // groups on the same vertices), and the time would grow as its square.
+          const n = 8 * v + 3;
+          const out = this.out;
+          if (out[n] === Math.fround(ux) && out[n + 1] === Math.fround(uy) && out[n + 2] === Math.fround(uz)) {
+            this.grow(p);
+            return v;
+          }
           break;
         }
         slot = (slot + 1) & this.mask;
       }
     }
-    const v = this.vertexCount++;
-    if (slot >= 0) {
-      this.table[slot] = v;
-      this.keys[3 * v] = p;
-      this.keys[3 * v + 1] = t;
-      this.keys[3 * v + 2] = q;
+    if (this.vertexCount === this.capacity) {
+      this.enlarge();
+      // The table was made again: find the new vertex's slot in it.
+      if (slot >= 0) {
+        slot = this.hash(p, t, q);
+        while (this.table[slot] >= 0) slot = (slot + 1) & this.mask;
+      }
     }
+    const v = this.vertexCount++;
+    this.keys[3 * v] = slot >= 0 ? p : -1;
+    this.keys[3 * v + 1] = t;
+    this.keys[3 * v + 2] = q;
+    if (slot >= 0) this.table[slot] = v;
     const pos = this.pos;
     const out = this.out;
-    const box = this.box;
     const o = 8 * v;
-    const x = pos[3 * p];
-    const y = pos[3 * p + 1];
-    const z = pos[3 * p + 2];
-    out[o] = x;
-    out[o + 1] = y;
-    out[o + 2] = z;
-    if (x < box[0]) box[0] = x;
-    if (y < box[1]) box[1] = y;
-    if (z < box[2]) box[2] = z;
-    if (x > box[3]) box[3] = x;
-    if (y > box[4]) box[4] = y;
-    if (z > box[5]) box[5] = z;
+    out[o] = pos[3 * p];
+    out[o + 1] = pos[3 * p + 1];
+    out[o + 2] = pos[3 * p + 2];
+    this.grow(p);
     out[o + 3] = ux;
     out[o + 4] = uy;
     out[o + 5] = uz;
@@ -365,5 +373,63 @@ class MeshBuilder {
       out[o + 7] = this.uv[2 * t + 1];
     }
     return v;
+  }
+
+  /** The first slot to probe for the indices (p, t, q). */
+  private hash(p: number, t: number, q: number): number {
+    let h = Math.imul(p, 0x9e3779b1) ^ Math.imul(t + 2, 0x85ebca77) ^ Math.imul(q + 2, 0xc2b2ae3d);
+    h ^= h >>> 16;
+    h = Math.imul(h, 0x7feb352d);
+    h ^= h >>> 15;
+    return h & this.mask;
+  }
+
+  /** Twice the room for vertices (never more than one per corner), and the table to match. */
+  private enlarge(): void {
+    this.capacity = Math.min(this.cornerCount, 2 * this.capacity);
+    const out = new Float32Array(8 * this.capacity);
+    out.set(this.out);
+    this.out = out;
+    const keys = new Int32Array(3 * this.capacity);
+    keys.set(this.keys);
+    this.keys = keys;
+    this.rehash();
+  }
+
+  /**
+   * Makes the table at most half full for {@link capacity} vertices and enters the vertices made
+   * so far, the latest of each indices winning, as they did when they were made.
+   */
+  private rehash(): void {
+    let size = 16;
+    while (size < 2 * this.capacity) size *= 2;
+    const table = (this.table = new Int32Array(size).fill(-1));
+    this.mask = size - 1;
+    const keys = this.keys;
+    for (let v = 0; v < this.vertexCount; v++) {
+      const p = keys[3 * v];
+      if (p < 0) continue;
+      let slot = this.hash(p, keys[3 * v + 1], keys[3 * v + 2]);
+      for (let u = table[slot]; u >= 0; u = table[slot]) {
+        if (keys[3 * u] === p && keys[3 * u + 1] === keys[3 * v + 1] && keys[3 * u + 2] === keys[3 * v + 2]) break;
+        slot = (slot + 1) & this.mask;
+      }
+      table[slot] = v;
+    }
+  }
+
+  /** Widens the current range's box to position p. */
+  private grow(p: number): void {
+    const pos = this.pos;
+    const box = this.box;
+    const x = pos[3 * p];
+    const y = pos[3 * p + 1];
+    const z = pos[3 * p + 2];
+    if (x < box[0]) box[0] = x;
+    if (y < box[1]) box[1] = y;
+    if (z < box[2]) box[2] = z;
+    if (x > box[3]) box[3] = x;
+    if (y > box[4]) box[4] = y;
+    if (z > box[5]) box[5] = z;
   }
 }

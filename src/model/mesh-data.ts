@@ -17,8 +17,8 @@ export interface MeshData {
   materials: string[];
   /** Per output range: name number, material number (-1 for none), first index, index count. */
   groups: Int32Array;
-  /** Per name: min x y z, max x y z of its drawn positions; min > max for a name never drawn. */
-  nameBoxes: Float64Array;
+  /** Per name: min x y z, max x y z of its drawn positions; NaN for a name never drawn. */
+  nameBoxes: Float32Array;
   /** Min x y z, max x y z of every drawn position. */
   bounds: Float64Array;
 }

@@ -7,10 +7,12 @@
 export class NameTable {
   /** The strings, by number. */
   readonly names: string[] = [];
-  /** Open addressing with linear probing: number + 1 per slot, 0 when empty; at most half full. */
-  private slots = new Int32Array(64);
-  /** Per number: the string's hash, so growing the table reads no string again. */
-  private hashes = new Int32Array(32);
+  /**
+   * Open addressing with linear probing, at most half full: per slot, number + 1 (0 when empty)
+   * and the string's hash beside it, so a probe reads one place in memory, not three; with
+   * hundreds of thousands of names the table is far bigger than the caches.
+   */
+  private slots = new Int32Array(2 * 64);
   /** The slot {@link probe} stopped at: the string's, or the empty one where it would go. */
   private slot = 0;
 
@@ -21,14 +23,9 @@ export class NameTable {
     if (found >= 0) return found;
     const id = this.names.length;
     this.names.push(s.slice(a, b));
-    if (id === this.hashes.length) {
-      const grown = new Int32Array(2 * id);
-      grown.set(this.hashes);
-      this.hashes = grown;
-    }
-    this.hashes[id] = h;
-    this.slots[this.slot] = id + 1;
-    if (2 * this.names.length > this.slots.length) this.grow();
+    this.slots[2 * this.slot] = id + 1;
+    this.slots[2 * this.slot + 1] = h;
+    if (4 * this.names.length > this.slots.length) this.grow();
     return id;
   }
 
@@ -39,24 +36,28 @@ export class NameTable {
 
   private probe(s: string, a: number, b: number, h: number): number {
     const len = b - a;
-    const { names, slots, hashes } = this;
-    const mask = slots.length - 1;
+    const { names, slots } = this;
+    const mask = (slots.length >> 1) - 1;
     let slot = h & mask;
-    for (let e = slots[slot]; e !== 0; e = slots[slot]) {
-      if (hashes[e - 1] === h && names[e - 1].length === len && s.startsWith(names[e - 1], a)) return e - 1;
+    for (let e = slots[2 * slot]; e !== 0; e = slots[2 * slot]) {
+      if (slots[2 * slot + 1] === h && names[e - 1].length === len && s.startsWith(names[e - 1], a)) return e - 1;
       slot = (slot + 1) & mask;
     }
     this.slot = slot;
     return -1;
   }
 
+  /** Twice the slots; the old table is read in order, so only the writes land at random. */
   private grow(): void {
-    const slots = new Int32Array(2 * this.slots.length);
-    const mask = slots.length - 1;
-    for (let k = 0; k < this.names.length; k++) {
-      let j = this.hashes[k] & mask;
-      while (slots[j] !== 0) j = (j + 1) & mask;
-      slots[j] = k + 1;
+    const old = this.slots;
+    const slots = new Int32Array(2 * old.length);
+    const mask = (slots.length >> 1) - 1;
+    for (let k = 0; k < old.length; k += 2) {
+      if (old[k] === 0) continue;
+      let j = old[k + 1] & mask;
+      while (slots[2 * j] !== 0) j = (j + 1) & mask;
+      slots[2 * j] = old[k];
+      slots[2 * j + 1] = old[k + 1];
     }
     this.slots = slots;
   }

@@ -41,7 +41,8 @@ export interface ObjMesh {
   /**
    * The distinct vertices, interleaved, 8 floats each: position x y z, unit normal x y z,
    * texture u v (stride 32 bytes: position at byte 0, normal at 12, uv at 24). Face corners of
-   * the same group and material with the same position, uv and normal indices share one.
+   * the same group and material with the same position, uv and normal indices share one; corners
+   * of other groups share it too where their normal is the same.
    */
   vertices: Float32Array;
   /** `vertices.length / 8`. */

@@ -29,12 +29,13 @@ function ratio(label: string, [many, one]: number[]): number {
 test.describe('reading at scale', () => {
   test.describe.configure({ timeout: 300_000 });
 
-  // Known gap: the aim is 3×, not met reliably. On shared vertices each one-face group writes
-  // three vertices of its own where one group writes three in all, and that output (and its
-  // memory) costs 2.3–4.5× on this machine, once 10×, run to run. The bound here (12×) still
-  // catches a return of the quadratic cost, which was 200× at 100 000 groups.
-  const GAP_RATIO = 12;
-  const bound = (n: number) => (n > 0 ? GAP_RATIO : 3);
+  // 3× for one-face groups: each group's vertices are the earlier groups' (the same indices and
+  // normal), so what is written is what one group writes, and the rest is a name and a range
+  // each (1.7–2.2× measured on this machine). Objects and material switches have more per
+  // range (an o line takes the rest of its line; a usemtl splits a group into two ranges):
+  // 2.7× and 3.5× measured, bounded at 6×. A quadratic cost was 200× at 100 000 groups.
+  const GROUPS_RATIO = 3;
+  const GAP_RATIO = 6;
 
   test('300 000 one-face groups read in at most 2 s', () => {
     const [ms] = bestTimes([manyGroups(300_000, false)]);
@@ -43,7 +44,7 @@ test.describe('reading at scale', () => {
   });
 
   for (const n of [30_000, 100_000, 300_000]) {
-    test(`${n} one-face groups: at most ${bound(n)}× the same faces in one group`, () => {
+    test(`${n} one-face groups: at most ${GROUPS_RATIO}× the same faces in one group`, () => {
       const many = manyGroups(n, false);
       const one = manyGroups(n, true);
       const mesh = parseObj(many);
@@ -51,11 +52,11 @@ test.describe('reading at scale', () => {
       expect(mesh.groups[n - 1]).toEqual({ name: `part${n - 1}`, first: 3 * (n - 1), count: 3 });
       expect(mesh.groupBounds(`part${n >> 1}`)).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
       const times = bestTimes([many, one]);
-      expect(ratio(`${n} groups`, times)).toBeLessThanOrEqual(bound(n));
+      expect(ratio(`${n} groups`, times)).toBeLessThanOrEqual(GROUPS_RATIO);
     });
   }
 
-  test(`300 000 one-face objects (o): at most ${GAP_RATIO}× one group (the known gap above)`, () => {
+  test(`300 000 one-face objects (o): at most ${GAP_RATIO}× one group`, () => {
     const times = bestTimes([manyGroups(300_000, false, 'o'), manyGroups(300_000, true, 'o')]);
     expect(ratio('300 000 objects', times)).toBeLessThanOrEqual(GAP_RATIO);
   });
@@ -74,9 +75,8 @@ test.describe('reading at scale', () => {
     expect(ratio('10⁶ identical g', bestTimes([same, one.join('\n')], 2))).toBeLessThanOrEqual(3);
   });
 
-  test(`10⁵ alternating usemtl with o: at most ${GAP_RATIO}× one group (the known gap above), one range per object and material`, () => {
-    // 200 000 ranges of one face each against one range: 4–11× measured, the same per-range
-    // output cost as above.
+  test(`10⁵ alternating usemtl with o: at most ${GAP_RATIO}× one group, one range per object and material`, () => {
+    // 200 000 ranges of one face each against one range.
     const head = ['v 0 0 0', 'v 1 0 0', 'v 0 1 0'];
     const alternating = [...head];
     const one = [...head, 'o part'];

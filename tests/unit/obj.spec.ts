@@ -414,15 +414,28 @@ test.describe('parseObj: indexed vertices', () => {
     expect(m.indices).toBeInstanceOf(Uint16Array);
   });
 
-  test('the same position/uv/normal indices in one group share a vertex; anything else stays apart', () => {
+  test('the same position/uv/normal indices share a vertex, across groups too; other indices stay apart', () => {
     const m = parseObj(
       TRI + 'v 1 1 0\nvt 0 0\nvt 0 0\nvn 0 0 1\n' +
         'g a\nf 1/1/1 2/1/1 3/1/1\nf 2/1/1 4/1/1 3/1/1\n' + // 2 and 3 shared: 4 vertices
         'f 1/2/1 2/1/1 3/1/1\n' + // uv index 2, though equal in value: a new vertex for position 1
-        'g b\nf 1/1/1 2/1/1 3/1/1\n', // another group: its own three
+        'g b\nf 1/1/1 2/1/1 3/1/1\n', // another group, the same vertices (same given normal)
     );
-    expect(m.vertexCount).toBe(4 + 1 + 3);
-    expect(Array.from(m.indices)).toEqual([0, 1, 2, 1, 3, 2, 4, 1, 2, 5, 6, 7]);
+    expect(m.vertexCount).toBe(4 + 1);
+    expect(Array.from(m.indices)).toEqual([0, 1, 2, 1, 3, 2, 4, 1, 2, 0, 1, 2]);
+    expect(m.groupBounds('b')).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+  });
+
+  test('groups whose smoothed normals differ keep vertices of their own', () => {
+    // A tent: each side alone smooths to its own normal at the ridge, so the ridge is made twice;
+    // a copy of side b, in group c, smooths alike and shares b's vertices.
+    const tent = 'v 0 0 0\nv 0 0 1\nv 1 1 0\nv 1 1 1\nv 2 0 0\nv 2 0 1\n';
+    const m = parseObj(tent + 'g a\nf 1 2 4 3\ng b\nf 3 4 6 5\ng c\nf 3 4 6 5\n');
+    expect(m.vertexCount).toBe(8);
+    expect(Array.from(m.indices.slice(12))).toEqual(Array.from(m.indices.slice(6, 12)));
+    expect(at(m, 5).p).toEqual(at(m, 6).p);
+    expect(at(m, 5).n).not.toEqual(at(m, 6).n);
+    expect(m.groupBounds('c')).toEqual({ min: [1, 0, 0], max: [2, 1, 1] });
   });
 
   test('corners whose normal comes from their face are not shared between faces', () => {
