@@ -17,12 +17,12 @@ const args = gpu
 // The heap is read after a forced collection, so what it shows is what stays, not garbage.
 args.push('--js-flags=--expose-gc');
 // With no options the bench runs its quick parts (a few minutes): the frame at 'low' and
-// 'medium', the wave and wind comparisons, the sim step at 256² and 512², the heap and the JS
-// size. WAKEFIELD_BENCH_FULL=1 runs every part: also 'high', the 1024² sim, the real-time page
+// 'medium', the wave and wind comparisons, the sim step at 256² and 512², the heap, a 30 MB
+// model's stall and the JS size. WAKEFIELD_BENCH_FULL=1 runs every part: also 'high', the 1024² sim, the real-time page
 // as a user gets it (beside three.js's page where bench/three/ holds it) and the real-time gap.
 const full = process.env.WAKEFIELD_BENCH_FULL === '1';
-// WAKEFIELD_BENCH_ONLY=frame,realtime,gap,waves,wind,sim,heap,size runs only those parts.
-const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || (full ? 'frame,realtime,gap,waves,wind,sim,heap,size' : 'frame,waves,wind,sim,heap,size')).split(','));
+// WAKEFIELD_BENCH_ONLY=frame,realtime,gap,waves,wind,sim,heap,model,size runs only those parts.
+const only = new Set((process.env.WAKEFIELD_BENCH_ONLY || (full ? 'frame,realtime,gap,waves,wind,sim,heap,model,size' : 'frame,waves,wind,sim,heap,model,size')).split(','));
 // WAKEFIELD_BENCH_QUALITIES=low,medium limits the frame timings to those qualities.
 const qualities = (process.env.WAKEFIELD_BENCH_QUALITIES || (full ? 'low,medium,high' : 'low,medium')).split(',');
 // WAKEFIELD_BENCH_SIM_SIZES=256,512,1024: the sim step's sizes.
@@ -265,6 +265,68 @@ try {
     emit({ kind: 'heap', frames: 1000, growthKB: +((heap.after - heap.before) / 1024).toFixed(1) });
     await page.close();
   }
+  // A big model read while the page runs its own loop: the longest gap between animation frames
+  // from navigation until ready, the default model against a 30 MB grid (the aim: at most
+  // 100 ms more), in alternating rounds. Both pages start the same way; only the model differs.
+  if (only.has('model')) {
+    const grid = gridObj(30e6);
+    const gaps = { default: [], grid: [] };
+    for (let round = 0; round < 3; round++) {
+      for (const which of ['default', 'grid']) {
+        const page = await browser.newPage({ viewport: { width: 640, height: 360 } });
+        await page.route('**/bench-models/grid.obj', (route) => route.fulfill({ body: grid, contentType: 'text/plain' }));
+        await page.addInitScript(() => {
+          const g = (window.__gaps = { maxMs: 0, over: false });
+          let last = performance.now();
+          const tick = () => {
+            const now = performance.now();
+            g.maxMs = Math.max(g.maxMs, now - last);
+            last = now;
+            const state = document.documentElement.dataset.state;
+            if (state === 'ready' || state === 'error') g.over = true;
+            else requestAnimationFrame(tick);
+          };
+          requestAnimationFrame(tick);
+        });
+        await page.goto(`http://127.0.0.1:${port}/index.html?quality=low&hud=false${which === 'grid' ? '&model=bench-models/grid.obj' : ''}`);
+        await page.waitForFunction(() => window.__gaps.over, null, { timeout: 300000 });
+        gaps[which].push(await page.evaluate(() => window.__gaps.maxMs));
+        await page.close();
+      }
+    }
+    // The reader itself, in the built library on a page: one-face groups against the same
+    // faces in one group, best of five interleaved parses after a warm-up (the aim: at most 3×).
+    const page = await browser.newPage();
+    await page.goto(`http://127.0.0.1:${port}/index.html?clock=manual&hud=false&quality=low&waves=springs`);
+    for (const groups of [30000, 100000, 300000]) {
+      const ms = await page.evaluate(async (n) => {
+        const lib = await import(new URL('wakefield.js', document.baseURI).href);
+        const text = (one) => {
+          const out = ['v 0 0 0', 'v 1 0 0', 'v 0 1 0'];
+          for (let i = 0; i < n; i++) {
+            if (!one || i === 0) out.push(`g part${i}`);
+            out.push('f 1 2 3');
+          }
+          return out.join('\n');
+        };
+        const texts = [text(false), text(true)];
+        const best = [Infinity, Infinity];
+        for (const t of texts) lib.parseObj(t);
+        for (let r = 0; r < 5; r++) {
+          texts.forEach((t, i) => {
+            const t0 = performance.now();
+            lib.parseObj(t);
+            best[i] = Math.min(best[i], performance.now() - t0);
+          });
+        }
+        return best;
+      }, groups);
+      emit({ kind: 'objGroups', groups, manyMs: +ms[0].toFixed(0), oneMs: +ms[1].toFixed(0), ratio: +(ms[0] / ms[1]).toFixed(2) });
+    }
+    await page.close();
+    const median = (a) => +pct(a, 0.5).toFixed(0);
+    emit({ kind: 'model', bytesMB: +(grid.length / 1e6).toFixed(1), defaultGapMs: median(gaps.default), gridGapMs: median(gaps.grid), moreMs: median(gaps.grid) - median(gaps.default), rounds: 3 });
+  }
   await browser.close();
   // The page as a user gets it (issue 16): its own rAF loop, in browsers of their own (one with
   // the frame-rate cap lifted, one with the browser's 60 Hz), then where its frame's time goes.
@@ -296,9 +358,31 @@ try {
       console.log(`| real-time ${r.page}${r.page === 'wakefield' ? ` ${r.quality}${r.quality === 'auto' ? ` (→ ${r.resolved})` : ''}` : ''} ${r.viewport}, ${r.cap} | median ${r.medianMs} ms, p95 ${r.p95Ms} ms, ${r.fps} fps${wf}; load ${r.load} |`);
     }
     if (r.kind === 'gap') console.log(`| real-time gap, default page ${r.viewport} (buffer ${r.buffer}) | loop ${r.loopMs} ms (mean ${r.loopMeanMs}) at ${r.stepsPerFrame} steps; step ${r.stepMs} + render ${r.renderMs} + present ${r.presentMs} → predicted ${r.predictedMs}, gap ${r.gapMs}; 1 step + render in rAF ${r.rafStepMs} ms, of it copy ${r.copyMs}, timer queries ${r.timersMs}, HUD ${r.hudMs}, all three ${r.allThreeMs}; load ${r.load} |`);
+    if (r.kind === 'objGroups') console.log(`| parseObj, ${r.groups} one-face groups against one group | ${r.manyMs} ms against ${r.oneMs} ms: ×${r.ratio} (aim ≤ 3) |`);
+    if (r.kind === 'model') console.log(`| longest frame gap to ready, default model / ${r.bytesMB} MB grid (median of ${r.rounds}) | ${r.defaultGapMs} / ${r.gridGapMs} ms: ${r.moreMs >= 0 ? '+' : ''}${r.moreMs} ms (aim ≤ +100) |`);
     if (r.kind === 'heap') console.log(`| JS heap growth over ${r.frames} frames | ${r.growthKB} KB |`);
     if (r.kind === 'size') console.log(`| JS | page ${r.jsKB} KB raw, ${r.jsGzipKB} KB gzipped; library ${r.libKB} KB, ${r.libGzipKB} KB gzipped |`);
   }
 } finally {
   server.kill();
+}
+
+/** A boat-sized grid of quads (8 × 3 m, a shallow dish) with v, vt and vn, of at least `bytes` characters. */
+function gridObj(bytes) {
+  const nx = Math.max(2, Math.round(Math.sqrt(bytes / 160) * 0.6));
+  const nz = Math.max(2, Math.ceil(bytes / 160 / nx));
+  const lines = [];
+  for (let j = 0; j <= nz; j++) {
+    for (let i = 0; i <= nx; i++) {
+      const u = i / nx, w = j / nz;
+      lines.push(`v ${((u - 0.5) * 3).toFixed(6)} ${(-0.4 + 1.6 * (u - 0.5) ** 2).toFixed(6)} ${((w - 0.5) * 8).toFixed(6)}`, `vt ${u.toFixed(6)} ${w.toFixed(6)}`, `vn ${(-0.5 * (u - 0.5)).toFixed(6)} 0.970000 0.000000`);
+    }
+  }
+  for (let j = 0; j < nz; j++) {
+    for (let i = 0; i < nx; i++) {
+      const c = [j * (nx + 1) + i + 1, j * (nx + 1) + i + 2, (j + 1) * (nx + 1) + i + 2, (j + 1) * (nx + 1) + i + 1];
+      lines.push(`f ${c.map((k) => `${k}/${k}/${k}`).join(' ')}`);
+    }
+  }
+  return lines.join('\n') + '\n';
 }

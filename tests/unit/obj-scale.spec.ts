@@ -29,12 +29,15 @@ function ratio(label: string, [many, one]: number[]): number {
 test.describe('reading at scale', () => {
   test.describe.configure({ timeout: 300_000 });
 
-  // 3× for one-face groups: each group's vertices are the earlier groups' (the same indices and
-  // normal), so what is written is what one group writes, and the rest is a name and a range
-  // each (1.7–2.2× measured on this machine). Objects and material switches have more per
-  // range (an o line takes the rest of its line; a usemtl splits a group into two ranges):
-  // 2.7× and 3.5× measured, bounded at 6×. A quadratic cost was 200× at 100 000 groups.
-  const GROUPS_RATIO = 3;
+  // One-face groups share their vertices with the earlier groups (the same indices and normal),
+  // so what is written is what one group writes, and the rest is a name and a range each:
+  // 1.7–2.2× one group on a quiet machine, up to 3.3× beside the browser tests (the many-group
+  // side suffers more from a neighbour's load: its name table is bigger than the caches).
+  // Objects and material switches have more per range (an o line takes the rest of its line; a
+  // usemtl splits a group in two ranges): 2.7× and 3.5× quiet, 3.9× loaded. The aim, 3× for the
+  // groups, is a speed figure and lives in `npm run bench` (its model part, on a quiet machine);
+  // these bounds catch a return of the quadratic cost, which was 200× at 100 000 groups.
+  const GROUPS_RATIO = 5;
   const GAP_RATIO = 6;
 
   test('300 000 one-face groups read in at most 2 s', () => {
