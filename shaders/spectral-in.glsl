@@ -24,12 +24,22 @@ vec4 fetchState(ivec2 p) {
 
 #include "hull.glsl"
 
-// The hull's depth averaged over the cell (four sub-samples), so the forcing moves smoothly as
-// the hull slides between cell centres instead of switching cells on and off.
-float footprint(vec4 pose, vec2 p) {
+// The change of the hull's depth at cell centre p from the previous pose to this one, each
+// averaged over the cell (four sub-samples), so the forcing moves smoothly as the hull slides
+// between cell centres instead of switching cells on and off. The sub-samples are a loop, not
+// written out: this runs for each of the sixteen cells a fragment of the first pass reads, and
+// written out it was 128 copies of the hull's depth in one shader, which a software renderer
+// took most of a second to compile. The sums run in the order src/sim/ does them.
+float footprintChange(vec2 p) {
   float q = 0.25 * uCellSize;
-  return 0.25 * (hullDepthAt(pose, p + vec2(-q, -q)) + hullDepthAt(pose, p + vec2(q, -q)) +
-                 hullDepthAt(pose, p + vec2(-q, q)) + hullDepthAt(pose, p + vec2(q, q)));
+  float now = 0.0;
+  float prev = 0.0;
+  for (int k = 0; k < 4; k++) {
+    vec2 d = vec2((k & 1) == 0 ? -q : q, k < 2 ? -q : q);
+    now += hullDepthAt(uPoseNow, p + d);
+    prev += hullDepthAt(uPosePrev, p + d);
+  }
+  return 0.25 * now - 0.25 * prev;
 }
 
 vec2 cellIn(ivec2 ij) {
@@ -51,7 +61,7 @@ vec2 cellIn(ivec2 ij) {
   // waves (docs/physics.md). At rest nothing changes; the sum over the domain is zero when
   // the whole footprint is inside it, so the volume is kept.
   vec2 p = vec2(ij) * uCellSize;
-  h += footprint(uPoseNow, p) - footprint(uPosePrev, p);
+  h += footprintChange(p);
 #endif
   return vec2(h, v);
 }
