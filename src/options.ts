@@ -64,12 +64,14 @@ export interface QualityProfile {
   /** Most sea triangles a frame may draw (checked over many views in the unit tests). */
   readonly seaTriangleBudget: number;
   readonly seaTriangleBudgetWind: number;
+  /** Spray droplets drawn at planing speed (src/render/spray.ts): points, a few hundred at 'low'. */
+  readonly sprayDroplets: number;
 }
 
 export const QUALITY_PROFILES: Readonly<Record<QualityProfile['name'], QualityProfile>> = {
-  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaPatchWind: 4, seaTriangleBudget: 6000, seaTriangleBudgetWind: 6000 },
-  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000 },
-  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000 },
+  low: { name: 'low', simSize: 256, renderScale: 0.5, antialias: false, skyFaceSize: 256, seaPatch: 4, seaPatchWind: 4, seaTriangleBudget: 6000, seaTriangleBudgetWind: 6000, sprayDroplets: 400 },
+  medium: { name: 'medium', simSize: 512, renderScale: 0.75, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000, sprayDroplets: 1500 },
+  high: { name: 'high', simSize: 1024, renderScale: 1, antialias: true, skyFaceSize: 512, seaPatch: 16, seaPatchWind: 16, seaTriangleBudget: 80000, seaTriangleBudgetWind: 80000, sprayDroplets: 3000 },
 };
 /** devicePixelRatio is capped here: beyond 2 the extra pixels cost more than they show. */
 export const MAX_PIXEL_RATIO = 2;

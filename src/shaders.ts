@@ -21,6 +21,8 @@ import tonemapGlsl from '../shaders/tonemap.glsl?raw';
 import waveSpringGlsl from '../shaders/wave-spring.glsl?raw';
 import spectralInGlsl from '../shaders/spectral-in.glsl?raw';
 import fftFrag from '../shaders/fft.frag?raw';
+import sprayVert from '../shaders/spray.vert?raw';
+import sprayFrag from '../shaders/spray.frag?raw';
 import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
 import spectralPostFrag from '../shaders/spectral-post.frag?raw';
 import sincosGlsl from '../shaders/sincos.glsl?raw';
@@ -36,6 +38,8 @@ export const SHADERS = {
   seaVert: file('sea.vert', seaVert),
   seaFrag: file('sea.frag', seaFrag),
   boatVert: file('boat.vert', boatVert),
+  sprayVert: file('spray.vert', sprayVert),
+  sprayFrag: file('spray.frag', sprayFrag),
   boatFrag: file('boat.frag', boatFrag),
   simStepFrag: file('sim-step.frag', simStepFrag),
   simSurfaceFrag: file('sim-surface.frag', simSurfaceFrag),

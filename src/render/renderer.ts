@@ -15,15 +15,18 @@ import { BoatRenderer } from './boat.ts';
 import type { BoatPose } from '../world/world.ts';
 import { SeaRenderer } from './sea.ts';
 import { SkyRenderer } from './sky.ts';
+import { SprayRenderer } from './spray.ts';
+import { PART } from '../model/parts.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 
 /** ?debug=sim: the textures over the canvas. */
 const DEBUG_PASS: PassState = { depth: false };
 
 /**
- * The picture's passes in order: boat, its clip plane, sea, sky. The sky is drawn last, on the
- * far plane with the depth test, so each pixel is shaded once (docs/performance.md: a
- * full-screen pass costs ~14 ms in software rendering; docs/architecture.md, "Choices, and why").
+ * The picture's passes in order: boat, its clip plane, sea, sky, then the spray's droplets. The
+ * sky is drawn on the far plane with the depth test, so each pixel is shaded once
+ * (docs/performance.md: a full-screen pass costs ~14 ms in software rendering;
+ * docs/architecture.md, "Choices, and why"); the droplets are points in front of it.
  */
 export class Renderer {
   readonly view: View = createView();
@@ -32,6 +35,9 @@ export class Renderer {
   private readonly sky: SkyRenderer;
   readonly sea: SeaRenderer;
   boat: BoatRenderer | null = null;
+  private readonly spray: SprayRenderer;
+  /** The hull's half length and half beam (m), for the spray; from the boat's mesh. */
+  private hullHalf: [number, number] = [2, 0.8];
   private readonly scene: Scene;
   private readonly seed: number;
   private readonly viewEye = mat4.create();
@@ -62,6 +68,7 @@ export class Renderer {
     this.windSea = windSea;
     this.debugSurface = options.debug === 'surface-xz' ? 1 : options.debug === 'surface-y' ? 2 : 0;
     this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea, this.debugSurface);
+    this.spray = new SprayRenderer(ctx, scene, options.profile.sprayDroplets);
     this.debugProgram = options.debug === 'sim' ? new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simDebugFrag, chunks: CHUNKS }) : null;
   }
 
@@ -69,6 +76,8 @@ export class Renderer {
   setBoatMesh(mesh: ObjMesh): BoatRenderer {
     this.boat?.dispose();
     this.boat = new BoatRenderer(this.ctx, this.scene, mesh, this.seed);
+    const hull = this.boat.parts.bounds(PART.outerHull) ?? mesh.bounds;
+    this.hullHalf = [(hull.max[2] - hull.min[2]) / 2, (hull.max[0] - hull.min[0]) / 2];
     return this.boat;
   }
 
@@ -119,11 +128,16 @@ export class Renderer {
     this.timer.begin('sky');
     this.sky.draw(this.view.viewRotProj);
     this.timer.end();
+
+    this.timer.begin('spray');
+    this.spray.draw(pose, pose.speedMps, this.hullHalf[0], this.hullHalf[1], this.view.eye, this.viewProjEye, height, timeS);
+    this.timer.end();
   }
 
   dispose(): void {
     this.sky.dispose();
     this.sea.dispose();
+    this.spray.dispose();
     this.boat?.dispose();
     this.debugProgram?.dispose();
   }

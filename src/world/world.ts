@@ -32,6 +32,8 @@ export interface BoatPose {
   heaveM: number;
   rudder: number;
   propellerRad: number;
+  /** Speed through the water (m/s), for the spray. */
+  speedMps: number;
   /** What the cameras ride: eased heave (m), and the first person's share of pitch and roll (rad). */
   cameraHeaveM: number;
   cameraPitchRad: number;
@@ -39,7 +41,7 @@ export interface BoatPose {
 }
 
 export function createBoatPose(): BoatPose {
-  return { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, heaveM: 0, rudder: 0, propellerRad: 0, cameraHeaveM: 0, cameraPitchRad: 0, cameraRollRad: 0 };
+  return { x: 0, z: 0, headingRad: 0, rollRad: 0, trimRad: 0, heaveM: 0, rudder: 0, propellerRad: 0, speedMps: 0, cameraHeaveM: 0, cameraPitchRad: 0, cameraRollRad: 0 };
 }
 
 /**
@@ -112,6 +114,7 @@ export class World {
     out.cameraRollRad = this.camRoll;
     out.rudder = b.rudder;
     out.propellerRad = b.propellerRad;
+    out.speedMps = b.speedMps;
     return this.prevFollow + wrapAngle(this.follow - this.prevFollow) * alpha;
   }
 

@@ -20,7 +20,7 @@ const root = resolve(import.meta.dirname, '../..');
 const BUILT = ['dist/wakefield.js', 'dist/wakefield.js.map', 'dist/wakefield-obj-worker.js', 'dist/types/index.d.ts', 'dist/models/boat.obj'];
 /**
  * The library's gzipped budget, in bytes: the water, the wind sea and the buoyancy, the OBJ
- * reader's page side with its fallback, and the synthesised sound (61.5 KB built). The worker is
+ * reader's page side with its fallback, the synthesised sound and the spray (60.7 KB built). The worker is
  * a file of its own, not counted here.
  */
 const GZIP_BUDGET = 64 * 1024;

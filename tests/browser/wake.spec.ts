@@ -1,4 +1,4 @@
-import { test, expect, expectReady } from './fixtures.ts';
+import { test, expect, expectReady, drawnPixels, type DrawnPixels } from './fixtures.ts';
 
 // Pictures of the deep-water wake (issue 14), each a baseline that was looked at: chase and
 // top-down views with the boat held at 3, 6 and 12 m/s (hull Froude numbers 0.46, 0.91 and 1.8
@@ -35,3 +35,40 @@ for (const speed of [3, 6, 12]) {
     if (speed === 12) await shot('wake-12mps-helm-back.png', { mode: 'first', yawRad: Math.PI - 0.25, pitchRad: -0.12 });
   });
 }
+
+test('spray: at planing speed droplets fly off the bow; below it, none', async ({ page, open }) => {
+  // The same frame drawn again (step(0) runs no step) with only the boat's speed changed: the
+  // spray is all that depends on it, so the pixels that differ are the droplets.
+  await page.setViewportSize({ width: 480, height: 270 });
+  await open({ clock: 'manual', quality: 'low', hud: false, controls: false });
+  await expectReady(page);
+  await page.evaluate((throttle) => {
+    const wf = window.wakefield!;
+    wf.setBoat({ speedMps: 12, throttle });
+    wf.step(120);
+    wf.setCamera({ mode: 'chase', yawRad: 0.9, pitchRad: -0.15, distanceM: 12 });
+  }, holding(12));
+  const at = async (speedMps: number): Promise<DrawnPixels> => {
+    await page.evaluate((u) => window.wakefield!.setBoat({ speedMps: u }), speedMps);
+    return drawnPixels(page);
+  };
+  const differ = (a: DrawnPixels, b: DrawnPixels) => {
+    let n = 0, bright = 0;
+    for (let k = 0; k < a.data.length; k += 4) {
+      if (Math.abs(a.data[k]! - b.data[k]!) + Math.abs(a.data[k + 1]! - b.data[k + 1]!) + Math.abs(a.data[k + 2]! - b.data[k + 2]!) < 24) continue;
+      n++;
+      if (0.3 * a.data[k]! + 0.59 * a.data[k + 1]! + 0.11 * a.data[k + 2]! > 190) bright++;
+    }
+    return { n, bright };
+  };
+  const planing = await at(12);
+  await expect(page.locator('canvas')).toHaveScreenshot('spray-12mps-chase.png');
+  const slow = await at(5);
+  const slower = await at(3);
+  const spray = differ(planing, slow);
+  const none = differ(slow, slower);
+  console.log(`spray at 12 m/s: ${spray.n} pixels of ${planing.w}×${planing.h} changed, ${spray.bright} of them near white; at 5 m/s against 3 m/s: ${none.n}`);
+  expect(spray.n).toBeGreaterThan(20);
+  expect(spray.bright / spray.n).toBeGreaterThan(0.8);
+  expect(none.n).toBe(0);
+});
