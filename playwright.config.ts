@@ -17,6 +17,20 @@ const chromiumArgs = [
 // own build: reuseExistingServer would otherwise hand one checkout's tests another's server.
 const port = Number(process.env.WAKEFIELD_TEST_PORT || 4173);
 
+/** Browser files of under a minute of worker time, run after the long ones. */
+const QUICK_BROWSER_FILES = ['**/play.spec.ts', '**/fixtures.spec.ts', '**/package.spec.ts', '**/docs-example.spec.ts', '**/fused-fallback.spec.ts', '**/gl.spec.ts', '**/wake-visible.spec.ts'];
+
+const BROWSER_USE = {
+  baseURL: `http://127.0.0.1:${port}/`,
+  browserName: 'chromium',
+  viewport: { width: 320, height: 240 },
+  deviceScaleFactor: 1,
+  launchOptions: {
+    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
+    args: chromiumArgs,
+  },
+} as const;
+
 export default defineConfig({
   testDir: 'tests',
   timeout: 120_000,
@@ -40,21 +54,22 @@ export default defineConfig({
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,
   },
+  // The two workers take files in order, project by project: the long files first (the Node
+  // physics, then the browser files of a minute or more), so the run does not end with one
+  // worker idle while the other finishes a long file.
   projects: [
     { name: 'unit', testDir: 'tests/unit' },
     {
       name: 'browser',
       testDir: 'tests/browser',
-      use: {
-        baseURL: `http://127.0.0.1:${port}/`,
-        browserName: 'chromium',
-        viewport: { width: 320, height: 240 },
-        deviceScaleFactor: 1,
-        launchOptions: {
-          executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-          args: chromiumArgs,
-        },
-      },
+      testIgnore: QUICK_BROWSER_FILES,
+      use: BROWSER_USE,
+    },
+    {
+      name: 'browser-quick',
+      testDir: 'tests/browser',
+      testMatch: QUICK_BROWSER_FILES,
+      use: BROWSER_USE,
     },
   ],
 });
