@@ -36,12 +36,12 @@ void main() {
   // Along the first divergent crest: from the stem to a third of the hull aft, widening to the beam.
   float along = rand(id, 3u);
   float aftM = along * 0.66 * uHull.x;
-  vec2 stb = vec2(uFwd.y, -uFwd.x) * -1.0;  // starboard: (cos h, −sin h) for fwd (−sin h, −cos h)
+  vec2 stb = vec2(-uFwd.y, uFwd.x);  // starboard: (cos h, −sin h) for fwd (−sin h, −cos h)
   float outM = side * uHull.y * sqrt(along);
   // Thrown out and up, faster and higher the faster the boat; some droplets barely leave.
   float k = uStrength * uSpeed / 10.0;
   float throwOut = (1.0 + 2.5 * rand(id, 4u)) * k;
-  float throwUp = (0.8 + 3.2 * rand(id, 5u) * rand(id, 5u + 7u)) * k;
+  float throwUp = (0.8 + 3.2 * rand(id, 5u) * rand(id, 8u)) * k;
   // Where the bow was at launch, then the flight: the droplet keeps half the boat's speed.
   vec2 launch = -uFwd * (aftM + uSpeed * age) + stb * outM;
   vec2 ground = launch + (0.5 * uSpeed * uFwd + side * throwOut * stb) * age;

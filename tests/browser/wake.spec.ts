@@ -54,12 +54,18 @@ test('spray: at planing speed droplets fly off the bow; below it, none', async (
   };
   const differ = (a: DrawnPixels, b: DrawnPixels) => {
     let n = 0, bright = 0;
+    const box = [Infinity, Infinity, -Infinity, -Infinity];
     for (let k = 0; k < a.data.length; k += 4) {
       if (Math.abs(a.data[k]! - b.data[k]!) + Math.abs(a.data[k + 1]! - b.data[k + 1]!) + Math.abs(a.data[k + 2]! - b.data[k + 2]!) < 24) continue;
       n++;
       if (0.3 * a.data[k]! + 0.59 * a.data[k + 1]! + 0.11 * a.data[k + 2]! > 190) bright++;
+      const x = (k / 4) % a.w, y = Math.floor(k / 4 / a.w);
+      box[0] = Math.min(box[0]!, x);
+      box[1] = Math.min(box[1]!, y);
+      box[2] = Math.max(box[2]!, x);
+      box[3] = Math.max(box[3]!, y);
     }
-    return { n, bright };
+    return { n, bright, spanX: (box[2]! - box[0]! + 1) / a.w, spanY: (box[3]! - box[1]! + 1) / a.h };
   };
   const planing = await at(12);
   await expect(page.locator('canvas')).toHaveScreenshot('spray-12mps-chase.png');
@@ -70,5 +76,9 @@ test('spray: at planing speed droplets fly off the bow; below it, none', async (
   console.log(`spray at 12 m/s: ${spray.n} pixels of ${planing.w}×${planing.h} changed, ${spray.bright} of them near white; at 5 m/s against 3 m/s: ${none.n}`);
   expect(spray.n).toBeGreaterThan(20);
   expect(spray.bright / spray.n).toBeGreaterThan(0.8);
+  // Around the hull, 12 m away: not strewn across the picture.
+  console.log(`the droplets span ${(100 * spray.spanX).toFixed(0)} % of the width, ${(100 * spray.spanY).toFixed(0)} % of the height`);
+  expect(spray.spanX).toBeLessThan(0.35);
+  expect(spray.spanY).toBeLessThan(0.35);
   expect(none.n).toBe(0);
 });
