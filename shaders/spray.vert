@@ -41,7 +41,7 @@ void main() {
   // Thrown out and up, faster and higher the faster the boat; some droplets barely leave.
   float k = uStrength * uSpeed / 10.0;
   float throwOut = (1.0 + 2.5 * rand(id, 4u)) * k;
-  float throwUp = (0.8 + 3.2 * rand(id, 5u) * rand(id, 8u)) * k;
+  float throwUp = (0.8 + 3.2 * rand(id, 5u) * rand(id, 12u)) * k;
   // Where the bow was at launch, then the flight: the droplet keeps half the boat's speed.
   vec2 launch = -uFwd * (aftM + uSpeed * age) + stb * outM;
   vec2 ground = launch + (0.5 * uSpeed * uFwd + side * throwOut * stb) * age;
