@@ -140,6 +140,29 @@ void main() {
   vec4 a6 = element(q0 + 6 * Q, o);
   vec4 a7 = element(q0 + 7 * Q, o);
 #endif
+#if SRC == 0 && FORCING
+  // The hull's forcing on the heights of the R elements (both rows of each), from one loop, so
+  // the hull's depth is one copy in the shader: written out, sixteen cells of eight depths each
+  // made this the one shader a software renderer took most of a second to compile. This draw is
+  // scissored to the few rows around the hull, so the loop's cost is small on any renderer, and
+  // a GPU's compiler unrolls it (its bound is a constant).
+  for (int c = 0; c < R; c++) {
+    int q = q0 + c * Q;
+    vec2 dh = vec2(forcingIn(ivec2(q, 2 * o)), forcingIn(ivec2(q, 2 * o + 1)));
+    if (c == 0) a0.xz += dh;
+    else if (c == 1) a1.xz += dh;
+#if LOG_R > 1
+    else if (c == 2) a2.xz += dh;
+    else if (c == 3) a3.xz += dh;
+#endif
+#if LOG_R > 2
+    else if (c == 4) a4.xz += dh;
+    else if (c == 5) a5.xz += dh;
+    else if (c == 6) a6.xz += dh;
+    else a7.xz += dh;
+#endif
+  }
+#endif
   vec2 w1 = twiddle(t0);
 #if LOG_R == 1
   butterfly(a0, a1, w1);

@@ -1,8 +1,8 @@
 // Dispersive step, real space in (src/sim/spectral.ts; the first forward row pass of
-// shaders/fft.frag includes this with PRE 1): scrolls the state with the domain, applies the
+// shaders/fft.frag, SRC 0, includes this): scrolls the state with the domain, applies the
 // absorbing band, adds the hull's forcing (FORCING 1, a scissored draw over the row pairs around
-// it), and gives (height, velocity) as one complex number per cell for the transform
-// (docs/physics.md, "The dispersive step"). Cells beyond the real domain (when it is padded up
+// it, through forcingIn), and gives (height, velocity) as one complex number per cell for the
+// transform (docs/physics.md, "The dispersive step"). Cells beyond the real domain (when it is padded up
 // to a power of two) are zero.
 uniform highp sampler2D uState;
 uniform ivec2 uShift;
@@ -26,10 +26,8 @@ vec4 fetchState(ivec2 p) {
 
 // The change of the hull's depth at cell centre p from the previous pose to this one, each
 // averaged over the cell (four sub-samples), so the forcing moves smoothly as the hull slides
-// between cell centres instead of switching cells on and off. The sub-samples are a loop, not
-// written out: this runs for each of the sixteen cells a fragment of the first pass reads, and
-// written out it was 128 copies of the hull's depth in one shader, which a software renderer
-// took most of a second to compile. The sums run in the order src/sim/ does them.
+// between cell centres instead of switching cells on and off. The sums run in the order src/sim/
+// does them.
 float footprintChange(vec2 p) {
   float q = 0.25 * uCellSize;
   float now = 0.0;
@@ -42,6 +40,8 @@ float footprintChange(vec2 p) {
   return 0.25 * now - 0.25 * prev;
 }
 
+// Cell ij's (height, velocity) as the transform takes it: scrolled, banded, clamped; cells beyond
+// the real domain are 0. The hull's forcing is added after (forcingIn).
 vec2 cellIn(ivec2 ij) {
   if (ij.x >= uSize || ij.y >= uSize) return vec2(0.0);
   vec4 c = fetchState(ij + uShift);
@@ -53,15 +53,14 @@ vec2 cellIn(ivec2 ij) {
   float edge = float(min(min(ij.x, ij.y), min(uSize - 1 - ij.x, uSize - 1 - ij.y)));
   float band = clamp(1.0 - edge / max(uSpongeCells, 1.0), 0.0, 1.0);
   float keep = 1.0 - uSpongeRate * band * band * uDt;
-  float h = c.r * keep;
-  float v = c.g * keep;
-#if FORCING
-  // The hull as a pressure source: the water's state is kept relative to the hull's own
-  // depression, so when the hull moves the change of its depth under each cell enters the
-  // waves (docs/physics.md). At rest nothing changes; the sum over the domain is zero when
-  // the whole footprint is inside it, so the volume is kept.
-  vec2 p = vec2(ij) * uCellSize;
-  h += footprintChange(p);
-#endif
-  return vec2(h, v);
+  return vec2(c.r * keep, c.g * keep);
+}
+
+// The hull as a pressure source (FORCING 1): the water's state is kept relative to the hull's
+// own depression, so when the hull moves the change of its depth under each cell enters the
+// waves (docs/physics.md), added to the cell's height after cellIn. At rest nothing changes; the
+// sum over the domain is zero when the whole footprint is inside it, so the volume is kept.
+float forcingIn(ivec2 ij) {
+  if (ij.x >= uSize || ij.y >= uSize) return 0.0;
+  return footprintChange(vec2(ij) * uCellSize);
 }
