@@ -11,29 +11,34 @@ import { QUALITY_PROFILES } from '../../src/options.ts';
 
 const sea = (windMps: number, seed = 7, windFromDeg = 225, geoWavelengthM = 8) => new WindSea({ windMps, windFromDeg, seed, geoWavelengthM });
 
-test('the FFT matches a direct sum, both ways', () => {
-  const n = 8;
-  const f = new Fft2(n);
-  const re = new Float64Array(n * n), im = new Float64Array(n * n);
-  for (let k = 0; k < n * n; k++) {
-    re[k] = Math.sin(k * 1.3) + 0.2 * k;
-    im[k] = Math.cos(k * 0.7);
-  }
-  const r0 = re.slice(), i0 = im.slice();
-  f.transform(re, im, 1);
-  for (const [u, v] of [[1, 2], [5, 0], [7, 7]] as const) {
-    let sr = 0, si = 0;
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
-      const a = (2 * Math.PI * (u * i + v * j)) / n;
-      sr += r0[j * n + i]! * Math.cos(a) - i0[j * n + i]! * Math.sin(a);
-      si += r0[j * n + i]! * Math.sin(a) + i0[j * n + i]! * Math.cos(a);
+// Sizes of odd and even log2, and one of several column blocks (src/math/fft.ts's BLOCK is 32).
+for (const n of [8, 16, 64]) {
+  test(`the FFT matches a direct sum, both ways, at ${n}²`, () => {
+    const f = new Fft2(n);
+    const re = new Float64Array(n * n), im = new Float64Array(n * n);
+    for (let k = 0; k < n * n; k++) {
+      re[k] = Math.sin(k * 1.3) + (0.2 * k) / n;
+      im[k] = Math.cos(k * 0.7);
     }
-    expect(re[v * n + u]).toBeCloseTo(sr, 9);
-    expect(im[v * n + u]).toBeCloseTo(si, 9);
-  }
-  f.transform(re, im, -1);
-  for (let k = 0; k < n * n; k++) expect(re[k]! / (n * n)).toBeCloseTo(r0[k]!, 9);
-});
+    const r0 = re.slice(), i0 = im.slice();
+    f.transform(re, im, 1);
+    for (const [u, v] of [[1, 2], [5, 0], [7, 7], [n - 1, n / 2 + 1], [0, n - 3]] as const) {
+      let sr = 0, si = 0;
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+        const a = (2 * Math.PI * (u * i + v * j)) / n;
+        sr += r0[j * n + i]! * Math.cos(a) - i0[j * n + i]! * Math.sin(a);
+        si += r0[j * n + i]! * Math.sin(a) + i0[j * n + i]! * Math.cos(a);
+      }
+      expect(re[v * n + u]).toBeCloseTo(sr, 8);
+      expect(im[v * n + u]).toBeCloseTo(si, 8);
+    }
+    f.transform(re, im, -1);
+    // The round trip, every cell (one expect: thousands of them cost seconds).
+    let worst = 0;
+    for (let k = 0; k < n * n; k++) worst = Math.max(worst, Math.abs(re[k]! / (n * n) - r0[k]!), Math.abs(im[k]! / (n * n) - i0[k]!));
+    expect(worst).toBeLessThan(1e-12);
+  });
+}
 
 test('the peak is Pierson–Moskowitz’s: Tp = 0.73·U, Hs = 0.21·U²/g', () => {
   for (const u of [5, 8, 15]) {
