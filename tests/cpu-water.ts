@@ -50,14 +50,14 @@ export class CpuWater {
 
   /**
    * `boat` may be another room's (a World's), which then moves it; `water()` only forces the
-   * water. `whiteWater: false` leaves the deep-water twin's spray out (the physics tests read
-   * only the waves).
+   * water. `whiteWater: false` leaves the twin's spray out (the physics tests read only the
+   * waves).
    */
   constructor(readonly mode: WaveMode, size: number, o: { hull?: HullShape; params?: Partial<SimParams>; boat?: Boat; whiteWater?: boolean } = {}) {
     this.hull = o.hull ?? PAGE_HULL;
     this.boat = o.boat ?? new Boat();
     this.p = { ...defaultSimParams(size), ...o.params };
-    this.sim = mode === 'springs' ? new ReferenceSim(this.p) : new SpectralReference(this.p, o.whiteWater ?? true);
+    this.sim = mode === 'springs' ? new ReferenceSim(this.p, undefined, o.whiteWater ?? true) : new SpectralReference(this.p, o.whiteWater ?? true);
     this.domain = new Domain(size, this.p.cellSizeM);
     this.domain.reset(0, 0);
   }

@@ -44,51 +44,72 @@ export class ReferenceSim extends CpuFields {
 
   private readonly operator: WaveOperator;
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
+  /** By distance from the edge: the velocity's keep factor 1 − (damping + band)·Δt, the height's 1 − band·Δt. */
+  private readonly keepV: Float64Array;
+  private readonly keepH: Float64Array;
 
-  constructor(p: SimParams, operator: WaveOperator = SPRING_OPERATOR) {
+  /**
+   * `whiteWater: false` leaves the spray field out (it stays 0): it never feeds back into the
+   * waves, and the physics tests read only heights and velocities.
+   */
+  constructor(p: SimParams, operator: WaveOperator = SPRING_OPERATOR, readonly whiteWater = true) {
     validateSimParams(p);
     operator.validate(p);
     super(p.size * p.size);
     this.p = p;
     this.operator = operator;
     this.kernel = displacementKernel(p.displacementSigmaCells);
+    this.keepV = new Float64Array(p.size);
+    this.keepH = new Float64Array(p.size);
+    for (let edge = 0; edge < p.size; edge++) {
+      const band = Math.min(Math.max(1 - edge / p.spongeCells, 0), 1);
+      const sponge = p.spongeRatePerS * band * band;
+      this.keepV[edge] = 1 - (p.dampingPerS + sponge) * p.dtS;
+      this.keepH[edge] = 1 - sponge * p.dtS;
+    }
   }
 
   /** One step. Poses are relative to the new domain's texel (0,0) centre; shift as in Domain. */
   step(shiftX: number, shiftZ: number, hull: HullShape, now: HullPose, prev: HullPose): void {
-    const { size: n, dtS: dt, cellSizeM: dx } = this.p;
+    const p = this.p;
+    const { size: n, dtS: dt, cellSizeM: dx } = p;
     const forceRadius = hull.halfLengthM + 3 * dx;
     const H = this.height;
     const V = this.velocity;
     const S = this.spray;
+    const nh = this.nh, nv = this.nv, ns = this.ns;
+    const keepV = this.keepV, keepH = this.keepH;
+    const operator = this.operator;
+    const maxH = SNAPSHOT_RANGES.height.max, maxV = SNAPSHOT_RANGES.velocity.max;
+    const { sprayDiffusion, sprayGrowthPerS, sprayThresholdMps, sprayDecayPerS } = p;
+    const white = this.whiteWater;
     const height = (i: number, j: number): number => cellAt(H, n, i, j);
     // Only the cells near the hull are forced (the displacement is zero beyond its reach).
     const inBox = forcingBox(n, dx, hull, now, prev, this.box);
     const [x0, z0, w, bh] = this.box;
     for (let j = 0; j < n; j++) {
+      const sj = j + shiftZ;
+      const ej = Math.min(j, n - 1 - j);
       for (let i = 0; i < n; i++) {
         const si = i + shiftX;
-        const sj = j + shiftZ;
-        const ch = cellAt(H, n, si, sj);
         const cv = cellAt(V, n, si, sj);
-        const cs = cellAt(S, n, si, sj);
-        let v = this.operator.cpuVelocity(height, si, sj, cv, this.p);
-        const edge = Math.min(i, j, n - 1 - i, n - 1 - j);
-        const band = Math.min(Math.max(1 - edge / this.p.spongeCells, 0), 1);
-        const sponge = this.p.spongeRatePerS * band * band;
-        v *= 1 - (this.p.dampingPerS + sponge) * dt;
-        let h = ch + dt * v;
-        h *= 1 - sponge * dt;
+        const edge = Math.min(i, n - 1 - i, ej);
+        let v = operator.cpuVelocity(height, si, sj, cv, p);
+        v *= keepV[edge]!;
+        let h = cellAt(H, n, si, sj) + dt * v;
+        h *= keepH[edge]!;
         if (inBox && i >= x0 && j >= z0 && i < x0 + w && j < z0 + bh) h += this.displacement(i * dx, j * dx, dx, forceRadius, hull, now, prev);
-        const sprayMean = 0.25 * (cellAt(S, n, si + 1, sj) + cellAt(S, n, si - 1, sj) + cellAt(S, n, si, sj + 1) + cellAt(S, n, si, sj - 1));
-        let s = cs + this.p.sprayDiffusion * (sprayMean - cs);
-        s += dt * this.p.sprayGrowthPerS * Math.max(Math.abs(v) - this.p.sprayThresholdMps, 0);
-        s *= 1 - this.p.sprayDecayPerS * dt;
         const k = j * n + i;
         // The GPU step's guard: nothing non-finite, nothing beyond the snapshot ranges.
-        this.nh[k] = Number.isFinite(h) ? Math.min(Math.max(h, -SNAPSHOT_RANGES.height.max), SNAPSHOT_RANGES.height.max) : 0;
-        this.nv[k] = Number.isFinite(v) ? Math.min(Math.max(v, -SNAPSHOT_RANGES.velocity.max), SNAPSHOT_RANGES.velocity.max) : 0;
-        this.ns[k] = Number.isNaN(s) ? 0 : Math.min(Math.max(s, 0), 1);
+        nh[k] = Number.isFinite(h) ? Math.min(Math.max(h, -maxH), maxH) : 0;
+        nv[k] = Number.isFinite(v) ? Math.min(Math.max(v, -maxV), maxV) : 0;
+        if (!white) continue;
+        const cs = cellAt(S, n, si, sj);
+        const sprayMean = 0.25 * (cellAt(S, n, si + 1, sj) + cellAt(S, n, si - 1, sj) + cellAt(S, n, si, sj + 1) + cellAt(S, n, si, sj - 1));
+        let s = cs + sprayDiffusion * (sprayMean - cs);
+        s += dt * sprayGrowthPerS * Math.max(Math.abs(v) - sprayThresholdMps, 0);
+        s *= 1 - sprayDecayPerS * dt;
+        ns[k] = Number.isNaN(s) ? 0 : Math.min(Math.max(s, 0), 1);
       }
     }
     this.swap();
