@@ -2,7 +2,9 @@ import { test, expect, expectReady } from './fixtures.ts';
 
 test.describe('the boat', () => {
   test.beforeEach(async ({ page, open }) => {
-    await open({ clock: 'manual', quality: 'medium', hud: false, controls: false });
+    // 'medium' for the boat's detail in the picture; a 256² sim (128 m) is all these scenes reach,
+    // at a quarter of the 512² sim's cost a step.
+    await open({ clock: 'manual', quality: 'medium', simSize: 256, hud: false, controls: false });
     await expectReady(page);
   });
 

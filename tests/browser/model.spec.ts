@@ -9,7 +9,9 @@ import { gridObj } from '../obj-scale.ts';
 
 const BOAT = readFileSync('public/models/boat.obj', 'utf8');
 
-const OPTIONS = { clock: 'manual', quality: 'medium', hud: false, controls: false } as const;
+// 'medium' for the boat's detail; a 256² sim (128 m) is all these scenes reach, at a quarter of
+// the 512² sim's cost a step.
+const OPTIONS = { clock: 'manual', quality: 'medium', simSize: 256, hud: false, controls: false } as const;
 
 async function openModel(page: Page, open: (p: Record<string, string | number | boolean>) => Promise<void>, name: string, text: string): Promise<void> {
   await page.route(`**/test-models/${name}`, (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
