@@ -41,6 +41,9 @@ in vec3 vWindSlope;
 in vec3 vPos;
 in vec2 vSimUv;
 in float vSimFade;
+in vec2 vFarUv;
+in float vFarWeight;
+uniform sampler2D uFarSurface;  // the far field beyond the fine one (sea.vert)
 in vec4 vHaze;
 out vec4 fragColor;
 
@@ -78,6 +81,8 @@ void main() {
   // so filtering across the foam's edge stays right.
   vec4 surf = textureLod(uSurface, vSimUv, 0.0);
   vec2 slope = surf.gb * vSimFade;
+  // Beyond the fine domain the far field's slopes (one more tap, only where it has a share).
+  if (vFarWeight > 0.0) slope += textureLod(uFarSurface, vFarUv, 0.0).gb * vFarWeight;
   float spray = max(surf.a, 0.0) * vSimFade;
   float slick = (clamp(-surf.a, 0.0, 1.0) + smoothstep(0.0, 0.05, surf.a)) * vSimFade;
   // The still detail layer: its tap holds the foam's lace (B) and, under wind, the ripples

@@ -27,6 +27,14 @@ uniform vec2 uSimOffset;     // texel (0,0)'s centre relative to the origin (m)
 uniform float uSimCell;      // m
 uniform float uSimSize;      // cells
 uniform float uSimEdgeCells; // cells over which the sim calms its border (its sponge band)
+// The far field (src/sim/far-field.ts: R height, G ∂h/∂x, B ∂h/∂z), drawn where the fine one
+// fades out, so the wake goes on past the fine domain without a seam; uFarOn 0 where there is none.
+uniform sampler2D uFarSurface;
+uniform vec2 uFarOffset;     // its texel (0,0)'s centre relative to the origin (m)
+uniform float uFarCell;
+uniform float uFarSize;
+uniform float uFarEdgeCells;
+uniform float uFarOn;
 
 #if WIND_SEA
 // The wind sea's cascades: layer c of uSeaDisp holds (Dx, h, Dz) over a tile; uCascade[c] is
@@ -53,14 +61,16 @@ uniform float uHazeM;        // distance over which haze reaches 1 − 1/e
 out vec3 vPos;               // relative to the origin
 out vec2 vSimUv;
 out float vSimFade;
+out vec2 vFarUv;
+out float vFarWeight;        // the far field's share: (1 − the fine fade) × its own fade
 out vec4 vHaze;              // rgb: the sky's colour just above the horizon this way; a: amount
 
 // 1 inside the simulated square, fading to 0 over its absorbing band's width at the border,
 // where the sponge has already calmed the water: no seam where the domain ends. The band's
 // width comes from the sim (WaterSurface.edgeCells), so the two cannot drift apart.
-float simFade(vec2 uv) {
-  vec2 e = min(uv, 1.0 - uv) * uSimSize;
-  return smoothstep(0.0, uSimEdgeCells, min(e.x, e.y));
+float edgeFade(vec2 uv, float size, float edgeCells) {
+  vec2 e = min(uv, 1.0 - uv) * size;
+  return smoothstep(0.0, edgeCells, min(e.x, e.y));
 }
 
 void main() {
@@ -109,15 +119,20 @@ void main() {
   sea = d.y;
 #endif
   vec2 uv = ((pos - uSimOffset) / uSimCell + 0.5) / uSimSize;
-  float fade = simFade(uv);
+  float fade = edgeFade(uv, uSimSize, uSimEdgeCells);
+  vec2 farUv = ((pos - uFarOffset) / uFarCell + 0.5) / uFarSize;
+  float farWeight = uFarOn * (1.0 - fade) * edgeFade(farUv, uFarSize, uFarEdgeCells);
+  float far = farWeight > 0.0 ? textureLod(uFarSurface, farUv, 0.0).r * farWeight : 0.0;
 #if WIND_SEA
-  float h = sea + (fade > 0.0 ? mix(textureLod(uWakeFine, uv, 0.0).r, textureLod(uWakeCoarse, uv, 0.0).r, uWakeBlend) * fade : 0.0);
+  float h = sea + far + (fade > 0.0 ? mix(textureLod(uWakeFine, uv, 0.0).r, textureLod(uWakeCoarse, uv, 0.0).r, uWakeBlend) * fade : 0.0);
 #else
-  float h = fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0;
+  float h = far + (fade > 0.0 ? textureLod(uSurface, uv, 0.0).r * fade : 0.0);
 #endif
   vPos = vec3(pos.x, h, pos.y);
   vSimUv = uv;
   vSimFade = fade;
+  vFarUv = farUv;
+  vFarWeight = farWeight;
   // Haze toward the horizon takes the colour of the sky just above it in this direction, so sea
   // and sky meet without a line. The sky varies slowly along the horizon and the amount slowly
   // with distance: per vertex is enough (one cube tap fewer per fragment).

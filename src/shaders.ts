@@ -26,6 +26,8 @@ import sprayFrag from '../shaders/spray.frag?raw';
 import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
 import spectralPostFrag from '../shaders/spectral-post.frag?raw';
 import sincosGlsl from '../shaders/sincos.glsl?raw';
+import farCoupleFrag from '../shaders/far-couple.frag?raw';
+import farSurfaceFrag from '../shaders/far-surface.frag?raw';
 import type { ShaderFile } from './gl/shader-source.ts';
 
 const file = (name: string, source: string): ShaderFile => ({ name, source });
@@ -49,6 +51,8 @@ export const SHADERS = {
   fftFrag: file('fft.frag', fftFrag),
   spectralRotateFrag: file('spectral-rotate.frag', spectralRotateFrag),
   spectralPostFrag: file('spectral-post.frag', spectralPostFrag),
+  farCoupleFrag: file('far-couple.frag', farCoupleFrag),
+  farSurfaceFrag: file('far-surface.frag', farSurfaceFrag),
 } as const;
 
 export const CHUNKS: Readonly<Record<string, string>> = {

@@ -181,6 +181,12 @@ export class SeaRenderer {
       .float('uSimEdgeCells', d.edgeCells)
       .float('uTime', timeS)
       .texture('uSurface', gl.TEXTURE_2D, surface.texture)
+      .texture('uFarSurface', gl.TEXTURE_2D, d.far ? d.far.texture : surface.texture)
+      .float('uFarOn', d.far ? 1 : 0)
+      .vec2('uFarOffset', d.far ? d.far.originX - ox : 0, d.far ? d.far.originZ - oz : 0)
+      .float('uFarCell', d.far ? d.far.cellSizeM : 1)
+      .float('uFarSize', d.far ? d.far.size : 1)
+      .float('uFarEdgeCells', d.far ? d.far.edgeCells : 1)
       .texture('uDetail', gl.TEXTURE_2D, this.detail.handle)
       .texture('uSkyDome', gl.TEXTURE_2D, skyDome);
     if (this.debugSurface) p.vec2('uOriginMod', ((ox % 256) + 256) % 256, ((oz % 256) + 256) % 256);

@@ -33,7 +33,7 @@ export class WaterProbe {
   private readonly points = new Float32Array(PROBE_MAX * 2);
   private readonly scratch = new Float32Array(PROBE_MAX * 4);
 
-  constructor(ctx: GLContext, tri: FullscreenTriangle, edgeCells: number) {
+  constructor(ctx: GLContext, tri: FullscreenTriangle, private readonly edgeCells: number) {
     this.ctx = ctx;
     this.tri = tri;
     const { gl } = ctx;
@@ -49,7 +49,6 @@ export class WaterProbe {
     this.fb = new Framebuffer(ctx, 'water probe', [this.texture]);
     this.pass = { target: this.fb, depth: false };
     this.program = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simProbeFrag, chunks: CHUNKS, defines: { DRAWN: 0 } });
-    this.program.use().float('uEdgeCells', edgeCells);
     this.drawnProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simProbeFrag, chunks: CHUNKS, defines: { DRAWN: 1 } });
     this.drawnProgram.use().float('uEdgeCells', edgeCells);
     this.readback = new AsyncReadback(ctx, PROBE_MAX, 1);
@@ -61,7 +60,7 @@ export class WaterProbe {
   }
 
   /** Sets the points (texel coordinates of `state`, at most PROBE_MAX) and draws their samples. */
-  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, drawn: { view: DrawnWakeView; cells: number } | null = null): void {
+  private draw(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, drawn: { view: DrawnWakeView; cells: number } | null = null, edgeCells = this.edgeCells): void {
     const { gl } = this.ctx;
     const n = Math.min(count, PROBE_MAX);
     for (let i = 0; i < PROBE_MAX; i++) {
@@ -69,7 +68,7 @@ export class WaterProbe {
       this.points[i * 2 + 1] = i < n ? zs[i]! : 0;
     }
     this.ctx.state.apply(this.pass);
-    if (!drawn) this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points);
+    if (!drawn) this.program.use().texture('uState', gl.TEXTURE_2D, state).vec2v('uPoints', this.points).float('uEdgeCells', edgeCells);
     else {
       this.drawnProgram
         .use()
@@ -82,9 +81,13 @@ export class WaterProbe {
     this.tri.draw();
   }
 
-  /** Samples now and waits for the answer (into `values`). */
-  read(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number): Float32Array {
-    return this.readNow(state, xs, zs, count, null);
+  /**
+   * Samples now and waits for the answer (into `values`); `edgeCells`: the band `state`'s domain
+   * fades over, if not the one this probe was made for (the far field's).
+   */
+  read(state: WebGLTexture | null, xs: ArrayLike<number>, zs: ArrayLike<number>, count: number, edgeCells = this.edgeCells): Float32Array {
+    this.draw(state, xs, zs, count, null, edgeCells);
+    return readFloatPixels(this.ctx, this.fb, PROBE_MAX, 1, this.values);
   }
 
   /** Samples the drawn wake of a `cells`-wide domain, as the sea's vertices sample it, and waits. */

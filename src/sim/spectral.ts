@@ -69,10 +69,12 @@ export class SpectralStepper implements WaveStepper {
   readonly fftSize: number;
   private readonly ctx: GLContext;
   private readonly tri: FullscreenTriangle;
-  private readonly works: Work[] = [];
-  private readonly programs: Program[] = [];
-  private readonly forward: FftPass[] = [];
-  private readonly inverse: FftPass[] = [];
+  private readonly works: Work[];
+  private readonly programs: Program[];
+  private readonly forward: FftPass[];
+  private readonly inverse: FftPass[];
+  /** The rows' last forward pass's radix (the rotation table's layout). */
+  private readonly rotateRadix: number;
   /** The spectral pass's input (the columns' last forward pass) and output. */
   private readonly spectrumIn: Work;
   private readonly spectrumOut: Work;
@@ -83,23 +85,51 @@ export class SpectralStepper implements WaveStepper {
   private readonly postForcing: Program;
   /** The forcing draw's scissor box in the first row pass's texels, reused. */
   private readonly box: [number, number, number, number] = [0, 0, 0, 0];
+  private readonly p: SimParams;
+  /** Whether the passes, their programs and targets are this stepper's (false: `share`'s). */
+  private readonly owns: boolean;
 
   /**
    * `maxFusedLog`: the most radix-2 stages one pass fuses (3: eight outputs). WaterSim lowers it
    * when a GPU refuses so many RGBA32F outputs (128 bytes a pixel is past some GPUs' limit).
    * @throws {FramebufferError} when a pass's target is refused (nothing it made is left).
    */
-  constructor(ctx: GLContext, p: SimParams, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>, maxFusedLog = 3) {
+  constructor(ctx: GLContext, p: SimParams, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>, maxFusedLog = 3, share: SpectralStepper | null = null) {
     this.ctx = ctx;
     this.tri = tri;
+    this.p = p;
     const m = (this.fftSize = fftSize(p.size));
+    const { gl } = ctx;
+    if (share) {
+      // Another grid of the same size (the far field, src/sim/far-field.ts): the same passes and
+      // programs, which take this stepper's parameters as uniforms at each step (programs
+      // compiled once, not twice), and its own rotation table (its cell and time step).
+      if (share.fftSize !== m) throw new Error(`A shared dispersive step needs the same FFT grid (${share.fftSize}, not ${m}).`);
+      this.owns = false;
+      this.works = share.works;
+      this.programs = share.programs;
+      this.forward = share.forward;
+      this.inverse = share.inverse;
+      this.spectrumIn = share.spectrumIn;
+      this.spectrumOut = share.spectrumOut;
+      this.rotate = share.rotate;
+      this.post = share.post;
+      this.postForcing = share.postForcing;
+      this.coef = new TextureArray(ctx, { width: m, height: m / 4, layers: 4, internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, data: rotationTable(p, m, share.rotateRadix) });
+      this.rotateRadix = share.rotateRadix;
+      return;
+    }
+    this.owns = true;
+    this.works = [];
+    this.programs = [];
+    this.forward = [];
+    this.inverse = [];
     const bits = Math.round(Math.log2(m));
     if (bits < 3) throw new Error(`The dispersive step needs an FFT grid of at least 8 cells a side, not ${m}.`);
     const maxLog = Math.max(1, Math.min(maxFusedLog, Math.floor(Math.log2(ctx.caps.maxDrawBuffers))));
     const rowLogs = splitStages(bits, maxLog);
     const colLogs = splitStages(bits - 1, maxLog);
     const vert = SHADERS.fullscreenVert;
-    const dt = p.dtS;
     // Targets by axis and layer count, made when a pass needs one that is not its own input.
     const pool = new Map<string, Work[]>();
     const target = (axis: 0 | 1, layers: number, avoid: Work | null): Work => {
@@ -117,15 +147,6 @@ export class SpectralStepper implements WaveStepper {
     };
     const program = (defines: Record<string, number>): Program => {
       const prog = new Program(ctx, { vert, frag: SHADERS.fftFrag, chunks: CHUNKS, defines: { IN_R: 1, FORCING: 0, FFT_M: m, ...defines, ...bounds } });
-      prog.use();
-      if (defines.SRC === 0) {
-        prog
-          .int('uSize', p.size)
-          .float('uDt', dt)
-          .float('uCellSize', p.cellSizeM)
-          .float('uSpongeCells', p.spongeCells)
-          .float('uSpongeRate', p.spongeRatePerS);
-      }
       this.programs.push(prog);
       return prog;
     };
@@ -171,18 +192,34 @@ export class SpectralStepper implements WaveStepper {
       for (const prog of this.programs) prog.dispose();
       throw e;
     }
-    const rr = 1 << rowLogs[rowLogs.length - 1]!;
+    const rr = (this.rotateRadix = 1 << rowLogs[rowLogs.length - 1]!);
     this.rotate = new Program(ctx, { vert, frag: SHADERS.spectralRotateFrag, chunks: CHUNKS, defines: { FFT_M: m, RC: 1 << colLogs[colLogs.length - 1]! } });
-    const { gl } = ctx;
     this.coef = new TextureArray(ctx, { width: m, height: m / 4, layers: 4, internalFormat: gl.RGBA32F, format: gl.RGBA, type: gl.FLOAT, data: rotationTable(p, m, rr) });
     const postDefines = { IN_R: 1 << rowLogs[0]!, ...bounds };
     this.post = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 0, ...postDefines } });
     this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...postDefines } });
+  }
+
+  /** This stepper's parameters on the programs that take them (they may be shared with another grid's). */
+  private setParams(): void {
+    const p = this.p;
+    for (const pass of this.forward) {
+      if (pass.from) continue;
+      for (const prog of pass.forcing ? [pass.program, pass.forcing] : [pass.program]) {
+        prog
+          .use()
+          .int('uSize', p.size)
+          .float('uDt', p.dtS)
+          .float('uCellSize', p.cellSizeM)
+          .float('uSpongeCells', p.spongeCells)
+          .float('uSpongeRate', p.spongeRatePerS);
+      }
+    }
     for (const prog of [this.post, this.postForcing]) {
       prog
         .use()
-        .int('uM', m)
-        .float('uDt', dt)
+        .int('uM', this.fftSize)
+        .float('uDt', p.dtS)
         .float('uCellSize', p.cellSizeM)
         .vec4('uSpray', p.sprayThresholdMps, p.sprayGrowthPerS, p.foamDecayPerS, p.sprayDiffusion)
         .vec4('uWhite', p.foamSlope, p.foamGrowthPerS, p.trailGrowthPerS, p.bowSprayGrowth)
@@ -192,6 +229,7 @@ export class SpectralStepper implements WaveStepper {
 
   step(read: StepTarget, write: StepTarget, f: StepFrame): void {
     const { gl } = this.ctx;
+    this.setParams();
     const A2 = gl.TEXTURE_2D_ARRAY;
     const state = this.ctx.state;
     const tri = this.tri;
@@ -241,8 +279,9 @@ export class SpectralStepper implements WaveStepper {
   }
 
   dispose(): void {
-    for (const w of this.works) w.dispose();
     this.coef.dispose();
+    if (!this.owns) return;
+    for (const w of this.works) w.dispose();
     for (const prog of [this.rotate, this.post, this.postForcing, ...this.programs]) prog.dispose();
   }
 }

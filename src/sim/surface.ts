@@ -13,6 +13,23 @@ export interface WaterSurface {
   readonly size: number;
   /** Cells over which the sim calms the water at its border (the sponge band). */
   readonly edgeCells: number;
+  /** The far field beyond it (the dispersive mode), drawn where this one fades out; else null. */
+  readonly far: FarSurface | null;
+}
+
+/**
+ * The far field as the sea draws it (src/sim/far-field.ts): RGBA16F, LINEAR: R height (m) ·
+ * G ∂h/∂x · B ∂h/∂z · A 0, over a coarser square that follows the boat.
+ */
+export interface FarSurface {
+  readonly texture: WebGLTexture | null;
+  /** World x, z (m) of texel (0,0)'s centre. */
+  readonly originX: number;
+  readonly originZ: number;
+  readonly cellSizeM: number;
+  readonly size: number;
+  /** Cells over which it calms the water at its own border. */
+  readonly edgeCells: number;
 }
 
 /**

@@ -8,6 +8,8 @@ import { Texture2D } from '../gl/texture.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
 import { LocalStepper, type StepFrame, type StepTarget, type WaveStepper } from './stepper.ts';
 import { SpectralStepper } from './spectral.ts';
+import { FarField } from './far-field.ts';
+import { farParams } from './far-grid.ts';
 import { Domain, displacementKernel } from './domain.ts';
 import { DEFAULT_HULL, forcingBox, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
@@ -110,6 +112,9 @@ export class WaterSim {
   private readonly probe: WaterProbe;
   private readonly probeX = new Float32Array(PROBE_MAX);
   private readonly probeZ = new Float32Array(PROBE_MAX);
+  /** The wake beyond the domain (the dispersive mode; src/sim/far-field.ts), or null. */
+  readonly far: FarField | null;
+  private readonly farHeights = new Float32Array(PROBE_MAX);
 
   constructor(ctx: GLContext, params: SimParams, tri: FullscreenTriangle, waves: WavesMode = 'dispersive', operator: WaveOperator = SPRING_OPERATOR) {
     validateSimParams(params);
@@ -138,10 +143,13 @@ export class WaterSim {
       waves === 'dispersive'
         ? spectralStepper(ctx, params, tri)
         : new LocalStepper(ctx, params, tri, operator, displacementKernel(params.displacementSigmaCells), STATE_BOUNDS);
+    const farGrid = this.stepper instanceof SpectralStepper ? farParams(params) : null;
+    this.far = farGrid ? new FarField(ctx, params, farGrid, tri, STATE_BOUNDS, this.stepper as SpectralStepper, (label) => new StateTarget(ctx, params.size, label, this.box)) : null;
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks: CHUNKS });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
     this.probe = new WaterProbe(ctx, tri, params.spongeCells);
     const { domain, surface } = this;
+    const far = this.far ? this.far.view : null;
     this.view = {
       get texture() {
         return surface.handle;
@@ -155,6 +163,7 @@ export class WaterSim {
       cellSizeM: params.cellSizeM,
       size: params.size,
       edgeCells: params.spongeCells,
+      far,
     };
     this.setConstantUniforms();
     this.clear();
@@ -165,18 +174,20 @@ export class WaterSim {
     this.surfaceProgram.use().float('uCellSize', this.params.cellSizeM);
   }
 
-  /** Calm water everywhere. */
+  /** Calm water everywhere, the far field's too. */
   clear(): void {
     for (const t of [this.state.read, this.state.write]) this.ctx.state.clear(t.fb, 0, 0, 0, 0, false);
+    this.far?.clear();
     this.frame.volume = 0;
     this.surfaceDirty = true;
     this.copy.cancel();
     this.probe.cancel();
   }
 
-  /** Centres the domain on (x, z) and calms the water (start-up and teleports). */
-  reset(x: number, z: number): void {
+  /** Centres the domain on (x, z) (the far field behind a boat heading `headingRad` there) and calms the water (start-up and teleports). */
+  reset(x: number, z: number, headingRad = 0): void {
     this.domain.reset(x, z);
+    this.far?.reset(x, z, headingRad);
     this.clear();
   }
 
@@ -204,6 +215,7 @@ export class WaterSim {
     f.box = forcingBox(this.params.size, this.params.cellSizeM, this.hull, this.now, this.prev, this.box) ? this.box : null;
     this.stepper.step(this.state.read, this.state.write, f);
     this.state.swap();
+    this.far?.afterFineStep(x, z, headingRad, this.state.read.texture.handle, d);
     this.surfaceDirty = true;
   }
 
@@ -214,6 +226,7 @@ export class WaterSim {
     this.surfaceProgram.use().texture('uState', gl.TEXTURE_2D, this.state.read.texture.handle);
     this.ctx.state.apply(this.surfacePass);
     this.tri.draw();
+    this.far?.updateSurface();
     this.surfaceDirty = false;
     return true;
   }
@@ -288,6 +301,9 @@ export class WaterSim {
     }
     this.frame.volume = volume;
     this.surfaceDirty = true;
+    // The far field restarts calm and takes the new water from the next far step on: what lies
+    // beyond the domain is not in the copy (readWater, the context-loss copy).
+    this.far?.clear();
     // A copy in flight holds the water this replaced.
     this.copy.cancel();
     this.probe.cancel();
@@ -313,6 +329,35 @@ export class WaterSim {
     const n = this.toProbe(xs, zs, count);
     const v = this.probe.read(this.state.read.texture.handle, this.probeX, this.probeZ, n);
     for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
+    this.addFar(xs, zs, n, out);
+  }
+
+  /**
+   * The far field's part of the drawn height at these points, added to `out` (which holds the
+   * fine domain's, faded over its band): the far surface, faded over its own band, weighted by
+   * 1 − the fine fade, as shaders/sea.vert adds it. Only points the fine fade leaves a share
+   * cost a second probe.
+   */
+  private addFar(xs: ArrayLike<number>, zs: ArrayLike<number>, n: number, out: Float64Array | Float32Array): void {
+    const far = this.far;
+    if (!far) return;
+    const size = this.params.size, edge = this.params.spongeCells;
+    let any = false;
+    for (let i = 0; i < n; i++) {
+      const w = 1 - bandFade(this.probeX[i]!, this.probeZ[i]!, size, edge);
+      this.farHeights[i] = w;
+      if (w > 0) any = true;
+    }
+    if (!any) return;
+    // The far surface at this moment (it is otherwise written once a frame).
+    far.updateSurface();
+    const cell = far.params.cellSizeM;
+    for (let i = 0; i < n; i++) {
+      this.probeX[i] = (xs[i]! - far.domain.originX) / cell;
+      this.probeZ[i] = (zs[i]! - far.domain.originZ) / cell;
+    }
+    const v = this.probe.read(far.view.texture, this.probeX, this.probeZ, n, far.params.spongeCells);
+    for (let i = 0; i < n; i++) out[i] += this.farHeights[i]! * v[i * 4]!;
   }
 
   /**
@@ -328,6 +373,7 @@ export class WaterSim {
     const n = this.toProbe(xs, zs, count);
     const v = this.probe.readDrawn(drawn, this.params.size, this.probeX, this.probeZ, n);
     for (let i = 0; i < n; i++) out[i] = v[i * 4]!;
+    this.addFar(xs, zs, n, out);
   }
 
   /** Starts sampling the heights at these points without waiting; false while one is on its way. */
@@ -348,6 +394,7 @@ export class WaterSim {
   }
 
   dispose(): void {
+    this.far?.dispose();
     this.copy.dispose();
     this.probe.dispose();
     this.state.dispose();
@@ -356,4 +403,15 @@ export class WaterSim {
     this.stepper.dispose();
     this.surfaceProgram.dispose();
   }
+}
+
+/**
+ * The sea's fade over a domain's band at texel coordinates (x, z) (texel (0,0)'s centre at 0):
+ * shaders/sea.vert's simFade.
+ */
+export function bandFade(x: number, z: number, size: number, edgeCells: number): number {
+  const u = (x + 0.5) / size, v = (z + 0.5) / size;
+  const e = Math.min(u, 1 - u, v, 1 - v) * size;
+  const t = Math.min(Math.max(e / edgeCells, 0), 1);
+  return t * t * (3 - 2 * t);
 }
