@@ -26,7 +26,8 @@ uint mixBits(uint x) {
   x ^= x >> 16u;
   return x;
 }
-float rand(uint i, uint k) { return float(mixBits(i * 4u + k + 0x9e3779b9u) >> 8u) / 16777216.0; }
+// Droplet i's k-th number (k < 16): each droplet its own sixteen, none shared with a neighbour.
+float rand(uint i, uint k) { return float(mixBits(i * 16u + k + 0x9e3779b9u) >> 8u) / 16777216.0; }
 
 void main() {
   uint id = uint(gl_VertexID);
