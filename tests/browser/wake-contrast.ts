@@ -1,12 +1,15 @@
 import type { Page } from '@playwright/test';
 import { drawnPixels, type DrawnPixels } from './fixtures.ts';
+import { createView, updateView } from '../../src/world/camera.ts';
 
 /**
  * How much the simulated wake changes the picture: the frame as drawn, then the same frame with
  * the wake taken out, and the spread (standard deviation, in 8-bit grey levels) of their
  * luminance difference over the pixels whose sea lies in a region of the boat's frame. Each
  * pixel's world place comes from two more pages run with the same calls under
- * debug=surface-xz and debug=surface-y (README, options).
+ * debug=surface-xz and debug=surface-y (README, options). Those give x and z modulo 256 m; which
+ * 256 m is the one nearest where the pixel's ray meets the still water, from the page's own
+ * camera code (its error, from the waves and the boat's ride, is metres, not 128).
  *
  * The wake is taken out by one of two ways:
  * - 'clear': writeWater of calm water at the same instant (the fine simulation's part);
@@ -106,14 +109,29 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
   }
   const unpack = (hi: number, lo: number): number => (hi * 256 + lo) / 65535;
   const unwrap = (v: number, ref: number): number => v + 256 * Math.round((ref - v) / 256);
+  // Where each pixel's ray meets y = 0, from the view the page builds (no ride: metres off).
+  const view = createView();
+  updateView(view, c.camera as never, boat.x, boat.z, boat.headingRad, xz.w / xz.h);
+  const m = view.view, pr = view.proj, eye = view.eye;
+  const ground = (px: number, py: number): [number, number] | null => {
+    const nx = (2 * (px + 0.5)) / xz.w - 1, ny = 1 - (2 * (py + 0.5)) / xz.h;
+    const ax = nx / pr[0]!, ay = ny / pr[5]!;
+    // The camera's right, up and back in world space are the view matrix's rows.
+    const rx = ax * m[0]! + ay * m[1]! - m[2]!, ry = ax * m[4]! + ay * m[5]! - m[6]!, rz = ax * m[8]! + ay * m[9]! - m[10]!;
+    if (ry >= -1e-6) return null;
+    const t = -eye[1]! / ry;
+    return [eye[0]! + t * rx, eye[2]! + t * rz];
+  };
   const fx = -Math.sin(boat.headingRad), fz = -Math.cos(boat.headingRad);
   const tan = Math.tan((c.wedgeDeg * Math.PI) / 180);
   const diff: number[] = [], a: number[] = [], b: number[] = [];
   const { w, h } = xz;
   for (let k = 0; k < w * h * 4; k += 4) {
     if (xz.data[k]! + xz.data[k + 1]! + xz.data[k + 2]! === 0) continue;
-    const x = unwrap(unpack(xz.data[k]!, xz.data[k + 1]!) * 256, boat.x);
-    const z = unwrap(unpack(xz.data[k + 2]!, y.data[k + 2]!) * 256, boat.z);
+    const g = ground((k / 4) % w, Math.floor(k / 4 / w));
+    if (!g) continue;
+    const x = unwrap(unpack(xz.data[k]!, xz.data[k + 1]!) * 256, g[0]);
+    const z = unwrap(unpack(xz.data[k + 2]!, y.data[k + 2]!) * 256, g[1]);
     const dx = x - boat.x, dz = z - boat.z;
     const behind = -(dx * fx + dz * fz);
     const across = Math.abs(dx * -fz + dz * fx);

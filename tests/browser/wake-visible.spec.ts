@@ -18,8 +18,8 @@ const near = (wind: number): ContrastCase => ({
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 10–60 m behind changes the picture by ≥ 12 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: measured 1.8 at wind 0 and 2.6 at wind 5 (docs/wake.md, "Why the wake did
-    // not show"). Two minutes each here, for a bound not met yet, so it runs on request:
+    // A known gap: measured 8.6 at wind 0 and 9.0 at wind 5 (docs/wake.md, "How it is
+    // measured"). A minute or two each here, for a bound not met yet, so it runs on request:
     // WAKEFIELD_WAKE_VISIBLE=1 npx playwright test tests/browser/wake-visible.spec.ts
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
     test.fail();
@@ -29,5 +29,32 @@ for (const wind of [0, 5]) {
     console.log(`wind ${wind}, 10–60 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}`);
     expect(r.pixels).toBeGreaterThan(2000);
     expect(r.spread).toBeGreaterThanOrEqual(12);
+  });
+}
+
+// The far wake: 150–240 m behind after 40 s at 9 m/s, looking back low (pitch −0.35); beyond
+// writeWater's reach, so the reference is a page whose boat stayed at rest (wake-contrast.ts).
+const far = (wind: number): ContrastCase => ({
+  wind,
+  steps: 2400,
+  throttle: 0.6,
+  camera: { mode: 'chase', yawRad: Math.PI, pitchRad: -0.35, distanceM: 40 },
+  behindM: [150, 240],
+  minAcrossM: 4,
+  wedgeDeg: 19.47,
+  reference: 'rest',
+});
+
+for (const wind of [0, 5]) {
+  test(`wind ${wind}: the wake 150–240 m behind changes the picture by ≥ 6 grey levels (spread in its wedge)`, async ({ page, open }) => {
+    // A known gap: 2.1 at wind 0 and 4.0 at wind 5 (docs/wake.md). On request, as above.
+    test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
+    test.fail();
+    test.setTimeout(600_000);
+    await page.setViewportSize({ width: 1280, height: 720 });
+    const r = await wakeContrast(page, async (p) => { await open(p); await expectReady(page); }, far(wind));
+    console.log(`wind ${wind}, 150–240 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}`);
+    expect(r.pixels).toBeGreaterThan(500);
+    expect(r.spread).toBeGreaterThanOrEqual(6);
   });
 }
