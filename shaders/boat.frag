@@ -7,6 +7,7 @@ precision highp float;
 
 uniform sampler2D uTex;
 uniform samplerCube uSky;
+uniform float uSkyLod;  // the sky-light cube's level that averages it over tens of degrees (src/render/sky.ts)
 uniform vec3 uColor;       // the part's paint or material colour (linear)
 uniform vec3 uMaterial;    // diffuse strength, specular strength, shininess
 uniform vec2 uTexScale;    // texture repeats along u, v
@@ -27,9 +28,9 @@ void main() {
   float diffuse = max(dot(N, uSunDir), 0.0) * uMaterial.x;
   vec3 H = normalize(uSunDir + V);
   float spec = pow(max(dot(N, H), 0.0), uMaterial.z) * uMaterial.y * step(0.0, dot(N, uSunDir));
-  // Sky light from the direction the surface faces (a blurred look-up would be better; the
-  // cube has no mips, so the normal's direction is enough at this size).
-  vec3 ambient = texture(uSky, N).rgb * 0.55 + vec3(0.02);
+  // Sky light from the direction the surface faces: the sky averaged about it (a coarse mip),
+  // so a surface turning under a cloud's edge does not flicker between cloud and blue.
+  vec3 ambient = textureLod(uSky, N, uSkyLod).rgb * 0.55 + vec3(0.02);
   vec3 col = albedo * (ambient + uSunColor * diffuse) + uSunColor * spec;
   fragColor = vec4(tonemap(col), 1.0);
 }

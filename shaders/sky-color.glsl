@@ -21,11 +21,18 @@ vec3 skyColor(vec3 d) {
     // Clouds on a flat layer: a direction meets it at d.xz / d.y; the small offset keeps the
     // projection finite at the horizon, where the layer's detail is faded out anyway.
     vec2 uv = d.xz / (e + 0.08) * 1.6;
+    // The layer's coordinates bent by a slow noise of their own, so no edge follows the noise
+    // lattice's rows (a sharp threshold of plain value noise draws straight, axis-aligned runs).
+    uv += 1.2 * (vec2(fbm(uv * 1.1 + 23.0, 3), fbm(uv * 1.1 + 41.0, 3)) - 0.45);
     float n = fbm(uv + vec2(3.0, 7.0), 6);
-    float cover = smoothstep(0.62 - 0.3 * uCloudCover, 0.92 - 0.2 * uCloudCover, n);
-    float thick = fbm(uv * 2.1 + 11.0, 4);
-    // Lit from the sun side, greyer underneath where the layer is thick.
-    vec3 cloudLit = mix(vec3(0.70, 0.73, 0.78), vec3(1.02, 1.0, 0.96), smoothstep(0.3, 0.7, thick));
+    // Fair-weather cumulus: crisp edges (the fbm's threshold crossed over a narrow band), so
+    // the sea mirrors them sharp and a wave's slope, which moves the mirrored direction, moves
+    // an edge of strong contrast (docs/wake.md).
+    float edge = 0.60 - 0.25 * uCloudCover;
+    float cover = smoothstep(edge, edge + 0.06, n);
+    float thick = smoothstep(edge, edge + 0.3, n) * fbm(uv * 2.1 + 11.0, 4);
+    // Lit from the sun side, greyer underneath where the cloud is thick.
+    vec3 cloudLit = mix(vec3(1.02, 1.0, 0.96), vec3(0.62, 0.65, 0.71), smoothstep(0.15, 0.45, thick));
     cloudLit += uSunColor * 0.35 * pow(toward, 6.0);
     float fade = smoothstep(0.0, 0.18, e);
     col = mix(col, cloudLit, cover * fade * 0.92);

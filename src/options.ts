@@ -45,7 +45,7 @@ export interface QualityProfile {
    * (docs/performance.md), and 'low' is the setting for machines that cannot afford it.
    */
   readonly antialias: boolean;
-  /** Pixels per side of the baked sky cube's faces. */
+  /** Pixels per side of the baked sky's faces (the sky drawn around the camera; the sea's dome is twice as wide). */
   readonly skyFaceSize: number;
   /**
    * Quads per side of a sea-grid node. 'low': 2 m between vertices at the finest level; the

@@ -1,3 +1,4 @@
+import { SKY_LIGHT_LOD } from './sky.ts';
 import type { GLContext } from '../gl/context.ts';
 import type { PassState } from '../gl/state.ts';
 import type { BoatPose } from '../world/world.ts';
@@ -158,7 +159,7 @@ export class BoatRenderer {
     mat4.multiply(this.propM, this.motorM, this.tmp);
 
     const p = this.program.use();
-    p.mat4('uViewProj', viewProjRel).texture('uSky', gl.TEXTURE_CUBE_MAP, sky);
+    p.mat4('uViewProj', viewProjRel).texture('uSky', gl.TEXTURE_CUBE_MAP, sky).float('uSkyLod', SKY_LIGHT_LOD);
     this.vao.bind();
     const state = this.ctx.state;
     const { groups } = this.mesh;

@@ -13,11 +13,17 @@ import { CHUNKS, SHADERS } from '../shaders.ts';
 /**
  * The sky: baked once at start-up from sky-color.glsl into three textures, so that per frame
  * each use costs one cheap tap:
- * - `cube`: linear radiance, a cube map, for the boat's sky light (it faces every way);
+ * - `cube`: linear radiance, a small cube map with mips, for the boat's sky light (it faces
+ *   every way): read at SKY_LIGHT_LOD, 2×2 texels a face, it is the sky averaged over tens of
+ *   degrees, as the light a surface gathers from it is, not the cloud edge it happens to face;
  * - `dome`: linear radiance of the upper hemisphere in one 2-D texture (sky-dome.glsl), for the
  *   sea's reflections and haze, which only ever look up;
  * - `display`: the sky tone-mapped to RGBA8, a cube map, drawn each frame around the camera.
  */
+/** The sky-light cube's faces (texels a side), and the mip level the boat reads (2×2 a face). */
+const SKY_LIGHT_FACE = 32;
+export const SKY_LIGHT_LOD = Math.log2(SKY_LIGHT_FACE) - 1;
+
 /** At the far plane, after the opaque scene: only where nothing else was drawn. */
 const SKY_PASS: PassState = { depth: 'lequal', depthWrite: false };
 
@@ -37,10 +43,11 @@ export class SkyRenderer {
     // render target (the sky then saturates at white, which is still a sky).
     const half = ctx.caps.halfFloatTarget;
     this.cube = new TextureCube(ctx, {
-      size: faceSize,
+      size: SKY_LIGHT_FACE,
       internalFormat: half ? gl.RGBA16F : gl.RGBA8,
       format: gl.RGBA,
       type: half ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
+      mipmaps: true,
     });
     this.display = new TextureCube(ctx, { size: faceSize, internalFormat: gl.RGBA8, format: gl.RGBA, type: gl.UNSIGNED_BYTE });
     // Twice the face size across: about 0.2° a texel at the horizon at 'low'.
@@ -52,6 +59,9 @@ export class SkyRenderer {
       type: half ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
     });
     this.bake(scene, this.cube, { DOME: 0, DISPLAY: 0 });
+    gl.bindTexture(gl.TEXTURE_CUBE_MAP, this.cube.handle);
+    gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
+    gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
     this.bake(scene, this.display, { DOME: 0, DISPLAY: 1 });
     this.bake(scene, this.dome, { DOME: 1, DISPLAY: 0 });
 

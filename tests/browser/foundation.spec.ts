@@ -25,19 +25,29 @@ test.describe('foundation', () => {
     const px = await page.evaluate(() => {
       const wf = window.wakefield!;
       const gl = wf.canvas.getContext('webgl2')!;
-      const read = (yaw: number, pitch: number) => {
+      // The clear sky in a block about the centre: its bluest pixel (a cloud may cover part of
+      // it; the sky's colour is what lies between the clouds), and at the sun the brightest.
+      const read = (yaw: number, pitch: number, pick: (p: number[]) => number) => {
         wf.setCamera({ yawRad: yaw, pitchRad: pitch });
         wf.step(0);
-        const p = new Uint8Array(4);
-        gl.readPixels(gl.drawingBufferWidth >> 1, gl.drawingBufferHeight >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p);
-        return Array.from(p);
+        const n = 24;
+        const p = new Uint8Array(n * n * 4);
+        gl.readPixels((gl.drawingBufferWidth - n) >> 1, (gl.drawingBufferHeight >> 1) - (n >> 1), n, n, gl.RGBA, gl.UNSIGNED_BYTE, p);
+        let best: number[] = [0, 0, 0];
+        for (let k = 0; k < n * n * 4; k += 4) {
+          const c = [p[k]!, p[k + 1]!, p[k + 2]!];
+          if (pick(c) > pick(best)) best = c;
+        }
+        return best;
       };
-      return { zenith: read(2.0, 1.4), horizon: read(2.0, 0.02), sun: read(-0.49, 0.42) };
+      const blue = (c: number[]) => c[2]! - c[0]!;
+      const bright = (c: number[]) => Math.min(c[0]!, c[1]!, c[2]!);
+      return { zenith: read(2.0, 1.4, blue), horizon: read(2.0, 0.02, blue), sun: read(-0.49, 0.42, bright) };
     });
     // Overhead: blue dominates; at the horizon: paler (smaller blue-red gap); the sun: near white.
-    expect(px.zenith[2] - px.zenith[0]).toBeGreaterThan(60);
-    expect(px.horizon[2] - px.horizon[0]).toBeLessThan(px.zenith[2] - px.zenith[0]);
-    expect(Math.min(px.sun[0], px.sun[1], px.sun[2])).toBeGreaterThan(235);
+    expect(px.zenith[2]! - px.zenith[0]!).toBeGreaterThan(60);
+    expect(px.horizon[2]! - px.horizon[0]!).toBeLessThan(px.zenith[2]! - px.zenith[0]!);
+    expect(Math.min(px.sun[0]!, px.sun[1]!, px.sun[2]!)).toBeGreaterThan(235);
   });
 
   test('destroy() frees every GL object and stops the loop', async ({ page, open }) => {
