@@ -88,6 +88,8 @@ export class SpectralStepper implements WaveStepper {
   private readonly p: SimParams;
   /** Whether the passes, their programs and targets are this stepper's (false: `share`'s). */
   private readonly owns: boolean;
+  /** Whose parameters the (possibly shared) programs hold now: set again only when that changes. */
+  private readonly holder: { params: SpectralStepper | null };
 
   /**
    * `maxFusedLog`: the most radix-2 stages one pass fuses (3: eight outputs). WaterSim lowers it
@@ -106,6 +108,7 @@ export class SpectralStepper implements WaveStepper {
       // compiled once, not twice), and its own rotation table (its cell and time step).
       if (share.fftSize !== m) throw new Error(`A shared dispersive step needs the same FFT grid (${share.fftSize}, not ${m}).`);
       this.owns = false;
+      this.holder = share.holder;
       this.works = share.works;
       this.programs = share.programs;
       this.forward = share.forward;
@@ -120,6 +123,7 @@ export class SpectralStepper implements WaveStepper {
       return;
     }
     this.owns = true;
+    this.holder = { params: null };
     this.works = [];
     this.programs = [];
     this.forward = [];
@@ -200,8 +204,10 @@ export class SpectralStepper implements WaveStepper {
     this.postForcing = new Program(ctx, { vert, frag: SHADERS.spectralPostFrag, chunks: CHUNKS, defines: { FORCING: 1, ...postDefines } });
   }
 
-  /** This stepper's parameters on the programs that take them (they may be shared with another grid's). */
+  /** This stepper's parameters on the programs that take them, unless they hold them already (they may be shared with another grid's). */
   private setParams(): void {
+    if (this.holder.params === this) return;
+    this.holder.params = this;
     const p = this.p;
     for (const pass of this.forward) {
       if (pass.from) continue;

@@ -1,9 +1,6 @@
-/**
- * What the renderer may see of the water: the surface texture the sim writes once a frame and
- * where it lies in the world. Read-only; the renderer never calls into the sim.
- */
-export interface WaterSurface {
-  /** RGBA16F, LINEAR: R height (m) · G ∂h/∂x · B ∂h/∂z · A spray (0..1). */
+/** A square of simulated water as the sea draws it: a texture and where it lies in the world. */
+interface SquareSurface {
+  /** RGBA16F, LINEAR: R height (m) · G ∂h/∂x · B ∂h/∂z · A (below). */
   readonly texture: WebGLTexture | null;
   /** World x, z (m) of texel (0,0)'s centre. */
   readonly originX: number;
@@ -13,24 +10,22 @@ export interface WaterSurface {
   readonly size: number;
   /** Cells over which the sim calms the water at its border (the sponge band). */
   readonly edgeCells: number;
+}
+
+/**
+ * What the renderer may see of the water: the surface texture the sim writes once a frame (A:
+ * spray, 0..1) and where it lies in the world. Read-only; the renderer never calls into the sim.
+ */
+export interface WaterSurface extends SquareSurface {
   /** The far field beyond it (the dispersive mode), drawn where this one fades out; else null. */
   readonly far: FarSurface | null;
 }
 
 /**
- * The far field as the sea draws it (src/sim/far-field.ts): RGBA16F, LINEAR: R height (m) ·
- * G ∂h/∂x · B ∂h/∂z · A 0, over a coarser square that follows the boat.
+ * The far field as the sea draws it (src/sim/far-field.ts; A is 0), over a coarser square that
+ * follows the boat.
  */
-export interface FarSurface {
-  readonly texture: WebGLTexture | null;
-  /** World x, z (m) of texel (0,0)'s centre. */
-  readonly originX: number;
-  readonly originZ: number;
-  readonly cellSizeM: number;
-  readonly size: number;
-  /** Cells over which it calms the water at its own border. */
-  readonly edgeCells: number;
-}
+export type FarSurface = SquareSurface;
 
 /**
  * The wake smoothed as the sea's vertices draw it under a wind sea (made by the renderer,
