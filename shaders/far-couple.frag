@@ -4,8 +4,9 @@
 // state's mean over the cell (R fine cells wide, centred on the far cell's centre: for an odd R
 // the R cells about the one that shares its centre; for an even R, R + 1 of them with the outer
 // rows and columns at half weight), blended in over two far cells at that region's edge; the
-// far state is kept everywhere else.
-//   R height (m) · G vertical velocity (m/s) · BA as the far state has them
+// far state is kept everywhere else. All four channels: the white water and the slick it leaves
+// go on with the water as its waves do (the slick outlasts the fine domain by minutes).
+//   R height (m) · G vertical velocity (m/s) · B spray · A slick, as the fine state's
 precision highp float;
 precision highp int;
 
@@ -31,16 +32,15 @@ void main() {
     outState = far;
     return;
   }
-  vec2 sum = vec2(0.0);
+  vec4 sum = vec4(0.0);
   // The outer taps' weight: half for an even R (R + 1 taps), whole for an odd one (R taps).
   float outer = uRatio % 2 == 0 ? 0.5 : 1.0;
   for (int b = -h; b <= h; b++) {
     float wb = b == -h || b == h ? outer : 1.0;
     for (int a = -h; a <= h; a++) {
       float wa = a == -h || a == h ? outer : 1.0;
-      sum += (wa * wb) * texelFetch(uFine, c + ivec2(a, b), 0).rg;
+      sum += (wa * wb) * texelFetch(uFine, c + ivec2(a, b), 0);
     }
   }
-  vec2 mean = sum / float(uRatio * uRatio);
-  outState = vec4(mix(far.rg, mean, w), far.ba);
+  outState = mix(far, sum / float(uRatio * uRatio), w);
 }

@@ -1,8 +1,9 @@
 #version 300 es
 // The far field as the sea draws it (src/sim/far-field.ts), once a frame: its height between
 // its last two states at the fine simulation's time (uFrac of the way from the state it last
-// stepped from to the one it reached), and the slopes of that height.
-//   R height (m) · G ∂h/∂x · B ∂h/∂z (central differences) · A 0
+// stepped from to the one it reached), the slopes of that height, and the white water and slick
+// it carries, combined as the fine surface combines them (shaders/sim-surface.frag).
+//   R height (m) · G ∂h/∂x · B ∂h/∂z (central differences) · A spray, or minus the slick
 precision highp float;
 precision highp int;
 
@@ -14,11 +15,15 @@ uniform float uCellSize;
 
 out vec4 outSurface;
 
-float heightAt(ivec2 p, ivec2 n) {
+vec4 stateAt(ivec2 p, ivec2 n) {
   p = clamp(p, ivec2(0), n - 1);
   ivec2 q = p + uShift;
-  float before = q.x < 0 || q.y < 0 || q.x >= n.x || q.y >= n.y ? 0.0 : texelFetch(uPrev, q, 0).r;
-  return mix(before, texelFetch(uCur, p, 0).r, uFrac);
+  vec4 before = q.x < 0 || q.y < 0 || q.x >= n.x || q.y >= n.y ? vec4(0.0) : texelFetch(uPrev, q, 0);
+  return mix(before, texelFetch(uCur, p, 0), uFrac);
+}
+
+float heightAt(ivec2 p, ivec2 n) {
+  return stateAt(p, n).r;
 }
 
 void main() {
@@ -27,5 +32,6 @@ void main() {
   float inv = 1.0 / (2.0 * max(uCellSize, 1e-3));
   float dx = (heightAt(ij + ivec2(1, 0), n) - heightAt(ij - ivec2(1, 0), n)) * inv;
   float dz = (heightAt(ij + ivec2(0, 1), n) - heightAt(ij - ivec2(0, 1), n)) * inv;
-  outSurface = vec4(heightAt(ij, n), dx, dz, 0.0);
+  vec4 c = stateAt(ij, n);
+  outSurface = vec4(c.r, dx, dz, c.b - c.a * (1.0 - smoothstep(0.0, 0.05, c.b)));
 }

@@ -12,11 +12,11 @@ import type { StepFrame, StepTarget } from './stepper.ts';
 
 type Target = StepTarget & { dispose(): void };
 import type { FarSurface } from './surface.ts';
-import { FAR_BEHIND, FAR_EVERY } from './far-grid.ts';
+import { FAR_BEHIND, FAR_EVERY, TrackBehind } from './far-grid.ts';
 
 /**
  * The wake beyond the fine simulation: a second dispersive simulation, coarser (2 m cells at
- * 'low'), that follows the boat, centred behind it, and carries the fine one's waves on after
+ * 'low'), that follows the boat, centred behind it along its track, and carries the fine one's waves on after
  * they leave it (docs/wake.md, "The far wake"). It has no hull of its own: every
  * FAR_EVERY fine steps each far cell inside the fine domain, away from its band, takes the fine
  * water's mean over the cell (shaders/far-couple.frag), and the far field then steps FAR_EVERY
@@ -48,6 +48,7 @@ export class FarField {
   private shiftZ = 0;
   private dirty = true;
   private readonly targets: Target[];
+  private readonly track = new TrackBehind();
 
   constructor(ctx: GLContext, fine: SimParams, far: { params: SimParams; ratio: number }, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>, share: SpectralStepper, target: (label: string) => Target) {
     this.ctx = ctx;
@@ -102,15 +103,15 @@ export class FarField {
 
   /** Places the far domain behind a boat at (x, z) heading `headingRad`, and calms it. */
   reset(x: number, z: number, headingRad: number): void {
+    this.track.reset();
     const [cx, cz] = this.centre(x, z, headingRad);
     this.domain.reset(cx, cz);
     this.clear();
   }
 
-  /** The far domain's centre for a boat at (x, z) heading `headingRad`: FAR_BEHIND of its width astern. */
+  /** The far domain's centre for a boat at (x, z) heading `headingRad`: FAR_BEHIND of its width back along its track. */
   private centre(x: number, z: number, headingRad: number): [number, number] {
-    const back = FAR_BEHIND * this.params.size * this.params.cellSizeM;
-    return [x + back * Math.sin(headingRad), z + back * Math.cos(headingRad)];
+    return this.track.behind(x, z, headingRad, FAR_BEHIND * this.params.size * this.params.cellSizeM);
   }
 
   /**
@@ -132,6 +133,7 @@ export class FarField {
     this.ctx.state.apply(this.spare.pass);
     this.tri.draw();
     // 2. The step from there, the domain re-placed behind the boat, into the oldest state.
+    this.track.add(x, z, headingRad);
     const [cx, cz] = this.centre(x, z, headingRad);
     d.update(cx, cz);
     const f = this.frame;
