@@ -14,7 +14,7 @@ precision highp float;
 uniform vec3 uEyeRel;
 uniform vec3 uSunDir;
 uniform vec3 uSunColor;
-uniform vec3 uWaterColor;    // the body colour seen looking straight down (linear)
+uniform vec3 uWaterColor;    // the body colour seen looking straight down at level water (linear)
 uniform sampler2D uSkyDome;  // the sky's upper hemisphere (sky-dome.glsl)
 uniform sampler2D uSurface;  // R height, G ∂h/∂x, B ∂h/∂z, A spray
 uniform sampler2D uDetail;   // RG ripple slope (0.5 = flat), B foam noise ÷ 2, A ripple height
@@ -81,10 +81,16 @@ void main() {
   // so filtering across the foam's edge stays right.
   vec4 surf = textureLod(uSurface, vSimUv, 0.0);
   vec2 slope = surf.gb * vSimFade;
-  // Beyond the fine domain the far field's slopes (one more tap, only where it has a share).
-  if (vFarWeight > 0.0) slope += textureLod(uFarSurface, vFarUv, 0.0).gb * vFarWeight;
   float spray = max(surf.a, 0.0) * vSimFade;
   float slick = (clamp(-surf.a, 0.0, 1.0) + smoothstep(0.0, 0.05, surf.a)) * vSimFade;
+  // Beyond the fine domain the far field's slopes, and the slick it carries on for minutes
+  // (one more tap, only where it has a share).
+  if (vFarWeight > 0.0) {
+    vec4 far = textureLod(uFarSurface, vFarUv, 0.0);
+    slope += far.gb * vFarWeight;
+    spray += max(far.a, 0.0) * vFarWeight;
+    slick += (clamp(-far.a, 0.0, 1.0) + smoothstep(0.0, 0.05, far.a)) * vFarWeight;
+  }
   // The still detail layer: its tap holds the foam's lace (B) and, under wind, the ripples
   // shorter than any cascade (period uDetailTileM / 8 = 8 m, which divides the render origin's
   // spacing, so the pattern never jumps).
@@ -124,23 +130,37 @@ void main() {
   float fresnel = 0.5 * fa * fa * (1.0 + fb * fb);
 
   float diffuse = max(dot(N, uSunDir), 0.0);
-  // Light scattered back out of the water: a little sun, a little sky.
-  vec3 body = uWaterColor * (0.35 + 0.65 * diffuse) * (0.6 + 0.4 * uSunColor);
+  // Light scattered back out of the water, in proportion to the light that entered it under
+  // this patch of sea: the sky's share (a quarter with the sun 24° up) whatever the slope, the
+  // sun's as the facet meets it, per unit of level area (N·L / (N_y·L_y), 1 on flat water). A
+  // slope s toward a sun of elevation e lets in 1 + s / tan e as much: the faces that turn to
+  // a low sun are lighter (docs/wake.md, "Why it is seen").
+  float sunIn = diffuse / (N.y * max(uSunDir.y, 0.05));
+  vec3 body = uWaterColor * (0.25 + 0.75 * sunIn) * (0.6 + 0.4 * uSunColor);
   vec3 col = mix(body, sky, fresnel);
 
   // The sun's glint: a sharp lobe about the mirror direction, broadened by the ripples.
   // x^n = exp(n·ln x) ≈ exp(−n·(1 − x)) near x = 1, where the lobe is; away from it both are ~0.
   vec3 H = normalize(uSunDir + V);
   float nh = 1.0 - dot(N, H);
+#if WIND_SEA
   float spec = exp2(nh * (-1600.0 * 1.442695)) * 40.0 + exp2(nh * (-160.0 * 1.442695)) * 0.4;
+#else
+  // Glassy water has no ripples to spread the sun: its image is about the sun's own size (a
+  // normal within 0.6° of the half vector, the mirrored ray within 1.2° of the sun), so only
+  // the facets of the wake that face it light up: glitter along its crests.
+  float spec = exp2(nh * (-16000.0 * 1.442695)) * 60.0;
+#endif
   col += uSunColor * spec * fresnel * 4.0;
 
-  // White water: dense where the spray is near 1 (churned, all white), and as it ages and
-  // thins only on the lace's ridges (B: ridged noise, thin threads), so the lane breaks into
-  // streaks and lace rather than clumps. Whitecaps take the same lace.
+  // White water: solid where the spray is near 1 (churned), and as it thins, holes open in the
+  // lace's cells (B: a cellular network, 1 on the cells' edges) and grow until only threads
+  // are left, so the lane breaks into lace and streaks rather than clumps (docs/wake.md,
+  // "White water"). Whitecaps take the same lace.
   float lace = 2.0 * fine.b;
   float white = max(spray, whitecap);
-  float foam = smoothstep(1.0 - white, 1.25 - white, lace) * smoothstep(uFoamThreshold * 0.5, uFoamThreshold, white);
+  float open = (1.0 - white) * sqrt(1.0 - white);
+  float foam = smoothstep(open, open + 0.25, lace) * smoothstep(uFoamThreshold * 0.5, uFoamThreshold, white);
   vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
   col = mix(col, foamColor, foam);
 

@@ -138,7 +138,7 @@ export class SeaRenderer {
       .int('uLevels', this.cfg.levels)
       .vec3v('uSunDir', scene.sunDir)
       .vec3v('uSunColor', scene.sunColor)
-      .vec3('uWaterColor', 0.006, 0.028, 0.05)
+      .vec3('uWaterColor', 0.0037, 0.0172, 0.0307)
       .float('uDetailTileM', DETAIL_TILE_M)
       .float('uHazeM', 3500)
       .float('uFoamThreshold', 0.12);

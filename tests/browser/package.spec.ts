@@ -19,11 +19,11 @@ type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | nu
 const root = resolve(import.meta.dirname, '../..');
 const BUILT = ['dist/wakefield.js', 'dist/wakefield.js.map', 'dist/wakefield-obj-worker.js', 'dist/types/index.d.ts', 'dist/models/boat.obj'];
 /**
- * The library's gzipped budget, in bytes: the water, the wind sea and the buoyancy, the OBJ
- * reader's page side with its fallback, the synthesised sound and the spray (60.7 KB built). The worker is
- * a file of its own, not counted here.
+ * The library's gzipped budget, in bytes: the water and its far field, the wind sea and the
+ * buoyancy, the OBJ reader's page side with its fallback, the synthesised sound, the spray and
+ * the foam's lace (64.3 KB built). The worker is a file of its own, not counted here.
  */
-const GZIP_BUDGET = 64 * 1024;
+const GZIP_BUDGET = 68 * 1024;
 
 let scratch = '';
 let tarball = '';

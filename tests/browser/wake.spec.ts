@@ -16,11 +16,11 @@ for (const speed of [3, 6, 12]) {
     await page.setViewportSize({ width: 480, height: 270 });
     await open({ clock: 'manual', quality: 'low', hud: false, controls: false });
     await expectReady(page);
-    // Long enough for the pattern to fill the view behind the boat: 100 m of track.
+    // Long enough for the pattern to fill the views behind the boat: 60 m of track.
     await page.evaluate(([u, throttle]) => {
       const wf = window.wakefield!;
       wf.setBoat({ speedMps: u, throttle });
-      wf.step(Math.round((100 / u) * 60));
+      wf.step(Math.round((60 / u) * 60));
     }, [speed, holding(speed)] as const);
     const shot = async (name: string, camera: Record<string, unknown>) => {
       await page.evaluate((c) => {
