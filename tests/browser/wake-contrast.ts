@@ -14,7 +14,11 @@ import { createView, updateView } from '../../src/world/camera.ts';
  * The wake is taken out by one of two ways:
  * - 'clear': writeWater of calm water at the same instant (the fine simulation's part);
  * - 'rest': a page whose boat stayed at rest for the same time and was then put where the
- *   moving one ended (for the part of the wake that lies beyond the fine simulation).
+ *   moving one ended (for the part of the wake that lies beyond the fine simulation). Its boat
+ *   rides other water, so its camera sits a few centimetres otherwise: under a wind sea that
+ *   alone moves every pixel of the sea (about 4 grey levels 150–240 m behind at wind 5);
+ * - 'far': writeWater of the page's own copy at the same instant, which keeps the fine water
+ *   and starts the far field calm (the far part of the wake, with the camera exactly as it was).
  */
 
 type Open = (params?: Record<string, string | number | boolean>) => Promise<void>;
@@ -30,7 +34,7 @@ export interface ContrastCase {
   minAcrossM: number;
   /** Half-angle of the wedge from the boat (°). */
   wedgeDeg: number;
-  reference: 'clear' | 'rest';
+  reference: 'clear' | 'rest' | 'far';
   quality?: string;
 }
 
@@ -99,6 +103,12 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
       w.velocity.fill(0);
       w.spray.fill(0);
       wf.writeWater(w);
+    });
+    without = await drawnPixels(page);
+  } else if (c.reference === 'far') {
+    await page.evaluate(() => {
+      const wf = window.wakefield!;
+      wf.writeWater(wf.readWater());
     });
     without = await drawnPixels(page);
   } else {

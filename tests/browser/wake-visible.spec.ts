@@ -32,8 +32,9 @@ for (const wind of [0, 5]) {
   });
 }
 
-// The far wake: 150–240 m behind after 40 s at 9 m/s, looking back low (pitch −0.35); beyond
-// writeWater's reach, so the reference is a page whose boat stayed at rest (wake-contrast.ts).
+// The far wake: 150–240 m behind after 40 s at 9 m/s, looking back low (pitch −0.35); it lies
+// beyond the fine simulation, so the reference is the same instant with the far field started
+// calm (writeWater of the page's own copy; wake-contrast.ts).
 const far = (wind: number): ContrastCase => ({
   wind,
   steps: 2400,
@@ -42,12 +43,12 @@ const far = (wind: number): ContrastCase => ({
   behindM: [150, 240],
   minAcrossM: 4,
   wedgeDeg: 19.47,
-  reference: 'rest',
+  reference: 'far',
 });
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 150–240 m behind changes the picture by ≥ 6 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: 2.1 at wind 0 and 4.0 at wind 5 (docs/wake.md). On request, as above.
+    // A known gap: 2.1 at wind 0 and 2.7 at wind 5 (docs/wake.md). On request, as above.
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
     test.fail();
     test.setTimeout(600_000);
