@@ -228,6 +228,18 @@ export const test = base.extend<Fixtures>({
   ],
 });
 
+/** Calms the page's water at this instant (writeWater of a calm copy): the wake taken out, the boat, camera and wind sea as they are. */
+export async function calmWater(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const wf = window.wakefield!;
+    const w = wf.readWater();
+    w.height.fill(0);
+    w.velocity.fill(0);
+    w.spray.fill(0);
+    wf.writeWater(w);
+  });
+}
+
 export async function expectReady(page: Page): Promise<void> {
   const state = await page.evaluate(() => document.documentElement.dataset.state);
   if (state !== 'ready') {

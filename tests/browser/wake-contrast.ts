@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { drawnPixels, type DrawnPixels } from './fixtures.ts';
+import { calmWater, drawnPixels, type DrawnPixels } from './fixtures.ts';
 import { createView, updateView } from '../../src/world/camera.ts';
 
 /**
@@ -96,14 +96,7 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
   const boat = main.boat;
   let without: DrawnPixels;
   if (c.reference === 'clear') {
-    await page.evaluate(() => {
-      const wf = window.wakefield!;
-      const w = wf.readWater();
-      w.height.fill(0);
-      w.velocity.fill(0);
-      w.spray.fill(0);
-      wf.writeWater(w);
-    });
+    await calmWater(page);
     without = await drawnPixels(page);
   } else if (c.reference === 'far') {
     await page.evaluate(() => {

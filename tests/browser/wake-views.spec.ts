@@ -1,4 +1,4 @@
-import { test, expect, expectReady } from './fixtures.ts';
+import { test, expect, expectReady, calmWater } from './fixtures.ts';
 
 // The wake as a person sees it, each picture a baseline that was looked at against what
 // photographs of small boats' wakes show (docs/wake.md): at 1280×720 and 'low', straight at
@@ -92,14 +92,7 @@ for (const wind of [0, 5] as const) {
     await shoot(page, `wind${wind}-turn.png`, { mode: 'chase', yawRad: 2.4, pitchRad: -0.7, distanceM: 40 });
     if (wind === 0) {
       // The water cleared: nothing but the sky mirrored, its clouds sharp, no ripples or blotches.
-      await page.evaluate(() => {
-        const wf = window.wakefield!;
-        const w = wf.readWater();
-        w.height.fill(0);
-        w.velocity.fill(0);
-        w.spray.fill(0);
-        wf.writeWater(w);
-      });
+      await calmWater(page);
       await shoot(page, 'wind0-mirror.png', { mode: 'chase', yawRad: 0.9, pitchRad: -0.3, distanceM: 14 });
     }
   });
