@@ -284,6 +284,8 @@ test.describe('embedding', () => {
     await page.setViewportSize({ width: 800, height: 600 });
     await page.goto('examples/embed.html');
     await loaded(page, '#left');
+    // Only the left element is under test; the right one's real-time loop would take a core.
+    await page.evaluate(() => document.getElementById('right')!.remove());
     const r = await page.evaluate(async () => {
       const wf = (document.getElementById('left') as El).wakefield!;
       const wait = (ms: number) => new Promise((res) => setTimeout(res, ms));
@@ -318,6 +320,7 @@ test.describe('embedding', () => {
     await page.setViewportSize({ width: 900, height: 800 });
     await page.goto('examples/embed.html');
     await loaded(page, '#left');
+    await page.evaluate(() => document.getElementById('right')!.remove());
     const r = await page.evaluate(async () => {
       const wf = (document.getElementById('left') as El).wakefield!;
       Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => 'hidden' });

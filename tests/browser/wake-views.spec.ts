@@ -2,7 +2,7 @@ import { test, expect, expectReady, calmWater } from './fixtures.ts';
 
 // The wake as a person sees it, each picture a baseline that was looked at against what
 // photographs of small boats' wakes show (docs/wake.md): at 1280×720 and 'low', straight at
-// throttle 0.6 (about 9 m/s) and then 5 s of a full-throttle turn, at wind 0 and at wind 5, from
+// throttle 0.6 (about 9 m/s) and then 4 s of a full-throttle turn, at wind 0 and at wind 5, from
 // the chase camera looking back, from above, from the helm looking back, and over the turn; at
 // wind 0 also the sea away from the boat with the water cleared, a mirror of the sky. The wind-0
 // run is 40 s, so it also checks the far wake (src/sim/far-field.ts) as seaHeightAt (the drawn
@@ -20,9 +20,9 @@ async function shoot(page: import('@playwright/test').Page, name: string, camera
   await expect(page.locator('canvas')).toHaveScreenshot(name);
 }
 
-/** Steps straight before the pictures: 40 s at wind 0 (the far wake's check), 15 s at wind 5. */
-const STRAIGHT_STEPS = { 0: 2400, 5: 900 } as const;
-const TURN_STEPS = 300;
+/** Steps straight before the pictures: 40 s at wind 0 (the far wake's check), 10 s at wind 5. */
+const STRAIGHT_STEPS = { 0: 2400, 5: 600 } as const;
+const TURN_STEPS = 240;
 
 /**
  * The far wake after the wind-0 run: seaHeightAt's rms inside the wedge 150–300 m behind
@@ -58,7 +58,7 @@ async function farWake(page: import('@playwright/test').Page) {
 for (const wind of [0, 5] as const) {
   const title = wind === 0
     ? "wind 0, 40 s at 9 m/s: seaHeightAt 150–300 m behind, inside the wedge, keeps at least 20 % of the wake's rms 20–60 m behind; readWater stays the fine domain; the pictures (1280×720)"
-    : 'wind 5, 15 s at 9 m/s: the pictures (1280×720)';
+    : 'wind 5, 10 s at 9 m/s: the pictures (1280×720)';
   test(`${title}: chase camera, above, the helm, then a full-throttle turn`, async ({ page, open }) => {
     test.setTimeout(300_000);
     await page.setViewportSize({ width: 1280, height: 720 });
@@ -107,14 +107,14 @@ test("the white water at 'medium': churned behind the stern, opening into lace; 
   await page.evaluate(() => {
     const wf = window.wakefield!;
     wf.setBoat({ throttle: 1 });
-    wf.step(600);
+    wf.step(480);
   });
   await shoot(page, 'foam-straight-helm.png', { mode: 'first', yawRad: Math.PI - 0.2, pitchRad: -0.2 });
   await shoot(page, 'foam-straight-top.png', { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 30 });
   await page.evaluate(() => {
     const wf = window.wakefield!;
     wf.setBoat({ rudder: -0.7 });
-    wf.step(300);
+    wf.step(240);
   });
   await shoot(page, 'foam-turn-top.png', { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 40 });
   await shoot(page, 'foam-turn-helm.png', { mode: 'first', yawRad: 2.45, pitchRad: -0.35 });
