@@ -11,7 +11,7 @@ import { SpectralStepper } from './spectral.ts';
 import type { StepFrame, StepTarget } from './stepper.ts';
 
 type Target = StepTarget & { dispose(): void };
-import type { FarSurface } from './surface.ts';
+import { squareSurface, type FarSurface } from './surface.ts';
 import { FAR_BEHIND, FAR_EVERY, TrackBehind } from './far-grid.ts';
 
 /**
@@ -76,21 +76,7 @@ export class FarField {
     });
     this.surfaceFb = new Framebuffer(ctx, 'far surface', [this.surface]);
     this.surfacePass = { target: this.surfaceFb, depth: false };
-    const { domain, surface, params } = this;
-    this.view = {
-      get texture() {
-        return surface.handle;
-      },
-      get originX() {
-        return domain.originX;
-      },
-      get originZ() {
-        return domain.originZ;
-      },
-      cellSizeM: params.cellSizeM,
-      size: params.size,
-      edgeCells: params.spongeCells,
-    };
+    this.view = squareSurface(this.surface, this.domain, far.params);
   }
 
   /** Calm water everywhere, the domain where it is. */

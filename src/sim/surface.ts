@@ -1,6 +1,6 @@
 /** A square of simulated water as the sea draws it: a texture and where it lies in the world. */
-interface SquareSurface {
-  /** RGBA16F, LINEAR: R height (m) · G ∂h/∂x · B ∂h/∂z · A (below). */
+export interface SquareSurface {
+  /** RGBA16F, LINEAR: R height (m) · G ∂h/∂x · B ∂h/∂z · A the white water, or minus the slick. */
   readonly texture: WebGLTexture | null;
   /** World x, z (m) of texel (0,0)'s centre. */
   readonly originX: number;
@@ -13,8 +13,33 @@ interface SquareSurface {
 }
 
 /**
- * What the renderer may see of the water: the surface texture the sim writes once a frame (A:
- * spray, 0..1) and where it lies in the world. Read-only; the renderer never calls into the sim.
+ * A square's surface over its texture and domain, read live (the domain moves as it scrolls);
+ * its grid is fixed.
+ */
+export function squareSurface(
+  texture: { readonly handle: WebGLTexture | null },
+  domain: { readonly originX: number; readonly originZ: number },
+  grid: { readonly cellSizeM: number; readonly size: number; readonly spongeCells: number },
+): SquareSurface {
+  return {
+    get texture() {
+      return texture.handle;
+    },
+    get originX() {
+      return domain.originX;
+    },
+    get originZ() {
+      return domain.originZ;
+    },
+    cellSizeM: grid.cellSizeM,
+    size: grid.size,
+    edgeCells: grid.spongeCells,
+  };
+}
+
+/**
+ * What the renderer may see of the water: the surface texture the sim writes once a frame and
+ * where it lies in the world. Read-only; the renderer never calls into the sim.
  */
 export interface WaterSurface extends SquareSurface {
   /** The far field beyond it (the dispersive mode), drawn where this one fades out; else null. */
@@ -22,7 +47,7 @@ export interface WaterSurface extends SquareSurface {
 }
 
 /**
- * The far field as the sea draws it (src/sim/far-field.ts; A is 0), over a coarser square that
+ * The far field as the sea draws it (src/sim/far-field.ts), over a coarser square that
  * follows the boat.
  */
 export type FarSurface = SquareSurface;

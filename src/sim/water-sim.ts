@@ -16,7 +16,7 @@ import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
 import type { WaterSnapshot, WavesMode } from '../types.ts';
 import { packSnapshot, SNAPSHOT_RANGES, unpackRaw, type RawWater } from './snapshot.ts';
-import type { DrawnWakeView, WaterSurface } from './surface.ts';
+import { squareSurface, type DrawnWakeView, type WaterSurface } from './surface.ts';
 import { AsyncReadback, readFloatPixels } from '../gl/readback.ts';
 import { PROBE_MAX, WaterProbe } from './probe.ts';
 import type { PassState } from '../gl/state.ts';
@@ -148,23 +148,7 @@ export class WaterSim {
     this.surfaceProgram = new Program(ctx, { vert: SHADERS.fullscreenVert, frag: SHADERS.simSurfaceFrag, chunks: CHUNKS });
     this.copy = new AsyncReadback(ctx, params.size, params.size);
     this.probe = new WaterProbe(ctx, tri, params.spongeCells);
-    const { domain, surface } = this;
-    const far = this.far ? this.far.view : null;
-    this.view = {
-      get texture() {
-        return surface.handle;
-      },
-      get originX() {
-        return domain.originX;
-      },
-      get originZ() {
-        return domain.originZ;
-      },
-      cellSizeM: params.cellSizeM,
-      size: params.size,
-      edgeCells: params.spongeCells,
-      far,
-    };
+    this.view = Object.assign(squareSurface(this.surface, this.domain, params), { far: this.far ? this.far.view : null });
     this.setConstantUniforms();
     this.clear();
     this.copy.warmUp(this.state.read.fb);
