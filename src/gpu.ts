@@ -84,7 +84,7 @@ export class GpuBundle {
     this.notices = notices;
     this.options = options;
     this.scene = scene;
-    this.params = defaultSimParams(options.simSize);
+    this.params = defaultSimParams(options.simSize, options.waves);
     const reclaimed = reclaimContext(canvas);
     if (reclaimed) {
       // The last Wakefield on this canvas gave its context back; it returns with a restored
@@ -230,7 +230,7 @@ export class GpuBundle {
    */
   resizeSim(size: number, x: number, z: number): void {
     if (size === this.params.size) return;
-    this.params = defaultSimParams(size);
+    this.params = defaultSimParams(size, this.options.waves);
     this.copy = null;
     clearTimeout(this.copyTimer);
     this.copyTimer = undefined;

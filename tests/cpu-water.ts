@@ -14,7 +14,7 @@
  */
 import { Boat } from '../src/world/boat.ts';
 import { holdThrottle } from './wake-physics-plan.ts';
-import { Domain } from '../src/sim/domain.ts';
+import { Domain, FINE_BEHIND } from '../src/sim/domain.ts';
 import { defaultSimParams, type SimParams } from '../src/sim/params.ts';
 import { ReferenceSim } from '../src/sim/reference.ts';
 import { SpectralReference } from '../src/sim/spectral-reference.ts';
@@ -56,9 +56,9 @@ export class CpuWater {
   constructor(readonly mode: WaveMode, size: number, o: { hull?: HullShape; params?: Partial<SimParams>; boat?: Boat; whiteWater?: boolean } = {}) {
     this.hull = o.hull ?? PAGE_HULL;
     this.boat = o.boat ?? new Boat();
-    this.p = { ...defaultSimParams(size), ...o.params };
+    this.p = { ...defaultSimParams(size, mode), ...o.params };
     this.sim = mode === 'springs' ? new ReferenceSim(this.p, undefined, o.whiteWater ?? true) : new SpectralReference(this.p, o.whiteWater ?? true);
-    this.domain = new Domain(size, this.p.cellSizeM);
+    this.domain = new Domain(size, this.p.cellSizeM, FINE_BEHIND);
     this.domain.reset(0, 0);
   }
 
@@ -79,7 +79,7 @@ export class CpuWater {
   /** One step of the water alone, the boat having moved from (px, pz, ph) to where it is. */
   water(px: number, pz: number, ph: number): void {
     const b = this.boat, d = this.domain;
-    d.update(b.x, b.z);
+    d.update(b.x, b.z, b.headingRad);
     d.toLocal(this.now, b.x, b.z, b.headingRad);
     d.toLocal(this.prev, px, pz, ph);
     this.sim.step(d.shiftX, d.shiftZ, this.hull, this.now, this.prev);

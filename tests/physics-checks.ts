@@ -59,7 +59,9 @@ export function runFor(mode: WaveMode, U: number, check: Check): Read {
   if (!reads) {
     const checks = NEEDS[mode].filter(([, speeds]) => speeds.includes(U)).map(([c]) => c);
     const holds = [...new Set(checks.map((c) => HOLDS[c](U)))].sort((a, b) => a - b);
-    const water = new CpuWater(mode, PLAN.simSize, { whiteWater: false });
+    // The dispersive runs at the damping exact theory is solved at (PLAN.checkDampingPerS).
+    const params = mode === 'dispersive' ? { dampingPerS: PLAN.checkDampingPerS } : {};
+    const water = new CpuWater(mode, PLAN.simSize, { whiteWater: false, params });
     const got = water.drive(U, PLAN.rampS, holds);
     reads = new Map(checks.map((c) => [c, got[holds.indexOf(HOLDS[c](U))]!]));
     runs.set(key, reads);

@@ -27,10 +27,21 @@ import { shortWaveK } from '../src/sim/spectral-grid.ts';
 import { BOAT_TUNING } from '../src/world/boat.ts';
 
 export const PLAN = {
-  /** The sim's size for the wakes and rings: 512 cells of 0.5 m, 256 m across (128 m behind the boat). */
+  /** The sim's size for the wakes and rings: 512 cells of 0.5 m, 256 m across (171 m behind the boat, src/sim/domain.ts FINE_BEHIND). */
   simSize: 512,
   /** Seconds over which the boat is brought up to speed (a cosine ramp): a jump start rings. */
   rampS: 4,
+  /**
+   * The damping (1/s) of the Node runs of the dispersive step and of the exact solution they are
+   * held to. Exact theory is solved on a periodic square, its damping standing for the
+   * radiation condition: what leaves the square behind comes back in ahead and from the sides,
+   * the wake of a lattice of boats 512 m apart, unless it has died on the way (0.06/s of
+   * amplitude leaves under 1 % of it; the page's 0.001/s leaves most). The step is the same
+   * per-mode rotation at any damping (only its decay factor changes), so it is held to theory
+   * here; the page's damping is checked end to end in the browser (the angle, and the GPU
+   * against the CPU twin at the page's own damping).
+   */
+  checkDampingPerS: 0.12,
   kelvin: {
     /** d behind the stern (m). */
     fromM: 10,
@@ -97,7 +108,7 @@ export const PLAN = {
    * Kelvin's angle, and 20–40 m behind the bow the wake is exact linear theory's and the CPU
    * twin's. Measured on the CPU twin: 18.6° (theory 18.8°), correlation 0.996.
    */
-  endToEnd: { simSize: 256, speedMps: 3, fromM: 10, toM: 40, match: { fromM: 20, toM: 40, halfWidthM: 25 }, minCorrelation: 0.95, toleranceDeg: 2 },
+  endToEnd: { simSize: 256, speedMps: 3, fromM: 10, toM: 40, match: { fromM: 20, toM: 40, halfWidthM: 25 }, toleranceDeg: 2 },
   volume: {
     simSize: 256,
     amplitudeM: 0.3,
@@ -174,7 +185,8 @@ export function measureCalmAhead(f: WaterField, boat: Pose) {
 /**
  * Exact linear theory's steady wake for the dispersive step's hull at U, as its grid carries it
  * (tests/deep-water-reference.ts: the pressure source, taken over each cell as the step does,
- * damped as the step damps), on a 512 m square with the boat 100 m from its edge ahead.
+ * damped as the Node runs damp it, PLAN.checkDampingPerS), on a 512 m square with the boat 100 m
+ * from its edge ahead.
  */
 export function dispersiveReference(speedMps: number, hull: HullShape): { field: WaterField; boat: Pose } {
   const p = defaultSimParams(PLAN.simSize);
@@ -184,7 +196,7 @@ export function dispersiveReference(speedMps: number, hull: HullShape): { field:
     speedMps,
     hull,
     boatJ: 200,
-    dampingPerS: 0.5 * p.dampingPerS,
+    dampingPerS: 0.5 * PLAN.checkDampingPerS,
     forcing: 'pressure',
     footprint: 'cell',
     shortWave: { fromK: shortWaveK(p), ratePerS: p.shortWaveDampingPerS },

@@ -1,9 +1,19 @@
 import type { HullPose } from './hull.ts';
+import { TrackBehind } from './track.ts';
 
 /**
- * The simulated square follows the boat: it stays centred on the boat by scrolling in whole
- * cells (so the water never resamples and the wake stays put in world space). Texel (i, j)'s
- * centre is at world (originCellX + i, originCellZ + j) × cellSize.
+ * Where the fine simulation's square lies: its centre this share of its width back along the
+ * boat's track. The water ahead of a boat stays flat at every speed while its wake fills the
+ * wedge behind, so placed, at 'low' (128 m) the square holds the wake clear of its absorbing
+ * band to 77 m astern and 35 m ahead; centred on the boat it would end 56 m astern.
+ */
+export const FINE_BEHIND = 1 / 6;
+
+/**
+ * A simulated square that follows the boat, its centre `behind` of its width back along the
+ * boat's track (src/sim/track.ts; 0: on the boat). It moves by scrolling in whole cells, so
+ * the water never resamples and the wake stays put in world space. Texel (i, j)'s centre is at
+ * world (originCellX + i, originCellZ + j) × cellSize.
  */
 export class Domain {
   readonly size: number;
@@ -13,10 +23,13 @@ export class Domain {
   /** Whole cells moved by the last update() (the step reads old texel ij + shift). */
   shiftX = 0;
   shiftZ = 0;
+  private readonly behindM: number;
+  private readonly track = new TrackBehind();
 
-  constructor(size: number, cellSizeM: number) {
+  constructor(size: number, cellSizeM: number, behind = 0) {
     this.size = size;
     this.cellSizeM = cellSizeM;
+    this.behindM = behind * size * cellSizeM;
   }
 
   /** World x, z of texel (0,0)'s centre. */
@@ -32,17 +45,26 @@ export class Domain {
     return Math.round(v / this.cellSizeM) - this.size / 2;
   }
 
-  /** Places the domain on (x, z) without carrying the water (start-up). */
-  reset(x: number, z: number): void {
-    this.originCellX = this.target(x);
-    this.originCellZ = this.target(z);
+  /** Where the centre goes for a boat at (x, z) heading `headingRad`. */
+  private centre(x: number, z: number, headingRad: number): [number, number] {
+    return this.behindM > 0 ? this.track.behind(x, z, headingRad, this.behindM) : [x, z];
+  }
+
+  /** Places the domain for a boat at (x, z) heading `headingRad`, forgetting its track, without carrying the water (start-up). */
+  reset(x: number, z: number, headingRad = 0): void {
+    this.track.reset();
+    const [cx, cz] = this.centre(x, z, headingRad);
+    this.originCellX = this.target(cx);
+    this.originCellZ = this.target(cz);
     this.shiftX = this.shiftZ = 0;
   }
 
-  /** Re-centres on the boat; returns whether it moved. */
-  update(x: number, z: number): boolean {
-    const cx = this.target(x);
-    const cz = this.target(z);
+  /** Follows a boat now at (x, z) heading `headingRad`; returns whether the domain moved. */
+  update(x: number, z: number, headingRad = 0): boolean {
+    if (this.behindM > 0) this.track.add(x, z, headingRad);
+    const [x0, z0] = this.centre(x, z, headingRad);
+    const cx = this.target(x0);
+    const cz = this.target(z0);
     this.shiftX = cx - this.originCellX;
     this.shiftZ = cz - this.originCellZ;
     this.originCellX = cx;

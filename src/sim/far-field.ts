@@ -12,7 +12,7 @@ import type { StepFrame, StepTarget } from './stepper.ts';
 
 type Target = StepTarget & { dispose(): void };
 import { squareSurface, type FarSurface } from './surface.ts';
-import { FAR_BEHIND, FAR_EVERY, TrackBehind } from './far-grid.ts';
+import { FAR_BEHIND, FAR_EVERY } from './far-grid.ts';
 
 /**
  * The wake beyond the fine simulation: a second dispersive simulation, coarser (2 m cells at
@@ -48,7 +48,6 @@ export class FarField {
   private shiftZ = 0;
   private dirty = true;
   private readonly targets: Target[];
-  private readonly track = new TrackBehind();
 
   constructor(ctx: GLContext, fine: SimParams, far: { params: SimParams; ratio: number }, tri: FullscreenTriangle, bounds: Readonly<Record<string, string>>, share: SpectralStepper, target: (label: string) => Target) {
     this.ctx = ctx;
@@ -56,7 +55,7 @@ export class FarField {
     this.params = far.params;
     this.ratio = far.ratio;
     const { gl } = ctx;
-    this.domain = new Domain(far.params.size, far.params.cellSizeM);
+    this.domain = new Domain(far.params.size, far.params.cellSizeM, FAR_BEHIND);
     this.targets = [target('far water A'), target('far water B'), target('far water C')];
     [this.cur, this.prev, this.spare] = this.targets as [Target, Target, Target];
     this.stepper = new SpectralStepper(ctx, far.params, tri, bounds, 3, share);
@@ -89,15 +88,8 @@ export class FarField {
 
   /** Places the far domain behind a boat at (x, z) heading `headingRad`, and calms it. */
   reset(x: number, z: number, headingRad: number): void {
-    this.track.reset();
-    const [cx, cz] = this.centre(x, z, headingRad);
-    this.domain.reset(cx, cz);
+    this.domain.reset(x, z, headingRad);
     this.clear();
-  }
-
-  /** The far domain's centre for a boat at (x, z) heading `headingRad`: FAR_BEHIND of its width back along its track. */
-  private centre(x: number, z: number, headingRad: number): [number, number] {
-    return this.track.behind(x, z, headingRad, FAR_BEHIND * this.params.size * this.params.cellSizeM);
   }
 
   /**
@@ -119,9 +111,7 @@ export class FarField {
     this.ctx.state.apply(this.spare.pass);
     this.tri.draw();
     // 2. The step from there, the domain re-placed behind the boat, into the oldest state.
-    this.track.add(x, z, headingRad);
-    const [cx, cz] = this.centre(x, z, headingRad);
-    d.update(cx, cz);
+    d.update(x, z, headingRad);
     const f = this.frame;
     f.shiftX = this.shiftX = d.shiftX;
     f.shiftZ = this.shiftZ = d.shiftZ;

@@ -1,4 +1,4 @@
-import type { SimParams } from './params.ts';
+import { DAMPING_PER_S, type SimParams } from './params.ts';
 
 // The far field's grid (src/sim/far-field.ts), free of GL so Node tests can check it.
 
@@ -13,11 +13,11 @@ export const FAR_SPAN_M = 512;
 /** Where the far domain's centre lies behind the boat, as a share of its width. */
 export const FAR_BEHIND = 1 / 6;
 /**
- * The far field's damping (1/s). The fine simulation's 0.12/s stands for what its grid cannot
- * hold (breaking, the short waves' losses); the waves the far field carries are 4 m and longer,
- * whose viscous decay takes days, so over its few minutes it keeps them nearly as they are.
+ * The far field's damping (1/s): deep water's, as the fine field's (src/sim/params.ts). The
+ * waves it carries are 4 m and longer, whose viscous decay takes days, so over its few minutes
+ * it keeps them nearly as they are.
  */
-export const FAR_DAMPING_PER_S = 0.002;
+export const FAR_DAMPING_PER_S = DAMPING_PER_S.dispersive;
 
 /**
  * The far field's grid for a fine simulation: as many cells as the fine one (so the two share
@@ -45,59 +45,4 @@ export function farParams(fine: SimParams): { params: SimParams; ratio: number }
       sprayDiffusion: (fine.sprayDiffusion * FAR_EVERY) / (ratio * ratio),
     },
   };
-}
-
-/** Points the track behind the boat keeps, at least TRACK_SPACING_M apart. */
-const TRACK_POINTS = 512;
-const TRACK_SPACING_M = 0.5;
-
-/**
- * The boat's recent track, for placing the far domain along it: FAR_BEHIND of its width back
- * along the path the boat took, so that in a turn the domain lies over the curved wake it
- * left, not behind the new heading (where it would drop that wake). On a straight run this is
- * the point straight astern; before the track is that long it goes on straight back from the
- * track's start, along the heading the boat had there.
- */
-export class TrackBehind {
-  private readonly xs = new Float64Array(TRACK_POINTS);
-  private readonly zs = new Float64Array(TRACK_POINTS);
-  private readonly hs = new Float64Array(TRACK_POINTS);
-  /** Points held, and the newest one's index. */
-  private count = 0;
-  private newest = -1;
-
-  reset(): void {
-    this.count = 0;
-    this.newest = -1;
-  }
-
-  /** Records the boat at (x, z) heading `headingRad`, once it is TRACK_SPACING_M from the last point. */
-  add(x: number, z: number, headingRad: number): void {
-    if (this.count > 0 && Math.hypot(x - this.xs[this.newest]!, z - this.zs[this.newest]!) < TRACK_SPACING_M) return;
-    this.newest = (this.newest + 1) % TRACK_POINTS;
-    this.xs[this.newest] = x;
-    this.zs[this.newest] = z;
-    this.hs[this.newest] = headingRad;
-    this.count = Math.min(this.count + 1, TRACK_POINTS);
-  }
-
-  /** The point `lengthM` back along the track from the boat at (x, z) heading `headingRad`. */
-  behind(x: number, z: number, headingRad: number, lengthM: number): [number, number] {
-    let cx = x, cz = z, heading = headingRad, left = lengthM;
-    for (let n = 0; n < this.count; n++) {
-      const k = (this.newest - n + TRACK_POINTS) % TRACK_POINTS;
-      const px = this.xs[k]!, pz = this.zs[k]!;
-      const seg = Math.hypot(px - cx, pz - cz);
-      if (seg >= left) {
-        const t = left / seg;
-        return [cx + (px - cx) * t, cz + (pz - cz) * t];
-      }
-      left -= seg;
-      cx = px;
-      cz = pz;
-      heading = this.hs[k]!;
-    }
-    // Astern is +sin, +cos of the heading (a boat heading 0 moves toward −z).
-    return [cx + left * Math.sin(heading), cz + left * Math.cos(heading)];
-  }
 }

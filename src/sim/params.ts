@@ -1,6 +1,7 @@
 import { SimulationError } from '../errors.ts';
 import { STEP_SECONDS } from '../loop.ts';
 import { GRAVITY_MPS2 } from '../math/physics.ts';
+import type { WavesMode } from '../types.ts';
 
 /**
  * Physical parameters of the water. The spring stiffness of the report's columns is given as a
@@ -58,13 +59,23 @@ export interface SimParams {
   slickUptake: number;
 }
 
-export function defaultSimParams(size: number): SimParams {
+/**
+ * The velocity damping γ (1/s) for each wave mode. Deep water's waves of a metre and longer
+ * lose their energy to viscosity over hours (2νk²: 2·10⁻⁵/s at 2 m, 10⁻⁶/s at 10 m), so a
+ * wake's crests keep their height for as far as they run; 0.002/s (the far field's too) leaves
+ * 98 % of the amplitude after 20 s, and the absorbing band takes what reaches the border. The
+ * springs' membrane is no real water: it does not spread its waves out as they go, so its
+ * echoes would ring on; 0.12/s settles it in seconds.
+ */
+export const DAMPING_PER_S: Readonly<Record<WavesMode, number>> = { dispersive: 0.002, springs: 0.12 };
+
+export function defaultSimParams(size: number, waves: WavesMode = 'dispersive'): SimParams {
   return {
     size,
     cellSizeM: 0.5,
     dtS: STEP_SECONDS,
     waveSpeedMps: 3.6,
-    dampingPerS: 0.12,
+    dampingPerS: DAMPING_PER_S[waves],
     spongeCells: Math.max(4, Math.round(size / 16)),
     spongeRatePerS: 6,
     sprayThresholdMps: 0.9,

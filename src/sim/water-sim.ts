@@ -10,7 +10,7 @@ import { LocalStepper, type StepFrame, type StepTarget, type WaveStepper } from 
 import { SpectralStepper } from './spectral.ts';
 import { FarField } from './far-field.ts';
 import { farParams } from './far-grid.ts';
-import { Domain, displacementKernel } from './domain.ts';
+import { Domain, FINE_BEHIND, displacementKernel } from './domain.ts';
 import { DEFAULT_HULL, forcingBox, type HullPose, type HullShape } from './hull.ts';
 import { validateSimParams, type SimParams } from './params.ts';
 import { SPRING_OPERATOR, type WaveOperator } from './wave-operator.ts';
@@ -127,7 +127,7 @@ export class WaterSim {
     if (params.size > ctx.caps.maxTextureSize) {
       throw new RangeError(`simSize ${params.size} is larger than this GPU's largest texture (${ctx.caps.maxTextureSize}).`);
     }
-    this.domain = new Domain(params.size, params.cellSizeM);
+    this.domain = new Domain(params.size, params.cellSizeM, FINE_BEHIND);
     this.state = new PingPong(new StateTarget(ctx, params.size, 'water state A', this.box), new StateTarget(ctx, params.size, 'water state B', this.box));
     this.surface = new Texture2D(ctx, {
       width: params.size,
@@ -168,20 +168,20 @@ export class WaterSim {
     this.probe.cancel();
   }
 
-  /** Centres the domain on (x, z) (the far field behind a boat heading `headingRad` there) and calms the water (start-up and teleports). */
+  /** Places the domains behind a boat at (x, z) heading `headingRad` and calms the water (start-up and teleports). */
   reset(x: number, z: number, headingRad = 0): void {
-    this.domain.reset(x, z);
+    this.domain.reset(x, z, headingRad);
     this.far?.reset(x, z, headingRad);
     this.clear();
   }
 
   /**
    * One fixed step. The boat's pose before and after its own step (world space) gives the
-   * hull's forcing; the domain first re-centres on the new pose.
+   * hull's forcing; the domain first moves to its place behind the new pose.
    */
   step(x: number, z: number, headingRad: number, prevX: number, prevZ: number, prevHeadingRad: number): void {
     const d = this.domain;
-    d.update(x, z);
+    d.update(x, z, headingRad);
     d.toLocal(this.now, x, z, headingRad);
     d.toLocal(this.prev, prevX, prevZ, prevHeadingRad);
     const f = this.frame;

@@ -1,15 +1,16 @@
 import { test, expect, expectReady, readWater } from './fixtures.ts';
 import * as W from '../wake-analysis.ts';
-import { PLAN, dispersiveReference, holdSeconds, holdThrottle, kelvinWindowM } from '../wake-physics-plan.ts';
+import { PLAN, holdSeconds, holdThrottle, kelvinWindowM } from '../wake-physics-plan.ts';
 import { CpuWater, steps } from '../cpu-water.ts';
 import { HULL, f1, marginM } from '../physics-checks.ts';
 
 // The water's physics end to end, on the GPU: the page's dispersive sim at the 'low' grid, read
-// back. The physics itself is proved in Node on the sim's CPU twin (tests/unit/physics-*.spec.ts)
+// back. The physics itself is proved in Node on the sim's CPU twin (tests/unit/physics-*.spec.ts:
+// the wake is exact linear theory's, at the damping that theory is solved at, PLAN.checkDampingPerS)
 // and tests/browser/sim.spec.ts holds the GPU step to that twin; this test checks the whole
-// path once (the page's boat, domain, forcing and read-back) against physics.
+// path once (the page's boat, domain, forcing, damping and read-back) against physics and the twin.
 
-test('Kelvin end to end: at 3 m/s the GPU\'s wake lies at 19.5° ± 2°, and is exact linear theory\'s and the CPU twin\'s', async ({ page, open }) => {
+test('Kelvin end to end: at 3 m/s the GPU\'s wake lies at 19.5° ± 2°, and is the CPU twin\'s', async ({ page, open }) => {
   const e = PLAN.endToEnd;
   const U = e.speedMps;
   const hold = holdSeconds(U, e.toM + HULL.halfLengthM, 'cusp');
@@ -34,21 +35,17 @@ test('Kelvin end to end: at 3 m/s the GPU\'s wake lies at 19.5° ± 2°, and is 
   for (let left = steps(hold); left > 0; left -= 600) await page.evaluate((k) => window.wakefield!.step(k), Math.min(600, left));
   const { field, boat } = await readWater(page);
   const twin = new CpuWater('dispersive', e.simSize, { whiteWater: false }).drive(U, PLAN.rampS, [hold])[0]!;
-  const exact = dispersiveReference(U, HULL);
   const margin = marginM(e.simSize);
   const angle = W.largestAmplitudeAngle(field, boat, { fromM: e.fromM, toM: e.toM, apexAheadM: -HULL.halfLengthM, windowM: kelvinWindowM(U), maxAngleDeg: 60, marginM: margin });
   const region = { alongFromM: HULL.halfLengthM - e.match.toM, alongToM: HULL.halfLengthM - e.match.fromM, halfWidthM: e.match.halfWidthM, marginAM: margin };
-  const theory = W.compareWakes(field, boat, exact.field, exact.boat, region);
   const cpu = W.compareWakes(field, boat, twin.field, twin.boat, { ...region, marginBM: margin });
   console.log(
     `GPU at ${e.simSize}², ${U} m/s after ${f1(PLAN.rampS + hold)} s: largest amplitude ${e.fromM}–${e.toM} m behind the stern at ${f1(angle.angleDeg)}° (Kelvin ${f1(W.KELVIN_DEG)}°); ` +
-      `${e.match.fromM}–${e.match.toM} m behind the bow: correlation ${theory.correlation.toFixed(3)} with exact theory (rms difference ${(100 * theory.relativeRms).toFixed(1)} %), ` +
-      `${cpu.correlation.toFixed(5)} with the CPU twin (${(100 * cpu.relativeRms).toFixed(2)} %)`,
+      `${e.match.fromM}–${e.match.toM} m behind the bow: correlation ${cpu.correlation.toFixed(5)} with the CPU twin (${(100 * cpu.relativeRms).toFixed(2)} %)`,
   );
   expect(boat.x).toBe(twin.boat.x);
   expect(boat.z).toBe(twin.boat.z);
   expect(Math.abs(angle.angleDeg - W.KELVIN_DEG)).toBeLessThan(e.toleranceDeg);
-  expect(theory.correlation).toBeGreaterThanOrEqual(e.minCorrelation);
   expect(cpu.correlation).toBeGreaterThan(0.999);
   expect(cpu.relativeRms).toBeLessThan(0.02);
 });

@@ -18,7 +18,7 @@ const near = (wind: number): ContrastCase => ({
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 10–60 m behind changes the picture by ≥ 12 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: measured 8.6 at wind 0 and 9.0 at wind 5 (docs/wake.md, "How it is
+    // A known gap: measured 11.3 at wind 0 and 11.5 at wind 5 (docs/wake.md, "How it is
     // measured"). A minute or two each here, for a bound not met yet, so it runs on request:
     // WAKEFIELD_WAKE_VISIBLE=1 npx playwright test tests/browser/wake-visible.spec.ts
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
@@ -48,7 +48,7 @@ const far = (wind: number): ContrastCase => ({
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 150–240 m behind changes the picture by ≥ 6 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: 2.1 at wind 0 and 2.7 at wind 5 (docs/wake.md). On request, as above.
+    // A known gap: 2.8 at wind 0 and 2.7 at wind 5 (docs/wake.md). On request, as above.
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
     test.fail();
     test.setTimeout(600_000);

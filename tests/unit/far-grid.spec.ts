@@ -1,5 +1,7 @@
 import { test, expect } from '@playwright/test';
-import { FAR_BEHIND, FAR_EVERY, TrackBehind, farParams } from '../../src/sim/far-grid.ts';
+import { FAR_BEHIND, FAR_EVERY, farParams } from '../../src/sim/far-grid.ts';
+import { TrackBehind } from '../../src/sim/track.ts';
+import { Domain, FINE_BEHIND } from '../../src/sim/domain.ts';
 import { defaultSimParams, validateSimParams } from '../../src/sim/params.ts';
 
 // The far field's grid (src/sim/far-field.ts; docs/wake.md, "The far wake").
@@ -64,4 +66,26 @@ test('the far domain sits back along the track: straight astern on a straight ru
   const [cx, cz] = track.behind(end[0], end[1], end[2], 85);
   const back = Math.PI - 85 / R;
   expect(Math.hypot(cx - R * Math.cos(back), cz - R * Math.sin(back))).toBeLessThan(0.3);
+});
+
+test('a jump of more than a few metres (setBoat) starts the track again, so the domain goes straight astern of the new place', () => {
+  const track = new TrackBehind();
+  for (let s = 0; s <= 100; s += 0.15) track.add(0, -s, 0);
+  track.add(300, 0, 0);
+  const [x, z] = track.behind(300, 0, 0, 40);
+  expect(x).toBeCloseTo(300, 9);
+  expect(z).toBeCloseTo(40, 9);
+});
+
+test('the fine domain lies FINE_BEHIND of its width astern on a straight run, centred on the boat with no share', () => {
+  const d = new Domain(256, 0.5, FINE_BEHIND);
+  d.reset(0, 0, 0);
+  for (let s = 0; s <= 400; s++) d.update(0, -0.15 * s, 0);
+  // Heading 0 runs toward −z: the centre (origin + half the 128 m) is 128/6 m astern, at +z,
+  // to the nearest cell.
+  expect(Math.abs(d.originZ + 64 - (-60 + 128 / 6))).toBeLessThanOrEqual(0.25);
+  expect(d.originX + 64).toBeCloseTo(0, 9);
+  const centred = new Domain(256, 0.5);
+  centred.update(10, -60, 0);
+  expect([centred.originX + 64, centred.originZ + 64]).toEqual([10, -60]);
 });

@@ -104,11 +104,15 @@ for (const mode of WAVE_MODES) test.describe(`water simulation over time (${mode
     console.log(`energy every 5 s: ${[...energies, last].map((e) => e.toExponential(2)).join(', ')}`);
     expect(energies[0]).toBeGreaterThan(0);
     for (let i = 1; i < energies.length; i++) expect(energies[i]).toBeLessThan(energies[i - 1]);
-    // Velocity damping γ takes energy at about e^(−γt) (γ = 0.12/s: ×0.008 in 40 s); the
-    // absorbing band takes what reaches the border.
-    expect(last).toBeLessThan(energies[0] * 0.01);
+    // The absorbing band takes what reaches the border; the springs' damping (0.12/s) takes
+    // energy at e^(−γt) as well (×0.008 in 40 s). Deep water's damping is its viscosity's
+    // (0.002/s, src/sim/params.ts): its waves leave at their group speed, half their phase
+    // speed, the slowest the grid holds (2 m) at 0.9 m/s, 36 s over the 32 m to the border.
+    expect(last).toBeLessThan(energies[0] * (mode === 'springs' ? 0.01 : 0.05));
     const s = snap(w);
-    expect(s.height.reduce((m, h) => Math.max(m, Math.abs(h)), 0)).toBeLessThan(5e-3);
+    // What is left is the slowest of deep water's waves on their way out: under a centimetre
+    // (the wake's crests were 0.2 m and more).
+    expect(s.height.reduce((m, h) => Math.max(m, Math.abs(h)), 0)).toBeLessThan(mode === 'springs' ? 5e-3 : 1e-2);
   });
 
   test('after three domain-widths the wake just behind the boat still follows its path', () => {
