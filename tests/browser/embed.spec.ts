@@ -187,8 +187,12 @@ test.describe('embedding', () => {
     page.on('request', (r) => {
       if (r.url().endsWith('.obj')) models.push(new URL(r.url()).pathname);
     });
+    // Both of the page's elements in view and drawn first, so neither fetches its model while
+    // the requests below are counted.
+    await page.setViewportSize({ width: 900, height: 800 });
     await page.goto('examples/embed.html'); // a page one folder down from dist/wakefield.js
     await loaded(page, '#left');
+    await loaded(page, '#right');
     models.length = 0;
     // The model is fetched in the OBJ worker, whose failed request the page's console does not log.
     const r = await page.evaluate(async () => {
