@@ -219,7 +219,7 @@ export class GpuBundle {
     for (let i = 0; i < n; i++) this.step(x, z, headingRad, pose);
     waitForGpu(this.ctx);
     const ms = (performance.now() - t0) / n;
-    this.sim.reset(x, z);
+    this.sim.reset(x, z, headingRad);
     return ms;
   }
 
