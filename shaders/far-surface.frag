@@ -4,8 +4,11 @@
 // stepped from to the one it reached), the slopes of that height, and the white water and slick
 // it carries, combined as the fine surface combines them (shaders/sim-surface.frag).
 //   R height (m) · G ∂h/∂x · B ∂h/∂z (central differences) · A spray, or minus the slick
+//   (white-water.glsl)
 precision highp float;
 precision highp int;
+
+#include "white-water.glsl"
 
 uniform highp sampler2D uPrev;  // the state the last far step started from, in the domain before it moved
 uniform highp sampler2D uCur;   // the state it reached
@@ -33,5 +36,5 @@ void main() {
   float dx = (heightAt(ij + ivec2(1, 0), n) - heightAt(ij - ivec2(1, 0), n)) * inv;
   float dz = (heightAt(ij + ivec2(0, 1), n) - heightAt(ij - ivec2(0, 1), n)) * inv;
   vec4 c = stateAt(ij, n);
-  outSurface = vec4(c.r, dx, dz, c.b - c.a * (1.0 - smoothstep(0.0, 0.05, c.b)));
+  outSurface = vec4(c.r, dx, dz, packWhiteWater(c.b, c.a));
 }

@@ -10,6 +10,7 @@ precision highp float;
 
 #include "tonemap.glsl"
 #include "sky-dome.glsl"
+#include "white-water.glsl"
 
 uniform vec3 uEyeRel;
 uniform vec3 uSunDir;
@@ -82,14 +83,14 @@ void main() {
   vec4 surf = textureLod(uSurface, vSimUv, 0.0);
   vec2 slope = surf.gb * vSimFade;
   float spray = max(surf.a, 0.0) * vSimFade;
-  float slick = (clamp(-surf.a, 0.0, 1.0) + smoothstep(0.0, 0.05, surf.a)) * vSimFade;
+  float slick = slickOf(surf.a) * vSimFade;
   // Beyond the fine domain the far field's slopes, and the slick it carries on for minutes
   // (one more tap, only where it has a share).
   if (vFarWeight > 0.0) {
     vec4 far = textureLod(uFarSurface, vFarUv, 0.0);
     slope += far.gb * vFarWeight;
     spray += max(far.a, 0.0) * vFarWeight;
-    slick += (clamp(-far.a, 0.0, 1.0) + smoothstep(0.0, 0.05, far.a)) * vFarWeight;
+    slick += slickOf(far.a) * vFarWeight;
   }
   // The still detail layer: its tap holds the foam's lace (B) and, under wind, the ripples
   // shorter than any cascade (period uDetailTileM / 8 = 8 m, which divides the render origin's

@@ -3,11 +3,12 @@
 // half-float tap per fragment instead of five 32-bit ones).
 //   R  height (m)
 //   G  ∂h/∂x, B  ∂h/∂z (central differences, dimensionless)
-//   A  white water and slick in one field: the spray (0..1) where there is any, else minus the
-//      slick it left (−1..0), blended over the foam's last 5 % so the field has no step
+//   A  white water and slick in one field (white-water.glsl)
 //      (sea.frag reads both back; the sim's state keeps them apart, B and A)
 precision highp float;
 precision highp int;
+
+#include "white-water.glsl"
 
 uniform highp sampler2D uState;
 uniform float uCellSize;
@@ -25,6 +26,5 @@ void main() {
   vec4 c = texelFetch(uState, ij, 0);
   float dx = (heightAt(ij + ivec2(1, 0), n) - heightAt(ij - ivec2(1, 0), n)) / (2.0 * max(uCellSize, 1e-3));
   float dz = (heightAt(ij + ivec2(0, 1), n) - heightAt(ij - ivec2(0, 1), n)) / (2.0 * max(uCellSize, 1e-3));
-  float white = c.b - c.a * (1.0 - smoothstep(0.0, 0.05, c.b));
-  outSurface = vec4(c.r, dx, dz, white);
+  outSurface = vec4(c.r, dx, dz, packWhiteWater(c.b, c.a));
 }

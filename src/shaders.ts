@@ -26,6 +26,7 @@ import sprayFrag from '../shaders/spray.frag?raw';
 import spectralRotateFrag from '../shaders/spectral-rotate.frag?raw';
 import spectralPostFrag from '../shaders/spectral-post.frag?raw';
 import sincosGlsl from '../shaders/sincos.glsl?raw';
+import whiteWaterGlsl from '../shaders/white-water.glsl?raw';
 import farCoupleFrag from '../shaders/far-couple.frag?raw';
 import farSurfaceFrag from '../shaders/far-surface.frag?raw';
 import type { ShaderFile } from './gl/shader-source.ts';
@@ -63,6 +64,7 @@ export const CHUNKS: Readonly<Record<string, string>> = {
   'hull.glsl': hullGlsl,
   'sincos.glsl': sincosGlsl,
   'spectral-in.glsl': spectralInGlsl,
+  'white-water.glsl': whiteWaterGlsl,
   // Wave operators (src/sim/wave-operator.ts), each included as 'wave-op.glsl' by the sim step.
   'wave-spring.glsl': waveSpringGlsl,
 };

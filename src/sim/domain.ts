@@ -25,6 +25,8 @@ export class Domain {
   shiftZ = 0;
   private readonly behindM: number;
   private readonly track = new TrackBehind();
+  /** The centre the last reset() or update() placed the domain on (reused). */
+  private readonly at: [number, number] = [0, 0];
 
   constructor(size: number, cellSizeM: number, behind = 0) {
     this.size = size;
@@ -47,7 +49,10 @@ export class Domain {
 
   /** Where the centre goes for a boat at (x, z) heading `headingRad`. */
   private centre(x: number, z: number, headingRad: number): [number, number] {
-    return this.behindM > 0 ? this.track.behind(x, z, headingRad, this.behindM) : [x, z];
+    if (this.behindM > 0) return this.track.behind(x, z, headingRad, this.behindM, this.at);
+    this.at[0] = x;
+    this.at[1] = z;
+    return this.at;
   }
 
   /** Places the domain for a boat at (x, z) heading `headingRad`, forgetting its track, without carrying the water (start-up). */

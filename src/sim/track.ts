@@ -41,8 +41,11 @@ export class TrackBehind {
     this.count = Math.min(this.count + 1, TRACK_POINTS);
   }
 
-  /** The point `lengthM` back along the track from the boat at (x, z) heading `headingRad`. */
-  behind(x: number, z: number, headingRad: number, lengthM: number): [number, number] {
+  /**
+   * The point `lengthM` back along the track from the boat at (x, z) heading `headingRad`,
+   * into `out` (reused each step: nothing is allocated).
+   */
+  behind(x: number, z: number, headingRad: number, lengthM: number, out: [number, number] = [0, 0]): [number, number] {
     let cx = x, cz = z, heading = headingRad, left = lengthM;
     for (let n = 0; n < this.count; n++) {
       const k = (this.newest - n + TRACK_POINTS) % TRACK_POINTS;
@@ -50,7 +53,9 @@ export class TrackBehind {
       const seg = Math.hypot(px - cx, pz - cz);
       if (seg >= left) {
         const t = left / seg;
-        return [cx + (px - cx) * t, cz + (pz - cz) * t];
+        out[0] = cx + (px - cx) * t;
+        out[1] = cz + (pz - cz) * t;
+        return out;
       }
       left -= seg;
       cx = px;
@@ -58,6 +63,8 @@ export class TrackBehind {
       heading = this.hs[k]!;
     }
     // Astern is +sin, +cos of the heading (a boat heading 0 moves toward −z).
-    return [cx + left * Math.sin(heading), cz + left * Math.cos(heading)];
+    out[0] = cx + left * Math.sin(heading);
+    out[1] = cz + left * Math.cos(heading);
+    return out;
   }
 }

@@ -228,6 +228,19 @@ export const test = base.extend<Fixtures>({
   ],
 });
 
+/**
+ * Points the page's camera, draws after `steps` more steps (0: the same instant drawn again)
+ * and compares the canvas with the baseline `name`.
+ */
+export async function expectView(page: Page, name: string, camera: Record<string, unknown>, steps = 0): Promise<void> {
+  await page.evaluate(([c, n]) => {
+    const wf = window.wakefield!;
+    wf.setCamera(c as never);
+    wf.step(n);
+  }, [camera, steps] as const);
+  await expect(page.locator('canvas')).toHaveScreenshot(name);
+}
+
 /** Calms the page's water at this instant (writeWater of a calm copy): the wake taken out, the boat, camera and wind sea as they are. */
 export async function calmWater(page: Page): Promise<void> {
   await page.evaluate(() => {

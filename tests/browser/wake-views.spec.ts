@@ -1,4 +1,4 @@
-import { test, expect, expectReady, calmWater } from './fixtures.ts';
+import { test, expect, expectReady, expectView, calmWater } from './fixtures.ts';
 
 // The wake as a person sees it, each picture a baseline that was looked at against what
 // photographs of small boats' wakes show (docs/wake.md): at 1280×720 and 'low', straight at
@@ -8,17 +8,6 @@ import { test, expect, expectReady, calmWater } from './fixtures.ts';
 // run is 40 s, so it also checks the far wake (src/sim/far-field.ts) as seaHeightAt (the drawn
 // surface) gives it. Then the white water at 'medium', straight and turning: churned white
 // behind the stern that opens into lace, one curved band in the turn.
-
-type Camera = Record<string, unknown>;
-
-async function shoot(page: import('@playwright/test').Page, name: string, camera: Camera): Promise<void> {
-  await page.evaluate((c) => {
-    const wf = window.wakefield!;
-    wf.setCamera(c as never);
-    wf.step(0);
-  }, camera);
-  await expect(page.locator('canvas')).toHaveScreenshot(name);
-}
 
 /** Steps straight before the pictures: 40 s at wind 0 (the far wake's check), 10 s at wind 5. */
 const STRAIGHT_STEPS = { 0: 2400, 5: 600 } as const;
@@ -81,19 +70,19 @@ for (const wind of [0, 5] as const) {
       // readWater is the fine simulation's square, which the far wake lies beyond.
       expect(r.extent / 2).toBeLessThan(150);
     }
-    await shoot(page, `wind${wind}-chase-back.png`, { mode: 'chase', yawRad: Math.PI - 0.45, pitchRad: -0.45, distanceM: 30 });
-    await shoot(page, `wind${wind}-top-down.png`, { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 40 });
-    await shoot(page, `wind${wind}-helm-back.png`, { mode: 'first', yawRad: Math.PI - 0.2, pitchRad: -0.15 });
+    await expectView(page, `wind${wind}-chase-back.png`, { mode: 'chase', yawRad: Math.PI - 0.45, pitchRad: -0.45, distanceM: 30 });
+    await expectView(page, `wind${wind}-top-down.png`, { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 40 });
+    await expectView(page, `wind${wind}-helm-back.png`, { mode: 'first', yawRad: Math.PI - 0.2, pitchRad: -0.15 });
     await page.evaluate((n) => {
       const wf = window.wakefield!;
       wf.setBoat({ throttle: 1, rudder: -0.6 });
       wf.step(n);
     }, TURN_STEPS);
-    await shoot(page, `wind${wind}-turn.png`, { mode: 'chase', yawRad: 2.4, pitchRad: -0.7, distanceM: 40 });
+    await expectView(page, `wind${wind}-turn.png`, { mode: 'chase', yawRad: 2.4, pitchRad: -0.7, distanceM: 40 });
     if (wind === 0) {
       // The water cleared: nothing but the sky mirrored, its clouds sharp, no ripples or blotches.
       await calmWater(page);
-      await shoot(page, 'wind0-mirror.png', { mode: 'chase', yawRad: 0.9, pitchRad: -0.3, distanceM: 14 });
+      await expectView(page, 'wind0-mirror.png', { mode: 'chase', yawRad: 0.9, pitchRad: -0.3, distanceM: 14 });
     }
   });
 }
@@ -109,13 +98,13 @@ test("the white water at 'medium': churned behind the stern, opening into lace; 
     wf.setBoat({ throttle: 1 });
     wf.step(480);
   });
-  await shoot(page, 'foam-straight-helm.png', { mode: 'first', yawRad: Math.PI - 0.2, pitchRad: -0.2 });
-  await shoot(page, 'foam-straight-top.png', { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 30 });
+  await expectView(page, 'foam-straight-helm.png', { mode: 'first', yawRad: Math.PI - 0.2, pitchRad: -0.2 });
+  await expectView(page, 'foam-straight-top.png', { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 30 });
   await page.evaluate(() => {
     const wf = window.wakefield!;
     wf.setBoat({ rudder: -0.7 });
     wf.step(240);
   });
-  await shoot(page, 'foam-turn-top.png', { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 40 });
-  await shoot(page, 'foam-turn-helm.png', { mode: 'first', yawRad: 2.45, pitchRad: -0.35 });
+  await expectView(page, 'foam-turn-top.png', { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 40 });
+  await expectView(page, 'foam-turn-helm.png', { mode: 'first', yawRad: 2.45, pitchRad: -0.35 });
 });

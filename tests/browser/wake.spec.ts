@@ -1,4 +1,4 @@
-import { test, expect, expectReady, drawnPixels, type DrawnPixels } from './fixtures.ts';
+import { test, expect, expectReady, expectView, drawnPixels, type DrawnPixels } from './fixtures.ts';
 
 // Pictures of the deep-water wake (issue 14), each a baseline that was looked at: chase and
 // top-down views with the boat held at 3, 6 and 12 m/s (hull Froude numbers 0.46, 0.91 and 1.8
@@ -22,14 +22,7 @@ for (const speed of [3, 6, 12]) {
       wf.setBoat({ speedMps: u, throttle });
       wf.step(Math.round((60 / u) * 60));
     }, [speed, holding(speed)] as const);
-    const shot = async (name: string, camera: Record<string, unknown>) => {
-      await page.evaluate((c) => {
-        const wf = window.wakefield!;
-        wf.setCamera(c as never);
-        wf.step(1);
-      }, camera);
-      await expect(page.locator('canvas')).toHaveScreenshot(name);
-    };
+    const shot = (name: string, camera: Record<string, unknown>) => expectView(page, name, camera, 1);
     await shot(`wake-${speed}mps-chase.png`, { mode: 'chase', yawRad: 0.35, pitchRad: -0.3, distanceM: 14 });
     await shot(`wake-${speed}mps-top.png`, { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 40 });
     if (speed === 12) await shot('wake-12mps-helm-back.png', { mode: 'first', yawRad: Math.PI - 0.25, pitchRad: -0.12 });
