@@ -1,4 +1,4 @@
-// npm run bench's real-time parts (issue 16): the page as a user gets it, its own
+// npm run bench's real-time parts: the page as a user gets it, its own
 // requestAnimationFrame loop, each frame finished by a 1-pixel read-back; and where the time
 // of that frame goes. scripts/bench.mjs calls these with its browser arguments and its emit().
 import { createServer } from 'node:http';

@@ -208,13 +208,13 @@ try {
     for (const p of Object.values(pages)) await p.close();
     return Object.fromEntries(Object.entries(ms).map(([k, v]) => [k, pct(v, 0.5)]));
   };
-  // The two wave modes (issue 14's cost bound: dispersive at most 1.3× springs), on a glassy
+  // The two wave modes (the cost bound: dispersive at most 1.3× springs), on a glassy
   // sea: the bound is the wave solver's, not the wind sea's.
   if (only.has('waves')) {
     const m = await peers({ springs: 'wind=0&waves=springs', dispersive: 'wind=0&waves=dispersive' });
     emit({ kind: 'waves', viewport: '1280x720', quality: 'low', springsMs: +m.springs.toFixed(1), dispersiveMs: +m.dispersive.toFixed(1), ratio: +(m.dispersive / m.springs).toFixed(2) });
   }
-  // A glassy sea, the default wind and a gale (issue 15's cost bound: wind 5 at most 1.25×
+  // A glassy sea, the default wind and a gale (the cost bound: wind 5 at most 1.25×
   // wind 0): the wind sea's fields are made each step and uploaded each frame.
   if (only.has('wind')) {
     const m = await peers({ w0: 'wind=0', w5: 'wind=5', w15: 'wind=15' });
@@ -328,7 +328,7 @@ try {
     emit({ kind: 'model', bytesMB: +(grid.length / 1e6).toFixed(1), defaultGapMs: median(gaps.default), gridGapMs: median(gaps.grid), moreMs: median(gaps.grid) - median(gaps.default), rounds: 3 });
   }
   await browser.close();
-  // The page as a user gets it (issue 16): its own rAF loop, in browsers of their own (one with
+  // The page as a user gets it: its own rAF loop, in browsers of their own (one with
   // the frame-rate cap lifted, one with the browser's 60 Hz), then where its frame's time goes.
   if (only.has('realtime')) await benchRealtime({ chromium, executablePath, args, port, emit, qualities: rtQualities, threePort: port + 1, reps: rtReps });
   if (only.has('gap')) await benchGap({ chromium, executablePath, args, port, emit });

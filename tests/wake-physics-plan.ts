@@ -58,7 +58,7 @@ export const PLAN = {
     toM: 60,
     threshold: 0.05,
     /**
-     * Issue 14's bound. Exact linear theory for the dispersive step's own hull reaches wider than
+     * The wedge's bound. Exact linear theory for the dispersive step's own hull reaches wider than
      * it this near the bow at 3–9 m/s (the unit tests record it), so the 5 % edge is held to the
      * larger of this and that solution's edge + edgeSlackDeg, and the edge's slope (which does not
      * depend on where the apex is put) to this.

@@ -219,7 +219,7 @@ test.describe('touch', () => {
   });
 });
 
-// A phone held upright (issue 12, item 8): the keys C and H have buttons on a touch screen.
+// A phone held upright: the keys C and H have buttons on a touch screen.
 test.describe('touch buttons', () => {
   test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
   type Box = { x: number; y: number; width: number; height: number };

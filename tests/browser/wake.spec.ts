@@ -1,6 +1,6 @@
 import { test, expect, expectReady, expectView, drawnPixels, type DrawnPixels } from './fixtures.ts';
 
-// Pictures of the deep-water wake (issue 14), each a baseline that was looked at: chase and
+// Pictures of the deep-water wake, each a baseline that was looked at: chase and
 // top-down views with the boat held at 3, 6 and 12 m/s (hull Froude numbers 0.46, 0.91 and 1.8
 // for the 4.4 m waterline), and the view back from the helm seat at 12 m/s. 'low' quality at
 // 480×270 (a 240×135 drawing buffer, 256² sim): small for software rendering, large enough to

@@ -313,7 +313,7 @@ test.describe('the exact deep-water references', () => {
         `${U} m/s: largest amplitude at ${k.angle.angleDeg.toFixed(1)}° (median ${k.angle.medianDeg.toFixed(1)}°), 5 % edge at ${k.wedge.edgeDeg.toFixed(1)}° ` +
           `(${k.wedge.atM.toFixed(0)} m behind the bow; 90th percentile ${k.wedge.p90Deg.toFixed(1)}°), its slope ${k.wedge.fitDeg.toFixed(1)}°`,
       );
-      // The slope of the edge, whatever the apex: within issue 14's 22° at every speed.
+      // The slope of the edge, whatever the apex: within the plan's 22° at every speed.
       expect(k.wedge.fitDeg, `the edge's slope at ${U} m/s`).toBeLessThanOrEqual(PLAN.wedge.maxDeg);
     }
     // The browser test's figures, which theory meets: Kelvin's angle ± 2° at 3 m/s (Fr 0.46),

@@ -7,7 +7,7 @@ import { seaGridConfig } from '../../src/render/sea-grid.ts';
 import { QUALITY_PROFILES } from '../../src/options.ts';
 
 // The wind sea's statistics against Pierson–Moskowitz's closed forms (docs/physics.md, "The
-// wind sea"): Hs ≈ 0.21·U²/g, Tp ≈ 0.73·U, Tz ≈ 0.71·Tp. Bounds as issue 15 sets them (±20 %).
+// wind sea"): Hs ≈ 0.21·U²/g, Tp ≈ 0.73·U, Tz ≈ 0.71·Tp. Bounds ±20 %.
 
 const sea = (windMps: number, seed = 7, windFromDeg = 225, geoWavelengthM = 8) => new WindSea({ windMps, windFromDeg, seed, geoWavelengthM });
 
