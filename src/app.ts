@@ -131,6 +131,8 @@ export class Wakefield {
 
   private updateRunning(): void {
     this.loop.runIf(this.wantRunning && !this.dom.hidden && !this.dom.offScreen && !this.gpu.lost && !this.failure && !this.destroyed);
+    // Under the real-time clock the sound follows the loop; under the manual one, the caller's steps.
+    this.dom.sound.setPaused(this.options.clock === 'realtime' && !this.loop.running);
   }
 
   /** Runs exactly `frames` fixed 1/60 s steps (at most MAX_STEPS_PER_CALL), then renders once. */
@@ -240,6 +242,7 @@ export class Wakefield {
 
   private fail(e: unknown): void {
     this.failure = e;
+    this.updateRunning();
     this.errors.emit(e);
   }
 }

@@ -18,8 +18,9 @@ const MAX_FRAME_S = 0.1;
 /**
  * The boat's sound on a page: an AudioContext made at the user's first gesture (browsers let no
  * page start sound before one), fed each frame from the boat (src/audio/engine.ts, then
- * src/audio/synth.ts), suspended while the page is hidden or the sound is off, closed by
- * dispose(). Off, it makes no context and listens to nothing.
+ * src/audio/synth.ts), suspended while the page is hidden, the real-time loop is paused (stop(),
+ * a lost context, a failure) or the sound is off, closed by dispose(). Off, it makes no context
+ * and listens to nothing.
  *
  *     const sound = new BoatSound(canvas.ownerDocument, options.sound === 'on');
  *     sound.frame(boat, performance.now());   // after each rendered frame
@@ -29,6 +30,7 @@ const MAX_FRAME_S = 0.1;
 export class BoatSound implements SoundControl {
   private wanted: boolean;
   private hidden = false;
+  private paused = false;
   private disposed = false;
   private ctx: AudioContext | null = null;
   private graph: BoatSoundGraph | null = null;
@@ -81,6 +83,16 @@ export class BoatSound implements SoundControl {
     this.update();
   }
 
+  /**
+   * The real-time loop stopped or started again: no frames come while it is stopped, so the
+   * last frame's engine note would hold on.
+   */
+  setPaused(paused: boolean): void {
+    if (paused === this.paused) return;
+    this.paused = paused;
+    this.update();
+  }
+
   /** After a rendered frame: the boat's state now, at `nowMs` (performance.now()). */
   frame(boat: SoundSource, nowMs: number): void {
     const ctx = this.ctx;
@@ -113,7 +125,7 @@ export class BoatSound implements SoundControl {
    * touchend does). The listeners go once it runs.
    */
   private unlock(): void {
-    if (this.disposed || !this.wanted || this.hidden) return;
+    if (this.disposed || !this.wanted || this.hidden || this.paused) return;
     if (!this.ctx) {
       const Ctor = this.doc.defaultView?.AudioContext;
       if (!Ctor) {
@@ -133,7 +145,7 @@ export class BoatSound implements SoundControl {
 
   private update(): void {
     if (this.disposed) return;
-    const play = this.wanted && !this.hidden;
+    const play = this.wanted && !this.hidden && !this.paused;
     const ctx = this.ctx;
     this.listen(play && ctx?.state !== 'running');
     if (!ctx) return;

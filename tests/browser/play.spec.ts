@@ -365,4 +365,34 @@ test.describe('sound', () => {
     await page.waitForFunction(() => (window as unknown as { ctx: AudioContext }).ctx.state === 'closed');
     expect(await run(page, (wf) => wf.sound.state)).toBe('closed');
   });
+
+  test('under the real-time clock the sound follows the loop: stop() and a lost context suspend it, start() and the restore resume it', async ({ page, open }) => {
+    test.setTimeout(180_000);
+    await open({ quality: 'low', simSize: 64, waves: 'springs', sound: 'on', hud: false });
+    await expectReady(page);
+    await page.locator('canvas').click();
+    await page.waitForFunction(() => window.wakefield!.sound.state === 'running' && window.wakefield!.running);
+    // No frames come while the loop is stopped: the engine's last note must not hold on.
+    await run(page, (wf) => wf.stop());
+    await page.waitForFunction(() => window.wakefield!.sound.state === 'suspended');
+    await run(page, (wf) => wf.start());
+    await page.waitForFunction(() => window.wakefield!.sound.state === 'running' && window.wakefield!.running);
+    await page.evaluate(async () => {
+      const canvas = document.querySelector('canvas')!;
+      const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
+      const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt = ext;
+      ext.loseContext();
+      await lost;
+    });
+    await page.waitForFunction(() => window.wakefield!.sound.state === 'suspended');
+    expect(await run(page, (wf) => [wf.contextLost, wf.running])).toEqual([true, false]);
+    await page.evaluate(async () => {
+      const canvas = document.querySelector('canvas')!;
+      const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
+      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt.restoreContext();
+      await restored;
+    });
+    await page.waitForFunction(() => window.wakefield!.sound.state === 'running' && window.wakefield!.running);
+  });
 });
