@@ -10,9 +10,15 @@ import { progressNotice } from './model/load.ts';
 import { resolveOptions, type ResolvedOptions } from './options.ts';
 import type { BoatInput, BoatState, CameraState, SoundControl, Stats, WakefieldOptions, WaterSnapshot } from './types.ts';
 import { DomBindings } from './ui/bindings.ts';
-import { canvasArg, coordinateArg, stepCount } from './validate.ts';
+import { canvasArg, coordinateArg, numberIn, stepCount, type Range } from './validate.ts';
 import { createScene } from './world/scene.ts';
 import { World } from './world/world.ts';
+
+/**
+ * What `setTime` takes: from the start to about eleven days, where the clock's float32 copy on
+ * the GPU still resolves a sixteenth of a second.
+ */
+export const TIME_RANGE: Range = { min: 0, max: 1e6, unit: 's' };
 
 /**
  * One Wakefield on one canvas: the public API (docs/architecture.md has the contract), wiring
@@ -184,7 +190,24 @@ export class Wakefield {
     this.alive('seaHeightAt()');
     coordinateArg('seaHeightAt', 'x', x);
     coordinateArg('seaHeightAt', 'z', z);
-    return this.gpu.water.heightAt(x, z, this.script.simSteps * STEP_SECONDS);
+    return this.gpu.water.heightAt(x, z, this.timeS);
+  }
+
+  /** The simulated time (s): the clock of the wind sea and the spray, from 0 at the start. */
+  get timeS(): number {
+    return this.script.clockSteps * STEP_SECONDS;
+  }
+
+  /**
+   * Puts the simulated clock at `seconds` (to the nearest fixed step): the wind sea and the
+   * spray are drawn as they are then; the wake, the boat and the counts in `stats` stay as they
+   * are. A new instance given an old one's `timeS` shows the same wind sea. A value that is not
+   * a finite number is a TypeError, one outside TIME_RANGE a RangeError.
+   */
+  setTime(seconds: number): void {
+    this.alive('setTime()');
+    const s = numberIn('setTime', 'seconds', seconds, TIME_RANGE);
+    this.script.clockSteps = Math.round(s / STEP_SECONDS);
   }
 
   get stats(): Stats {

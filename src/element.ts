@@ -1,4 +1,4 @@
-import { createWakefield, type Wakefield } from './app.ts';
+import { createWakefield, TIME_RANGE, type Wakefield } from './app.ts';
 import type { WakefieldOptions, WaterSnapshot } from './types.ts';
 import { OPTION_NAMES, parseTextOptions } from './options.ts';
 import { showError } from './ui/error-panel.ts';
@@ -9,8 +9,8 @@ import { showNotice } from './ui/notice.ts';
  * options; it fills its box; its canvas lives in an open shadow root (host CSS neither leaks in
  * nor out); `element.wakefield` is its instance once connected; it fires `load` when ready and
  * `error` (a CustomEvent whose detail is the error) when something fails. Changing an attribute
- * rebuilds the instance with the new options (the boat's, the camera's and, at the same sim
- * size, the water's state carry over), or, if the value is invalid, is refused with an error
+ * rebuilds the instance with the new options (the boat's, the camera's, the clock's and, at the
+ * same sim size, the water's state carry over), or, if the value is invalid, is refused with an error
  * while the running instance stays. After a failure, fixing an attribute builds it again.
  */
 export class WakeFieldElement extends HTMLElement {
@@ -84,6 +84,7 @@ export class WakeFieldElement extends HTMLElement {
     const before = this.wakefield;
     const boat = before?.boat;
     const camera = before?.camera;
+    const timeS = before?.timeS;
     // The wake carries over too. A lost context gives its last copy; with none yet, calm water.
     let water: WaterSnapshot | null = null;
     try {
@@ -109,6 +110,8 @@ export class WakeFieldElement extends HTMLElement {
     this.wakefield = wf;
     if (boat) wf.setBoat(boat);
     if (camera) wf.setCamera(camera);
+    // The wind sea goes on from where it was, not from its start.
+    if (timeS !== undefined) wf.setTime(Math.min(timeS, TIME_RANGE.max));
     try {
       if (water) wf.writeWater(water);
     } catch {

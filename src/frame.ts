@@ -11,8 +11,14 @@ import { createBoatPose, type World } from './world/world.ts';
  * manual clock's `step(n)` and the real-time loop both come here; each pass lives in its room.
  */
 export class FrameScript {
-  /** Fixed steps run since the start: the simulated time is simSteps × STEP_SECONDS. */
+  /** Fixed steps run since the start. */
   simSteps = 0;
+  /**
+   * The sea's clock in fixed steps: the simulated time is clockSteps × STEP_SECONDS. It moves
+   * with simSteps; `Wakefield.setTime` puts it elsewhere (a rebuilt instance carries it on, so
+   * the wind sea does not jump).
+   */
+  clockSteps = 0;
   /** Frames drawn, and the real-time loop's frames a second (0 with the manual clock). */
   frames = 0;
   fps = 0;
@@ -48,13 +54,14 @@ export class FrameScript {
     this.dom.poll(); // a gamepad into the input state
     if (steps > 0) water.take(probes, manual); // the wake under the hull, sampled after the last batch
     for (let i = 0; i < steps; i++) {
-      water.timeS = (this.simSteps + 1) * STEP_SECONDS;
+      water.timeS = (this.clockSteps + 1) * STEP_SECONDS;
       world.move(input, STEP_SECONDS); // controls, the boat over the water
       // Step: the wake under the hull's move. Sent before the ride, so the GPU runs it while the
       // CPU makes the wind sea under the hull (the same numbers as in the other order).
       if (!gpu.lost) gpu.step(boat.x, boat.z, boat.headingRad, world.prev);
       world.ride(STEP_SECONDS, water); // heave, pitch and roll on the water under the hull
       this.simSteps++;
+      this.clockSteps++;
     }
     if (steps > 0) {
       boat.placeProbes();
@@ -62,7 +69,7 @@ export class FrameScript {
       gpu.afterSteps(this.simSteps); // copy: the context-loss copy of the water, when one is due
     }
     if (!draw || gpu.lost) return;
-    const timeS = this.simSteps * STEP_SECONDS;
+    const timeS = this.clockSteps * STEP_SECONDS;
     const follow = world.pose(alpha, this.pose);
     windSea.update(timeS, true); // wind-sea update: the whole sea's CPU fields for the picture
     gpu.beginFrame(); // the drawing buffer's size, the GPU timers

@@ -4,7 +4,7 @@
  */
 import { defineWakeField } from './element.ts';
 
-export { createWakefield, Wakefield } from './app.ts';
+export { createWakefield, Wakefield, TIME_RANGE } from './app.ts';
 export { WakeFieldElement, defineWakeField } from './element.ts';
 export { parseObj, ObjParseError, type ObjMesh, type ObjGroup } from './model/obj.ts';
 export { loadObj, type LoadObjOptions, type LoadProgress } from './model/load.ts';

@@ -2,7 +2,7 @@
 // for tests and the console, and the settings panel (src/ui/settings-panel.ts), whose changes
 // are written back to the URL (history replace: the address shares the view). Every failure
 // ends in the error panel, in words; passing trouble (a lost graphics context) in a notice.
-import { createWakefield, type Wakefield } from './app.ts';
+import { createWakefield, TIME_RANGE, type Wakefield } from './app.ts';
 import { parseTextOptions } from './options.ts';
 import type { WakefieldOptions } from './types.ts';
 import { showError } from './ui/error-panel.ts';
@@ -68,6 +68,7 @@ function rebuild(): void {
   if (!before || !canvas) return;
   const boat = before.boat;
   const camera = before.camera;
+  const timeS = before.timeS;
   const sound = before.sound.on;
   let water = null;
   try {
@@ -90,6 +91,8 @@ function rebuild(): void {
   }
   wf.setBoat(boat);
   wf.setCamera(camera);
+  // The same wind sea on: its clock goes on from where it was (within TIME_RANGE).
+  wf.setTime(Math.min(timeS, TIME_RANGE.max));
   try {
     if (water) wf.writeWater(water);
   } catch {

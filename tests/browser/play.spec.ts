@@ -44,7 +44,7 @@ test.describe('settings panel', () => {
       wf.step(150);
       const w = wf.readWater();
       (window as unknown as { waterBefore: Float32Array }).waterBefore = w.height;
-      return { boat: wf.boat, wakeMax: Math.max(...Array.from(w.height, Math.abs)) };
+      return { boat: wf.boat, timeS: wf.timeS, wakeMax: Math.max(...Array.from(w.height, Math.abs)) };
     });
     const hs5 = await page.evaluate(`(${significantHeight.toString()})(window.wakefield)`) as number;
     expect(before.wakeMax).toBeGreaterThan(0.01);
@@ -65,8 +65,9 @@ test.describe('settings panel', () => {
       const old = (window as unknown as { waterBefore: Float32Array }).waterBefore;
       let diff = 0;
       for (let i = 0; i < old.length; i++) diff = Math.max(diff, Math.abs(w.height[i]! - old[i]!));
-      return { boat: wf.boat, size: w.height.length, sizeBefore: old.length, diff };
+      return { boat: wf.boat, timeS: wf.timeS, size: w.height.length, sizeBefore: old.length, diff };
     });
+    expect(after.timeS, 'the clock goes on through the rebuild').toBe(before.timeS);
     for (const f of ['x', 'z', 'headingRad', 'speedMps', 'throttle', 'rudder'] as const) expect(after.boat[f], f).toBe(before.boat[f]);
     expect(after.size).toBe(after.sizeBefore);
     expect(after.diff, 'the wake, read back after the rebuild').toBeLessThan(1e-6);

@@ -1,7 +1,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
 
-// Issue 12's held-out findings, one test each: what a user or a fuzzer did that corrupted the
+// Held-out findings, one test each: what a user or a fuzzer did that corrupted the
 // sea, leaked a context, froze the page or gave a mangled error, and what must happen instead.
 
 type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | null };
@@ -106,6 +106,46 @@ test.describe('values that are finite but absurd', () => {
     for (const v of Object.values(r.boatStepped)) expect(Number.isFinite(v)).toBe(true);
     const health = await waterHealth(page);
     expect(health.nonFinite).toBe(0);
+  });
+
+  test('setTime puts the wind sea where it is at that time; a value outside 0 … 1e6 s is refused, naming the range', async ({ page, open }) => {
+    const points = [[30, 40], [-55, 12], [8, -70]] as const;
+    await open({ clock: 'manual', quality: 'low', hud: false, waves: 'springs', simSize: 64, wind: 8, seed: 4 });
+    await expectReady(page);
+    const stepped = await page.evaluate((pts) => {
+      const wf = window.wakefield!;
+      wf.step(150);
+      return { timeS: wf.timeS, h: pts.map(([x, z]) => wf.seaHeightAt(x, z)) };
+    }, points);
+    expect(stepped.timeS).toBeCloseTo(2.5, 9);
+    await open({ clock: 'manual', quality: 'low', hud: false, waves: 'springs', simSize: 64, wind: 8, seed: 4 });
+    await expectReady(page);
+    const set = await page.evaluate((pts) => {
+      const wf = window.wakefield!;
+      const atStart = pts.map(([x, z]) => wf.seaHeightAt(x, z));
+      const refused = {
+        negative: wfAttempt(() => wf.setTime(-1)),
+        nan: wfAttempt(() => wf.setTime(NaN)),
+        huge: wfAttempt(() => wf.setTime(1e7)),
+        text: wfAttempt(() => wf.setTime('2' as never)),
+      };
+      const unchanged = wf.timeS;
+      wf.setTime(2.5);
+      wf.step(0);
+      return { atStart, refused, unchanged, timeS: wf.timeS, simSteps: wf.stats.simSteps, h: pts.map(([x, z]) => wf.seaHeightAt(x, z)) };
+    }, points);
+    expect(set.refused.negative).toBe('RangeError: setTime: seconds must be from 0 … 1000000 s (got -1).');
+    expect(set.refused.nan).toBe('TypeError: setTime: seconds must be a finite number from 0 … 1000000 s (got NaN).');
+    expect(set.refused.huge).toBe('RangeError: setTime: seconds must be from 0 … 1000000 s (got 10000000).');
+    expect(set.refused.text).toMatch(/^TypeError: setTime: seconds must be a finite number/);
+    expect(set.unchanged).toBe(0);
+    expect(set.timeS).toBeCloseTo(2.5, 9);
+    expect(set.simSteps, 'the step count is the steps run, not the clock').toBe(0);
+    // The wind sea 2.5 s on, as the page that stepped there has it (no wake this far from a boat at rest).
+    for (let i = 0; i < points.length; i++) {
+      expect(Math.abs(set.h[i]! - stepped.h[i]!), `at (${points[i]!.join(', ')})`).toBeLessThan(1e-5);
+      expect(Math.abs(set.atStart[i]! - stepped.h[i]!), 'the sea moved in 2.5 s').toBeGreaterThan(1e-3);
+    }
   });
 
   test('writeWater refuses values outside its ranges; the sim itself never keeps a non-finite value', async ({ page, open }) => {
