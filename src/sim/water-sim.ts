@@ -72,12 +72,13 @@ class StateTarget implements StepTarget {
 
 /**
  * The water on the GPU. State texture, one RGBA float texel per column:
- *   R height above still water (m) · G vertical velocity (m/s) · B spray (0..1) · A unused.
+ *   R height above still water (m) · G vertical velocity (m/s) · B spray (0..1) · A the slick
+ *   (0..1; the dispersive step's, docs/wake.md: the springs' step keeps it 0).
  * Each fixed step a WaveStepper (src/sim/stepper.ts) writes the next state: the springs' one
  * pass (shaders/sim-step.frag), or the dispersive FFT step (src/sim/spectral.ts). Both do
  * scrolling, damping, the absorbing border, the hull's forcing and spray, and keep this layout.
  * Once per frame, `updateSurface()` writes the half-float surface texture the sea renderer samples:
- *   R height (m) · G ∂h/∂x · B ∂h/∂z · A spray.
+ *   R height (m) · G ∂h/∂x · B ∂h/∂z · A spray, or minus the slick (shaders/white-water.glsl).
  */
 export class WaterSim {
   readonly params: SimParams;
@@ -265,10 +266,10 @@ export class WaterSim {
     this.upload(r.texels);
   }
 
-  /** Replaces the state with these arrays (as in WaterSnapshot), where the domain is. */
-  write(height: Float32Array, velocity: Float32Array, spray: Float32Array): void {
+  /** Replaces the state with these arrays (as in WaterSnapshot; no slick: none), where the domain is. */
+  write(height: Float32Array, velocity: Float32Array, spray: Float32Array, slick?: Float32Array): void {
     const { size, cellSizeM } = this.params;
-    const s = { size, cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
+    const s = { size, cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray, slick };
     this.upload((this.packed = packSnapshot(s, this.packed)).texels);
   }
 
