@@ -84,7 +84,10 @@ export class WakeFieldElement extends HTMLElement {
     const before = this.wakefield;
     const boat = before?.boat;
     const camera = before?.camera;
+    // The clock carries over too, except into the manual clock from the real-time one: what a
+    // manual instance draws then depends only on the calls made to it (its clock starts at 0).
     const timeS = before?.timeS;
+    const fromRealtime = before?.options.clock === 'realtime';
     // The wake carries over too. A lost context gives its last copy; with none yet, calm water.
     let water: WaterSnapshot | null = null;
     try {
@@ -110,8 +113,7 @@ export class WakeFieldElement extends HTMLElement {
     this.wakefield = wf;
     if (boat) wf.setBoat(boat);
     if (camera) wf.setCamera(camera);
-    // The wind sea goes on from where it was, not from its start.
-    if (timeS !== undefined) wf.setTime(Math.min(timeS, TIME_RANGE.max));
+    if (timeS !== undefined && !(fromRealtime && wf.options.clock === 'manual')) wf.setTime(Math.min(timeS, TIME_RANGE.max));
     try {
       if (water) wf.writeWater(water);
     } catch {
