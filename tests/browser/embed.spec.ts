@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { test, expect, noCanvasExpected } from './fixtures.ts';
+import { test, expect, loseContext, noCanvasExpected, restoreContext } from './fixtures.ts';
 
 type El = HTMLElement & { wakefield: import('../../src/index.ts').Wakefield | null };
 
@@ -114,10 +114,11 @@ test.describe('embedding', () => {
       const kept = second.readWater();
       let maxDiff = 0, maxH = 0;
       for (let k = 0; k < before.height.length; k++) {
-        maxDiff = Math.max(maxDiff, Math.abs(kept.height[k] - before.height[k]), Math.abs(kept.velocity[k] - before.velocity[k]), Math.abs(kept.spray[k] - before.spray[k]));
+        maxDiff = Math.max(maxDiff, Math.abs(kept.height[k] - before.height[k]), Math.abs(kept.velocity[k] - before.velocity[k]), Math.abs(kept.spray[k] - before.spray[k]), Math.abs(kept.slick![k] - before.slick![k]));
         maxH = Math.max(maxH, Math.abs(before.height[k]));
       }
       const boatAfter = second.boat;
+      const keptClock = second.timeS;
       // The sim goes on from the kept water.
       second.step(30);
       const onward = second.readWater();
@@ -127,6 +128,7 @@ test.describe('embedding', () => {
       const calm = third.readWater();
       return {
         rebuilt: first !== second && second !== third,
+        clocks: [first.timeS, keptClock, third.timeS],
         maxH, maxDiff,
         sameOrigin: kept.originX === before.originX && kept.originZ === before.originZ,
         // What was set carries over; heave, pitch and roll are the new water's to decide.
@@ -137,6 +139,8 @@ test.describe('embedding', () => {
       };
     });
     expect(r.rebuilt).toBe(true);
+    // The clock carries over (2 s at the seed's rebuild, 2.5 s at the size's).
+    expect(r.clocks.map((t) => Math.round(t * 60))).toEqual([120, 120, 150]);
     expect(r.maxH).toBeGreaterThan(0.02);
     expect(r.maxDiff).toBeLessThan(1e-6);
     expect(r.sameOrigin).toBe(true);
@@ -396,30 +400,22 @@ test.describe('context loss', () => {
   test('the page says so too; lost before its first copy, the wake restarts calm and the notice says why', async ({ page, open }, testInfo) => {
     await page.setViewportSize({ width: 480, height: 270 });
     await open({ clock: 'manual', quality: 'low', hud: false });
-    const lostText = await page.evaluate(async () => {
+    await page.evaluate(() => {
       const wf = window.wakefield!;
       wf.setBoat({ throttle: 1 });
       wf.step(20); // under the 30 steps of the first CPU copy
-      const canvas = document.querySelector('canvas')!;
-      const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
-      // A lost context hands out no extensions: keep this one for the restore.
-      const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt = ext;
-      ext.loseContext();
-      await lost;
-      return { notice: document.querySelector('#app .wf-notice')?.textContent ?? '', focused: document.activeElement === canvas };
     });
+    await loseContext(page);
+    const lostText = await page.evaluate(() => ({ notice: document.querySelector('#app .wf-notice')?.textContent ?? '', focused: document.activeElement === document.querySelector('canvas') }));
     expect(lostText.notice).toContain('graphics context was lost');
     expect(lostText.focused, 'the canvas keeps the keys while its context is lost').toBe(true);
     await expect(page.locator('#app .wf-notice')).toBeVisible();
     await page.screenshot({ path: testInfo.outputPath('page-context-lost.png') });
+    await restoreContext(page);
     const r = await page.evaluate(async () => {
       const wf = window.wakefield!;
       const canvas = document.querySelector('canvas')!;
       const gl = canvas.getContext('webgl2')!;
-      const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
-      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt.restoreContext();
-      await restored;
       await new Promise((res) => setTimeout(res, 50));
       const water = wf.readWater();
       let maxH = 0;

@@ -241,6 +241,31 @@ export async function expectView(page: Page, name: string, camera: Record<string
   await expect(page.locator('canvas')).toHaveScreenshot(name);
 }
 
+/**
+ * Loses the WebGL context of the page's first canvas (WEBGL_lose_context) and waits for the
+ * event; the extension is kept for `restoreContext`, since a lost context hands out none.
+ */
+export async function loseContext(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    const canvas = document.querySelector('canvas')!;
+    const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
+    const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    (window as unknown as { loseExt: WEBGL_lose_context }).loseExt = ext;
+    ext.loseContext();
+    await lost;
+  });
+}
+
+/** Gives back the context `loseContext` took and waits for the restore event. */
+export async function restoreContext(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    const canvas = document.querySelector('canvas')!;
+    const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
+    (window as unknown as { loseExt: WEBGL_lose_context }).loseExt.restoreContext();
+    await restored;
+  });
+}
+
 /** Calms the page's water at this instant (writeWater of a calm copy): the wake taken out, the boat, camera and wind sea as they are. */
 export async function calmWater(page: Page): Promise<void> {
   await page.evaluate(() => {

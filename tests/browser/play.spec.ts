@@ -1,7 +1,7 @@
 import { GRAVITY_MPS2 } from '../../src/math/physics.ts';
 import type { Page } from '@playwright/test';
 import { rolldown } from 'rolldown';
-import { test, expect, expectReady, noCanvasExpected } from './fixtures.ts';
+import { test, expect, expectReady, loseContext, noCanvasExpected, restoreContext } from './fixtures.ts';
 
 // The page people play with: the settings panel driven by real clicks, a gamepad (a stand-in
 // for navigator.getGamepads with the standard mapping) against the keys, and the sound, heard
@@ -378,22 +378,10 @@ test.describe('sound', () => {
     await page.waitForFunction(() => window.wakefield!.sound.state === 'suspended');
     await run(page, (wf) => wf.start());
     await page.waitForFunction(() => window.wakefield!.sound.state === 'running' && window.wakefield!.running);
-    await page.evaluate(async () => {
-      const canvas = document.querySelector('canvas')!;
-      const lost = new Promise((res) => canvas.addEventListener('webglcontextlost', res, { once: true }));
-      const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt = ext;
-      ext.loseContext();
-      await lost;
-    });
+    await loseContext(page);
     await page.waitForFunction(() => window.wakefield!.sound.state === 'suspended');
     expect(await run(page, (wf) => [wf.contextLost, wf.running])).toEqual([true, false]);
-    await page.evaluate(async () => {
-      const canvas = document.querySelector('canvas')!;
-      const restored = new Promise((res) => canvas.addEventListener('webglcontextrestored', res, { once: true }));
-      (window as unknown as { loseExt: WEBGL_lose_context }).loseExt.restoreContext();
-      await restored;
-    });
+    await restoreContext(page);
     await page.waitForFunction(() => window.wakefield!.sound.state === 'running' && window.wakefield!.running);
   });
 });
