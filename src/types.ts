@@ -116,13 +116,8 @@ export interface WaterSnapshot {
   height: Float32Array;
   /** Vertical velocity of the surface (m/s). */
   velocity: Float32Array;
-  /** Spray concentration (0..1): the white water. */
+  /** Spray concentration (0..1). */
   spray: Float32Array;
-  /**
-   * The smooth slick the white water leaves (0..1: how much it damps the wind's short waves).
-   * readWater always gives it; writeWater takes a copy without it as water with none.
-   */
-  slick?: Float32Array;
 }
 
 /** What `Wakefield.stats` reports. */

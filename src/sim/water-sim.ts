@@ -266,10 +266,10 @@ export class WaterSim {
     this.upload(r.texels);
   }
 
-  /** Replaces the state with these arrays (as in WaterSnapshot; no slick: none), where the domain is. */
-  write(height: Float32Array, velocity: Float32Array, spray: Float32Array, slick?: Float32Array): void {
+  /** Replaces the state with these arrays (as in WaterSnapshot), where the domain is. */
+  write(height: Float32Array, velocity: Float32Array, spray: Float32Array): void {
     const { size, cellSizeM } = this.params;
-    const s = { size, cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray, slick };
+    const s = { size, cellSizeM, originX: this.domain.originX, originZ: this.domain.originZ, height, velocity, spray };
     this.upload((this.packed = packSnapshot(s, this.packed)).texels);
   }
 

@@ -114,7 +114,7 @@ test.describe('embedding', () => {
       const kept = second.readWater();
       let maxDiff = 0, maxH = 0;
       for (let k = 0; k < before.height.length; k++) {
-        maxDiff = Math.max(maxDiff, Math.abs(kept.height[k] - before.height[k]), Math.abs(kept.velocity[k] - before.velocity[k]), Math.abs(kept.spray[k] - before.spray[k]), Math.abs(kept.slick![k] - before.slick![k]));
+        maxDiff = Math.max(maxDiff, Math.abs(kept.height[k] - before.height[k]), Math.abs(kept.velocity[k] - before.velocity[k]), Math.abs(kept.spray[k] - before.spray[k]));
         maxH = Math.max(maxH, Math.abs(before.height[k]));
       }
       const boatAfter = second.boat;

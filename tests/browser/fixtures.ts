@@ -274,7 +274,6 @@ export async function calmWater(page: Page): Promise<void> {
     w.height.fill(0);
     w.velocity.fill(0);
     w.spray.fill(0);
-    w.slick?.fill(0);
     wf.writeWater(w);
   });
 }

@@ -148,34 +148,6 @@ test.describe('values that are finite but absurd', () => {
     }
   });
 
-  test('the slick is in the copy: writeWater puts it back, and a copy without one leaves none', async ({ page, open }) => {
-    test.setTimeout(180_000);
-    await open({ clock: 'manual', quality: 'low', hud: false, simSize: 128, wind: 5 });
-    await expectReady(page);
-    const r = await page.evaluate(() => {
-      const wf = window.wakefield!;
-      wf.setBoat({ throttle: 1 });
-      wf.step(300);
-      wf.setBoat({ throttle: 0, speedMps: 0 });
-      const w = wf.readWater();
-      const sum = (a: Float32Array) => a.reduce((p, v) => p + v, 0);
-      const slickSum = sum(w.slick!);
-      let maxSlick = 0;
-      for (const v of w.slick!) maxSlick = Math.max(maxSlick, v);
-      wf.writeWater({ ...w, spray: new Float32Array(w.spray.length) });
-      const back = wf.readWater();
-      let maxDiff = 0;
-      for (let k = 0; k < w.slick!.length; k++) maxDiff = Math.max(maxDiff, Math.abs(back.slick![k]! - w.slick![k]!));
-      const { slick: _, ...without } = w;
-      wf.writeWater(without);
-      return { slickSum, maxSlick, maxDiff, afterWithout: sum(wf.readWater().slick!) };
-    });
-    console.log(`slick after 5 s at full throttle: sum ${r.slickSum.toFixed(1)}, max ${r.maxSlick.toFixed(3)}; written back, largest change ${r.maxDiff}`);
-    expect(r.maxSlick, 'the run left a slick').toBeGreaterThan(0.5);
-    expect(r.maxDiff).toBe(0);
-    expect(r.afterWithout).toBe(0);
-  });
-
   test('writeWater refuses values outside its ranges; the sim itself never keeps a non-finite value', async ({ page, open }) => {
     await open({ clock: 'manual', quality: 'low', hud: false, simSize: 128 });
     await expectReady(page);
@@ -187,15 +159,10 @@ test.describe('values that are finite but absurd', () => {
       const spray = { ...w, spray: w.spray.slice() };
       spray.spray[5] = 2;
       const origin = { ...w, originX: 1e300 };
-      const slick = { ...w, slick: w.slick!.slice() };
-      slick.slick[3] = 1.5;
-      const short = { ...w, slick: new Float32Array(10) };
       const out = {
         huge: wfAttempt(() => wf.writeWater(huge)),
         spray: wfAttempt(() => wf.writeWater(spray)),
         origin: wfAttempt(() => wf.writeWater(origin)),
-        slick: wfAttempt(() => wf.writeWater(slick)),
-        short: wfAttempt(() => wf.writeWater(short)),
       };
       // Past the checks, straight into the GPU state (as a driver fault or a future bug might):
       // the step's guard keeps every cell finite, and the rest of the sea is untouched.
@@ -217,8 +184,6 @@ test.describe('values that are finite but absurd', () => {
     expect(r.huge).toMatch(/^RangeError: writeWater: height\[77\] is 3\.0*\d*e\+38; it must be from -20 … 20 m\.$/);
     expect(r.spray).toBe('RangeError: writeWater: spray[5] is 2; it must be from 0 … 1.');
     expect(r.origin).toBe('RangeError: writeWater: originX must be from -1000512 … 1000512 m (got 1e+300).');
-    expect(r.slick).toBe('RangeError: writeWater: slick[3] is 1.5; it must be from 0 … 1.');
-    expect(r.short).toBe('TypeError: writeWater: slick must be a Float32Array of 16384 values, or left out.');
     expect(r.nonFinite).toBe(0);
     expect(r.maxH).toBeLessThanOrEqual(20);
   });
