@@ -47,6 +47,8 @@ export interface ContrastResult {
   /** The two pictures' luminance spreads in the region (for the notes). */
   spreadWith: number;
   spreadWithout: number;
+  /** The spread by distance: each 10 m of the region from its near end (metres behind, pixels, spread). */
+  byDistance: { fromM: number; pixels: number; spread: number }[];
 }
 
 
@@ -128,6 +130,7 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
   const fx = -Math.sin(boat.headingRad), fz = -Math.cos(boat.headingRad);
   const tan = Math.tan((c.wedgeDeg * Math.PI) / 180);
   const diff: number[] = [], a: number[] = [], b: number[] = [];
+  const bins = new Map<number, number[]>();
   const { w, h } = xz;
   for (let k = 0; k < w * h * 4; k += 4) {
     if (xz.data[k]! + xz.data[k + 1]! + xz.data[k + 2]! === 0) continue;
@@ -141,10 +144,14 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
     if (behind < c.behindM[0] || behind > c.behindM[1] || across < c.minAcrossM || across > behind * tan) continue;
     const la = lum(main.px.data, k), lb = lum(without.data, k);
     diff.push(la - lb);
+    const bin = c.behindM[0] + 10 * Math.floor((behind - c.behindM[0]) / 10);
+    if (!bins.has(bin)) bins.set(bin, []);
+    bins.get(bin)!.push(la - lb);
     a.push(la);
     b.push(lb);
   }
   const sorted = [...diff].sort((p, q) => p - q);
   const q = (f: number): number => sorted[Math.min(sorted.length - 1, Math.floor(f * sorted.length))] ?? 0;
-  return { spread: diff.length ? std(diff) : 0, range90: q(0.95) - q(0.05), pixels: diff.length, spreadWith: a.length ? std(a) : 0, spreadWithout: b.length ? std(b) : 0 };
+  const byDistance = [...bins.entries()].sort((p, q) => p[0] - q[0]).map(([fromM, v]) => ({ fromM, pixels: v.length, spread: std(v) }));
+  return { spread: diff.length ? std(diff) : 0, range90: q(0.95) - q(0.05), pixels: diff.length, spreadWith: a.length ? std(a) : 0, spreadWithout: b.length ? std(b) : 0, byDistance };
 }
