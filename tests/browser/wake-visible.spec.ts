@@ -32,6 +32,23 @@ for (const wind of [0, 5]) {
   });
 }
 
+// The same measure inside the wake's own edge at this speed: Kelvin's 19.47° holds the whole
+// pattern only at low Froude numbers; at 9.2 m/s (4.4 m hull, Froude 1.4) the 5 % edge's slope
+// is 13.9° in the sim and 14.2° in exact theory (docs/physics.md), and the 19.47° wedge's outer
+// part is water the hull leaves nearly flat. It runs on request with the others.
+for (const wind of [0, 5]) {
+  test(`wind ${wind}: inside the wake's own 14° edge, the wake 10–60 m behind changes the picture by ≥ 12 grey levels`, async ({ page, open }) => {
+    test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the visibility measures: WAKEFIELD_WAKE_VISIBLE=1 runs them');
+    test.setTimeout(600_000);
+    await page.setViewportSize({ width: 1280, height: 720 });
+    const c = { ...near(wind), wedgeDeg: 14 };
+    const r = await wakeContrast(page, async (p) => { await open(p); await expectReady(page); }, c);
+    console.log(`wind ${wind}, 10–60 m inside 14°: spread ${r.spread.toFixed(2)} grey levels over ${r.pixels} pixels; by 10 m from ${c.behindM[0]} m: ${r.byDistance.map((d) => d.spread.toFixed(1)).join(', ')}`);
+    expect(r.pixels).toBeGreaterThan(2000);
+    expect(r.spread).toBeGreaterThanOrEqual(12);
+  });
+}
+
 // The far wake: 150–240 m behind after 40 s at 9 m/s, looking back low (pitch −0.35); it lies
 // beyond the fine simulation, so the reference is the same instant with the far field started
 // calm (writeWater of the page's own copy; wake-contrast.ts).
