@@ -103,10 +103,11 @@ export const PLAN = {
     maxRM: 50,
   },
   /**
-   * The browser's one end-to-end check, on the GPU at the 'low' grid (128 m across, 54 m behind
-   * the boat inside the margin): at 3 m/s the largest waves 10–40 m behind the stern lie at
-   * Kelvin's angle, and 20–40 m behind the bow the wake is exact linear theory's and the CPU
-   * twin's. Measured on the CPU twin: 18.6° (theory 18.8°), correlation 0.996.
+   * The browser's one end-to-end check, on the GPU at the 'low' grid (128 m across, its centre
+   * a sixth of that astern: 77 m behind the boat clear of the band) at the page's own damping:
+   * at 3 m/s the largest waves 10–40 m behind the stern lie at Kelvin's angle, and 20–40 m
+   * behind the bow the wake is the CPU twin's (whose step is held to exact theory in Node, at
+   * checkDampingPerS). Measured: 19.0°, correlation with the twin 1.00000.
    */
   endToEnd: { simSize: 256, speedMps: 3, fromM: 10, toM: 40, match: { fromM: 20, toM: 40, halfWidthM: 25 }, toleranceDeg: 2 },
   volume: {

@@ -26,7 +26,7 @@ for (const wind of [0, 5]) {
     test.setTimeout(600_000);
     await page.setViewportSize({ width: 1280, height: 720 });
     const r = await wakeContrast(page, async (p) => { await open(p); await expectReady(page); }, near(wind));
-    console.log(`wind ${wind}, 10–60 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}` + `; by 10 m from ${near(wind).behindM[0]} m: ${r.byDistance.map((d) => d.spread.toFixed(1)).join(', ')}`);
+    console.log(`wind ${wind}, 10–60 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}; by 10 m from ${near(wind).behindM[0]} m: ${r.byDistance.map((d) => d.spread.toFixed(1)).join(', ')}`);
     expect(r.pixels).toBeGreaterThan(2000);
     expect(r.spread).toBeGreaterThanOrEqual(12);
   });
@@ -71,7 +71,7 @@ for (const wind of [0, 5]) {
     test.setTimeout(600_000);
     await page.setViewportSize({ width: 1280, height: 720 });
     const r = await wakeContrast(page, async (p) => { await open(p); await expectReady(page); }, far(wind));
-    console.log(`wind ${wind}, 150–240 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}` + `; by 10 m from ${far(wind).behindM[0]} m: ${r.byDistance.map((d) => d.spread.toFixed(1)).join(', ')}`);
+    console.log(`wind ${wind}, 150–240 m: spread ${r.spread.toFixed(2)} grey levels (5–95 % range ${r.range90.toFixed(1)}) over ${r.pixels} pixels; the picture's own ${r.spreadWith.toFixed(1)}, without the wake ${r.spreadWithout.toFixed(1)}; by 10 m from ${far(wind).behindM[0]} m: ${r.byDistance.map((d) => d.spread.toFixed(1)).join(', ')}`);
     expect(r.pixels).toBeGreaterThan(500);
     expect(r.spread).toBeGreaterThanOrEqual(6);
   });
