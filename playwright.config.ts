@@ -18,7 +18,7 @@ const chromiumArgs = [
 const port = Number(process.env.WAKEFIELD_TEST_PORT || 4173);
 
 /** Browser files of under a minute of worker time, run after the long ones. */
-const QUICK_BROWSER_FILES = ['**/play.spec.ts', '**/fixtures.spec.ts', '**/package.spec.ts', '**/docs-example.spec.ts', '**/fused-fallback.spec.ts', '**/gl.spec.ts', '**/wake-visible.spec.ts'];
+const QUICK_BROWSER_FILES = ['**/play.spec.ts', '**/fixtures.spec.ts', '**/package.spec.ts', '**/docs-example.spec.ts', '**/fused-fallback.spec.ts', '**/gl.spec.ts'];
 
 const BROWSER_USE = {
   baseURL: `http://127.0.0.1:${port}/`,

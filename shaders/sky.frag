@@ -1,13 +1,18 @@
 #version 300 es
 // The sky where sea and boat left the far plane: one tap of the display cube (sky.ts), which
-// holds the sky already tone-mapped, so this costs a look-up per pixel and nothing more.
+// holds the sky tone-mapped at the base exposure. The frame's metered exposure is r times that
+// (src/render/exposure.ts); tonemap.glsl's curve at r times the exposure is 1 − (1 − t)^r of
+// the base one's t, so the tap is taken there without going back to radiance.
 precision highp float;
 
 uniform samplerCube uSkyDisplay;
+uniform float uExposureRatio;
 
 in vec3 vDir;
 out vec4 fragColor;
 
 void main() {
-  fragColor = vec4(texture(uSkyDisplay, vDir).rgb, 1.0);
+  vec3 t = pow(texture(uSkyDisplay, vDir).rgb, vec3(2.2));
+  t = 1.0 - pow(max(1.0 - t, vec3(0.0)), vec3(uExposureRatio));
+  fragColor = vec4(pow(t, vec3(1.0 / 2.2)), 1.0);
 }

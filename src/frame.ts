@@ -31,7 +31,7 @@ export class FrameScript {
   private readonly fpsMeter = new FpsMeter();
   /** What the HUD is told of the loop's policy (src/governor.ts), reused each frame. */
   private readonly slowState = { timeScale: 1, slowed: false };
-  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, timeScale: 1, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, liveObjects: 0, width: 0, height: 0 };
+  private readonly statsState: Stats = { frames: 0, simSteps: 0, fps: 0, stepsLastFrame: 0, slowed: false, timeScale: 1, renderScale: 1, gpuMs: null, gpuPassMs: {}, seaTriangles: 0, exposure: 0, liveObjects: 0, width: 0, height: 0 };
 
   constructor(world: World, gpu: GpuBundle, dom: DomBindings, loop: Loop) {
     this.world = world;

@@ -326,6 +326,7 @@ export class GpuBundle {
     s.liveObjects = this.ctx.resources.live();
     s.renderScale = this.options.profile.renderScale * this.scaleFactor;
     s.seaTriangles = this.built ? this.renderer.sea.selection.triangles : 0;
+    s.exposure = this.built ? this.renderer.exposure : 0;
     s.width = this.canvas.width;
     s.height = this.canvas.height;
     s.gpuPassMs = this.built ? this.timer.all() : {};

@@ -134,6 +134,11 @@ export interface Stats {
   gpuPassMs: Record<string, number>;
   /** Sea-grid triangles drawn in the last frame. */
   seaTriangles: number;
+  /**
+   * The camera's exposure in the last frame: metered for the scene in view (a view onto the
+   * sea alone is given more than one with the bright sky in it), 0 before the first frame.
+   */
+  exposure: number;
   /** Live GL objects this instance holds; 0 after destroy(). */
   liveObjects: number;
   /** Fixed steps the last real-time frame ran (at most 3: see MAX_STEPS_PER_FRAME in loop.ts). */

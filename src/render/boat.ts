@@ -138,7 +138,7 @@ export class BoatRenderer {
    * view-projection for eye-relative positions. Leaves depth written, colour untouched by the
    * clip plane.
    */
-  draw(pose: BoatPose, eye: ArrayLike<number>, viewProjRel: Float32Array, sky: WebGLTexture | null): void {
+  draw(pose: BoatPose, eye: ArrayLike<number>, viewProjRel: Float32Array, sky: WebGLTexture | null, exposure: number): void {
     const { gl } = this.ctx;
     const M = this.boatM;
     mat4.fromTranslation(M, this.vec(pose.x - eye[0], pose.heaveM - eye[1], pose.z - eye[2]));
@@ -159,7 +159,7 @@ export class BoatRenderer {
     mat4.multiply(this.propM, this.motorM, this.tmp);
 
     const p = this.program.use();
-    p.mat4('uViewProj', viewProjRel).texture('uSky', gl.TEXTURE_CUBE_MAP, sky).float('uSkyLod', SKY_LIGHT_LOD);
+    p.mat4('uViewProj', viewProjRel).texture('uSky', gl.TEXTURE_CUBE_MAP, sky).float('uSkyLod', SKY_LIGHT_LOD).float('uExposure', exposure);
     this.vao.bind();
     const state = this.ctx.state;
     const { groups } = this.mesh;

@@ -4,7 +4,6 @@ import type { ResolvedOptions } from '../options.ts';
 import { createView, updateView, type CameraRide, type View } from '../world/camera.ts';
 import type { WindSea } from '../sea/wind-sea.ts';
 import type { CameraState } from '../types.ts';
-import type { Scene } from '../world/scene.ts';
 import type { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
 import type { PassState } from '../gl/state.ts';
@@ -13,7 +12,9 @@ import * as mat4 from '../math/mat4.ts';
 import type { ObjMesh } from '../model/obj.ts';
 import { BoatRenderer } from './boat.ts';
 import type { BoatPose } from '../world/world.ts';
+import { exposureFor, meterLuminance, type MeterWater } from './exposure.ts';
 import { SeaRenderer } from './sea.ts';
+import { HAZE_M, WATER_COLOR, type Scene } from '../world/scene.ts';
 import { SkyRenderer } from './sky.ts';
 import { SprayRenderer } from './spray.ts';
 import { PART } from '../model/parts.ts';
@@ -54,6 +55,9 @@ export class Renderer {
   /** debug=surface-xz / surface-y: the sea alone, drawn as its positions (1, 2), else 0. */
   private readonly debugSurface: number;
   private readonly ride: CameraRide = { heaveM: 0, pitchRad: 0, rollRad: 0 };
+  /** The camera's exposure this frame, metered for the scene in view (exposure.ts). */
+  exposure = 0;
+  private readonly meterWater: MeterWater;
   /** The wind sea's height under the chase camera, which keeps above it. */
   private readonly floorAt = (x: number, z: number): number => this.windSea.heightAt(x, z);
 
@@ -65,6 +69,7 @@ export class Renderer {
     this.surface = surface;
     this.tri = tri;
     this.sky = new SkyRenderer(ctx, scene, options.profile.skyFaceSize);
+    this.meterWater = { color: WATER_COLOR, sunColor: scene.sunColor, hazeM: HAZE_M };
     this.windSea = windSea;
     this.debugSurface = options.debug === 'surface-xz' ? 1 : options.debug === 'surface-y' ? 2 : 0;
     this.sea = new SeaRenderer(ctx, scene, options.profile, options.seed, windSea, this.debugSurface);
@@ -112,21 +117,22 @@ export class Renderer {
     // The same view with the eye at the origin, for geometry given relative to the eye.
     mat4.lookAt(this.viewEye, this.zero, this.view.dir, this.up);
     mat4.multiply(this.viewProjEye, this.view.proj, this.viewEye);
+    this.exposure = exposureFor(meterLuminance(this.view, this.sky.meter, this.meterWater));
     state.clear(null, 0, 0, 0, 1, true);
 
     if (this.boat && !this.debugSurface) {
       this.timer.begin('boat');
-      this.boat.draw(pose, this.view.eye, this.viewProjEye, this.sky.cube.handle);
+      this.boat.draw(pose, this.view.eye, this.viewProjEye, this.sky.cube.handle, this.exposure);
       this.timer.end();
     }
 
     this.timer.begin('sea');
-    this.sea.draw(this.view, this.surface, this.drawn, this.sky.dome.handle, timeS);
+    this.sea.draw(this.view, this.surface, this.drawn, this.sky.dome.handle, timeS, this.exposure);
     this.timer.end();
 
     if (this.debugSurface) return;
     this.timer.begin('sky');
-    this.sky.draw(this.view.viewRotProj);
+    this.sky.draw(this.view.viewRotProj, this.exposure);
     this.timer.end();
 
     this.timer.begin('spray');

@@ -8,7 +8,7 @@ import * as mat4 from '../math/mat4.ts';
 import type { DrawnWakeView, WaterSurface } from '../sim/surface.ts';
 import type { QualityProfile } from '../options.ts';
 import type { View } from '../world/camera.ts';
-import type { Scene } from '../world/scene.ts';
+import { HAZE_M, WATER_COLOR, type Scene } from '../world/scene.ts';
 import { makeDetailTexels } from './detail-texture.ts';
 import { WHITECAP_RAMP, whitecapThreshold, type WindSea } from '../sea/wind-sea.ts';
 import { WindSeaTextures } from './wind-sea-textures.ts';
@@ -138,9 +138,9 @@ export class SeaRenderer {
       .int('uLevels', this.cfg.levels)
       .vec3v('uSunDir', scene.sunDir)
       .vec3v('uSunColor', scene.sunColor)
-      .vec3('uWaterColor', 0.0037, 0.0172, 0.0307)
+      .vec3('uWaterColor', WATER_COLOR[0], WATER_COLOR[1], WATER_COLOR[2])
       .float('uDetailTileM', DETAIL_TILE_M)
-      .float('uHazeM', 3500)
+      .float('uHazeM', HAZE_M)
       .float('uFoamThreshold', 0.12);
   }
 
@@ -152,7 +152,7 @@ export class SeaRenderer {
     selectSea(this.cfg, { eye: view.eye, dir: view.dir, planes: this.planes }, this.selection);
   }
 
-  draw(view: View, surface: WaterSurface, drawn: DrawnWakeView | null, skyDome: WebGLTexture | null, timeS: number): void {
+  draw(view: View, surface: WaterSurface, drawn: DrawnWakeView | null, skyDome: WebGLTexture | null, timeS: number, exposure: number): void {
     const { gl } = this.ctx;
     const sel = this.selection;
     this.select(view);
@@ -180,6 +180,7 @@ export class SeaRenderer {
       .float('uSimSize', d.size)
       .float('uSimEdgeCells', d.edgeCells)
       .float('uTime', timeS)
+      .float('uExposure', exposure)
       .texture('uSurface', gl.TEXTURE_2D, surface.texture)
       .texture('uFarSurface', gl.TEXTURE_2D, d.far ? d.far.texture : surface.texture)
       .float('uFarOn', d.far ? 1 : 0)

@@ -9,6 +9,7 @@ import { TextureCube } from '../gl/texture-cube.ts';
 import { VertexArray } from '../gl/vertex-array.ts';
 import type { Scene } from '../world/scene.ts';
 import { CHUNKS, SHADERS } from '../shaders.ts';
+import { BASE_EXPOSURE, type MeterSky } from './exposure.ts';
 
 /**
  * The sky: baked once at start-up from sky-color.glsl into three textures, so that per frame
@@ -18,8 +19,18 @@ import { CHUNKS, SHADERS } from '../shaders.ts';
  *   degrees, as the light a surface gathers from it is, not the cloud edge it happens to face;
  * - `dome`: linear radiance of the upper hemisphere in one 2-D texture (sky-dome.glsl), for the
  *   sea's reflections and haze, which only ever look up;
- * - `display`: the sky tone-mapped to RGBA8, a cube map, drawn each frame around the camera.
+ * - `display`: the sky tone-mapped to RGBA8 at BASE_EXPOSURE, a cube map, drawn each frame
+ *   around the camera (sky.frag takes it to the frame's exposure);
+ * - `meter`: a small copy of the dome on the CPU, for metering the exposure (exposure.ts).
  */
+/** The CPU's copy of the dome for metering: texels a side (a few degrees each). */
+const METER_SKY_SIZE = 48;
+/**
+ * Each scene's copy, read once: the sky is a function of the scene alone, so a restored
+ * context (which builds the renderer anew) takes the copy it had instead of reading again.
+ */
+const meterSkies = new WeakMap<Scene, MeterSky>();
+
 /** The sky-light cube's faces (texels a side), and the mip level the boat reads (2×2 a face). */
 const SKY_LIGHT_FACE = 32;
 export const SKY_LIGHT_LOD = Math.log2(SKY_LIGHT_FACE) - 1;
@@ -30,6 +41,7 @@ const SKY_PASS: PassState = { depth: 'lequal', depthWrite: false };
 export class SkyRenderer {
   readonly cube: TextureCube;
   readonly dome: Texture2D;
+  readonly meter: MeterSky;
   private readonly display: TextureCube;
   private readonly ctx: GLContext;
   private readonly program: Program;
@@ -64,6 +76,8 @@ export class SkyRenderer {
     gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
     this.bake(scene, this.display, { DOME: 0, DISPLAY: 1 });
     this.bake(scene, this.dome, { DOME: 1, DISPLAY: 0 });
+    this.meter = meterSkies.get(scene) ?? this.bakeMeterSky(scene, half);
+    meterSkies.set(scene, this.meter);
 
     this.program = new Program(ctx, { vert: SHADERS.skyVert, frag: SHADERS.skyFrag, chunks: CHUNKS });
     this.vbo = new GLBuffer(ctx, { target: gl.ARRAY_BUFFER, data: cubeTriangles() });
@@ -82,7 +96,8 @@ export class SkyRenderer {
         .vec3v('uZenith', scene.zenith)
         .vec3v('uHorizon', scene.horizon)
         .float('uCloudCover', scene.cloudCover)
-        .vec2('uSeedOffset', scene.seedOffset[0], scene.seedOffset[1]);
+        .vec2('uSeedOffset', scene.seedOffset[0], scene.seedOffset[1])
+        .float('uExposure', BASE_EXPOSURE);
       const state = this.ctx.state;
       if (target instanceof Texture2D) {
         fb.attach([target]);
@@ -103,15 +118,46 @@ export class SkyRenderer {
     }
   }
 
+  /** The dome baked small and read back, once a scene, at start-up: the only read-back of the sky. */
+  private bakeMeterSky(scene: Scene, half: boolean): MeterSky {
+    const { gl } = this.ctx;
+    const n = METER_SKY_SIZE;
+    const tex = new Texture2D(this.ctx, {
+      width: n,
+      height: n,
+      internalFormat: half ? gl.RGBA16F : gl.RGBA8,
+      format: gl.RGBA,
+      type: half ? gl.HALF_FLOAT : gl.UNSIGNED_BYTE,
+    });
+    const fb = new Framebuffer(this.ctx, 'metering sky');
+    try {
+      this.bake(scene, tex, { DOME: 1, DISPLAY: 0 });
+      fb.attach([tex]);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
+      const texels = half ? new Float32Array(4 * n * n) : new Uint8Array(4 * n * n);
+      gl.readPixels(0, 0, n, n, gl.RGBA, half ? gl.FLOAT : gl.UNSIGNED_BYTE, texels);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      this.ctx.state.forget();
+      const rgb = new Float32Array(3 * n * n);
+      const scale = half ? 1 : 1 / 255;
+      for (let k = 0; k < n * n; k++) for (let c = 0; c < 3; c++) rgb[3 * k + c] = texels[4 * k + c]! * scale;
+      return { size: n, rgb };
+    } finally {
+      fb.dispose();
+      tex.dispose();
+    }
+  }
+
   /**
    * Draws the sky at the far plane after the opaque scene: with the depth test LEQUAL and no
    * depth writes it shades only the pixels nothing else covered.
    */
-  draw(viewRotProj: Float32Array): void {
+  draw(viewRotProj: Float32Array, exposure: number): void {
     const { gl } = this.ctx;
     this.ctx.state.apply(SKY_PASS);
     this.program.use();
     this.program.mat4('uViewRotProj', viewRotProj);
+    this.program.float('uExposureRatio', exposure / BASE_EXPOSURE);
     this.program.texture('uSkyDisplay', gl.TEXTURE_CUBE_MAP, this.display.handle);
     this.vao.bind();
     gl.drawArrays(gl.TRIANGLES, 0, 36);

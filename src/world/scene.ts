@@ -15,6 +15,11 @@ export interface Scene {
   readonly seedOffset: Float32Array;
 }
 
+/** The water's own colour (linear): what deep water sends back of the light that enters it. */
+export const WATER_COLOR = [0.0037, 0.0172, 0.0307] as const;
+/** Distance over which the haze toward the horizon reaches 1 − 1/e (m). */
+export const HAZE_M = 3500;
+
 export function createScene(seed: number): Scene {
   // Sun 24° up, toward -z and a little to +x: in front of and to the right of a boat leaving
   // with heading 0, so the default chase view shows both the sun's glitter path and the wake.

@@ -65,6 +65,52 @@ test.describe('the sea', () => {
     expect(s.seaTriangles).toBeLessThanOrEqual(24_000);
   });
 
+  test('the exposure is metered for the view: the default as before, more looking down, and the sky meets the sea without a seam', async ({ page }) => {
+    // src/render/exposure.ts. The default chase view is the reference scene (1.4, as the tone
+    // mapper's one number was); onto the sea alone the picture's tones move up out of the
+    // bottom third of the grey levels; looking up at the bright sky, less.
+    const r = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      const gl = wf.canvas.getContext('webgl2')!;
+      const shot = (camera: Record<string, unknown>) => {
+        wf.setCamera(camera as never);
+        wf.step(0);
+        const w = wf.stats.width, h = wf.stats.height;
+        const px = new Uint8Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        const lum: number[] = [];
+        for (let k = 0; k < px.length; k += 4) lum.push(0.2126 * px[k]! + 0.7152 * px[k + 1]! + 0.0722 * px[k + 2]!);
+        lum.sort((a, b) => a - b);
+        // Across the horizon a quarter in from the left (clear of the bow): the column, bottom to top.
+        const column: number[] = [];
+        for (let y = 0; y < h; y++) column.push(px[(y * w + (w >> 2)) * 4 + 2]!);
+        return { exposure: wf.stats.exposure, median: lum[lum.length >> 1]!, column };
+      };
+      return {
+        standard: shot({ mode: 'chase', yawRad: 0, pitchRad: -0.22, distanceM: 11 }),
+        down: shot({ mode: 'chase', yawRad: Math.PI, pitchRad: -1.45, distanceM: 40 }),
+        up: shot({ mode: 'chase', yawRad: 0, pitchRad: 0.6, distanceM: 11 }),
+        level: shot({ mode: 'first', yawRad: 0, pitchRad: 0 }),
+      };
+    });
+    console.log(`exposure: default ${r.standard.exposure.toFixed(3)}, looking down ${r.down.exposure.toFixed(3)} (median grey ${r.down.median.toFixed(0)}), up ${r.up.exposure.toFixed(3)}, first person level ${r.level.exposure.toFixed(3)}`);
+    expect(r.standard.exposure).toBeGreaterThan(1.4 * 0.98);
+    expect(r.standard.exposure).toBeLessThan(1.4 * 1.02);
+    expect(r.down.exposure).toBeGreaterThan(2 * r.standard.exposure);
+    expect(r.up.exposure).toBeLessThan(r.standard.exposure);
+    // Straight down onto the sea the picture's middle tone sits above the range's bottom third.
+    expect(r.down.median).toBeGreaterThan(80);
+    // No step where the sky pass meets the hazed sea, in the first-person view level with the
+    // horizon (the sky re-exposed from its tone-mapped cube, the sea tone-mapped directly): the
+    // blue channel changes by little from row to row across the horizon's band.
+    const col = r.level.column;
+    const mid = col.length >> 1;
+    let jump = 0;
+    for (let y = mid - 12; y < mid + 12; y++) jump = Math.max(jump, Math.abs(col[y + 1]! - col[y]!));
+    console.log(`largest step across the horizon: ${jump} (15 with the sky left at the base exposure)`);
+    expect(jump).toBeLessThan(12);
+  });
+
   test('a fixed point of the sea keeps its shade when the camera yaws a little (no swimming)', async ({ page }) => {
     // Project the same world points before and after a small yaw with the page's own camera
     // code, and compare the pixels there.

@@ -18,11 +18,8 @@ const near = (wind: number): ContrastCase => ({
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 10–60 m behind changes the picture by ≥ 12 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: measured 11.3 at wind 0 and 11.5 at wind 5 (docs/wake.md, "How it is
-    // measured"). A minute or two each here, for a bound not met yet, so it runs on request:
-    // WAKEFIELD_WAKE_VISIBLE=1 npx playwright test tests/browser/wake-visible.spec.ts
-    test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
-    test.fail();
+    // Measured 14.2 at wind 0 and 14.4 at wind 5 with the exposure metered for this view
+    // (docs/wake.md, "How it is measured" and "Exposure"); about half a minute each.
     test.setTimeout(600_000);
     await page.setViewportSize({ width: 1280, height: 720 });
     const r = await wakeContrast(page, async (p) => { await open(p); await expectReady(page); }, near(wind));
@@ -35,7 +32,8 @@ for (const wind of [0, 5]) {
 // The same measure inside the wake's own edge at this speed: Kelvin's 19.47° holds the whole
 // pattern only at low Froude numbers; at 9.2 m/s (4.4 m hull, Froude 1.4) the 5 % edge's slope
 // is 13.9° in the sim and 14.2° in exact theory (docs/physics.md), and the 19.47° wedge's outer
-// part is water the hull leaves nearly flat. It runs on request with the others.
+// part is water the hull leaves nearly flat. A diagnostic beside the one above, on request:
+// WAKEFIELD_WAKE_VISIBLE=1 npx playwright test tests/browser/wake-visible.spec.ts
 for (const wind of [0, 5]) {
   test(`wind ${wind}: inside the wake's own 14° edge, the wake 10–60 m behind changes the picture by ≥ 12 grey levels`, async ({ page, open }) => {
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the visibility measures: WAKEFIELD_WAKE_VISIBLE=1 runs them');
@@ -65,7 +63,8 @@ const far = (wind: number): ContrastCase => ({
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 150–240 m behind changes the picture by ≥ 6 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: 2.8 at wind 0 and 2.7 at wind 5 (docs/wake.md). On request, as above.
+    // A known gap: 2.8 at wind 0 and 2.7 at wind 5 (docs/wake.md). Three and a half minutes
+    // each, for a bound not met, so it runs on request with the diagnostics above.
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
     test.fail();
     test.setTimeout(600_000);
