@@ -7,7 +7,8 @@ import { createView, updateView } from '../../src/world/camera.ts';
  * the wake taken out, and the spread (standard deviation, in 8-bit grey levels) of their
  * luminance difference over the pixels whose sea lies in a region of the boat's frame. Each
  * pixel's world place comes from two more pages run with the same calls under
- * debug=surface-xz and debug=surface-y (README, options). Those give x and z modulo 256 m; which
+ * debug=surface-xz and debug=surface-y (README, options), with a small sim (below). Those give
+ * x and z modulo 256 m; which
  * 256 m is the one nearest where the pixel's ray meets the still water, from the page's own
  * camera code (its error, from the waves and the boat's ride, is metres, not 128).
  *
@@ -22,6 +23,9 @@ import { createView, updateView } from '../../src/world/camera.ts';
  */
 
 type Open = (params?: Record<string, string | number | boolean>) => Promise<void>;
+
+/** Cells a side of the placing pages' sim (README, options: 32 … 2048). */
+const PLACING_SIM_SIZE = 64;
 
 export interface ContrastCase {
   wind: number;
@@ -87,8 +91,12 @@ function std(v: number[]): number {
 
 export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Promise<ContrastResult> {
   const base = { clock: 'manual', quality: c.quality ?? 'low', hud: false, controls: false, wind: c.wind, seed: 1 };
+  // The pages that place the pixels run the smallest sim the option allows: the boat's motion
+  // and ride, and so the camera, are the same to the last bit whatever the sim's size (the
+  // hull rides the wind sea and its own trim), and their sea differs from the driven page's only
+  // by the wake's heights, centimetres (at 40 m a pixel of the 640×360 buffer spans 6 cm).
   const run = async (debug: string | null): Promise<{ px: DrawnPixels; boat: { x: number; z: number; headingRad: number; speedMps: number } }> => {
-    await open(debug ? { ...base, debug } : base);
+    await open(debug ? { ...base, debug, simSize: PLACING_SIM_SIZE } : base);
     const boat = await drive(page, c, false);
     return { px: await drawnPixels(page), boat };
   };
