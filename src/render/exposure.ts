@@ -104,12 +104,12 @@ export function meterLuminance(view: View, sky: MeterSky, water: MeterWater): nu
         const f = waterFresnel(-y);
         const mirrored = skyLuminance(sky, x, -y, z);
         const dist = eyeY / -y;
-        const h = Math.hypot(x, z) || 1;
-        const hy = 0.002 * dist;
-        const hl = Math.hypot(1, hy);
         const haze = 1 - Math.exp(-dist / water.hazeM);
         L = body + (mirrored - body) * f;
-        L += (skyLuminance(sky, x / h / hl, hy / hl, z / h / hl) - L) * haze;
+        // The haze takes the sky's colour just above the horizon this way (sea.vert's
+        // normalize(pos − eye with its y put at 0.002 of the distance)).
+        const hl = Math.hypot(x, 0.002, z);
+        L += (skyLuminance(sky, x / hl, 0.002 / hl, z / hl) - L) * haze;
       }
       sum += Math.log(1e-4 + Math.min(L, METER_CLAMP));
     }
