@@ -1,24 +1,24 @@
 import type { View } from '../world/camera.ts';
 
 /**
- * The camera's exposure, metered for what it sees (docs/rendering.md, "Exposure"). The tone
- * mapper's exposure was one number, right for a view with the horizon in it, where the bright
- * sky fills part of the frame; a view down onto the sea alone then used the bottom third of the
- * grey levels, so a change of the light the water sends back (a wave's slope, its foam) moved
- * the picture by few of them. A camera, or an eye, sets its exposure from the scene in front of
- * it. Here that is done from a model of the scene without waves, wake or boat: the sky where a
- * ray looks up, and where it looks down still water (the sky mirrored by Fresnel's reflectance
- * over the water's own colour, fading into the haze toward the horizon), as sea.frag shades flat
- * water. So the exposure depends only on the camera and the sky: it is the same with the wake
- * and without it, never pumps with the waves, and costs a few hundred multiplications a frame
- * on the CPU, no GPU pass or read-back.
+ * The camera's exposure, metered for what it sees (docs/wake.md, "Exposure"). One exposure for
+ * every view suits a view with the horizon in it, where the bright sky fills part of the frame;
+ * a view down onto the sea alone would then use the bottom third of the grey levels, where a
+ * change of the light the water sends back (a wave's slope, its foam) moves the picture by few
+ * of them. A camera, or an eye, sets its exposure from the scene in front of it. Here that is
+ * done from a model of the scene without waves, wake or boat: the sky where a ray looks up, and
+ * where it looks down still water (the sky mirrored by Fresnel's reflectance over the water's
+ * own colour, fading into the haze toward the horizon), as sea.frag shades level water. So the
+ * exposure depends only on the camera and the sky: it is the same with the wake and without
+ * it, never pumps with the waves, and costs a few hundred multiplications a frame on the CPU,
+ * no GPU pass or read-back.
  */
 
 /** The exposure for the reference scene (a view with the horizon across its middle). */
 export const BASE_EXPOSURE = 1.4;
 /**
  * The log-average scene luminance (linear) at which the exposure is BASE_EXPOSURE: the default
- * chase view's, measured with the default sky (tests/unit/exposure.spec.ts keeps it so).
+ * chase view's under the page's sky (tests/browser/sea.spec.ts checks that view's exposure).
  */
 export const METER_KEY = 0.194;
 /**

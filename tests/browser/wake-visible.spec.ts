@@ -63,8 +63,8 @@ const far = (wind: number): ContrastCase => ({
 
 for (const wind of [0, 5]) {
   test(`wind ${wind}: the wake 150–240 m behind changes the picture by ≥ 6 grey levels (spread in its wedge)`, async ({ page, open }) => {
-    // A known gap: 2.8 at wind 0 and 2.7 at wind 5 (docs/wake.md). Three and a half minutes
-    // each, for a bound not met, so it runs on request with the diagnostics above.
+    // A known gap: 2.8 at wind 0 and 2.7 at wind 5 (docs/wake.md). About a minute each, for a
+    // bound not met, so it runs on request with the diagnostics above.
     test.skip(process.env.WAKEFIELD_WAKE_VISIBLE !== '1', 'the open visibility measure: WAKEFIELD_WAKE_VISIBLE=1 runs it');
     test.fail();
     test.setTimeout(600_000);
