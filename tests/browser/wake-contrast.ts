@@ -100,10 +100,15 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
     const boat = await drive(page, c, false);
     return { px: await drawnPixels(page), boat };
   };
-  const xz = (await run('surface-xz')).px;
-  const y = (await run('surface-y')).px;
+  const placing = [await run('surface-xz'), await run('surface-y')];
+  const [xz, y] = placing.map((r) => r.px) as [DrawnPixels, DrawnPixels];
   const main = await run(null);
   const boat = main.boat;
+  // The placing pages' boat, and so their camera, must be the driven one's.
+  for (const p of placing) {
+    const a = JSON.stringify(p.boat), b = JSON.stringify(boat);
+    if (a !== b) throw new Error(`the placing page's boat ${a} is not the driven page's ${b}`);
+  }
   let without: DrawnPixels;
   if (c.reference === 'clear') {
     await calmWater(page);
