@@ -6,9 +6,14 @@ import type { Framebuffer } from './framebuffer.ts';
  * now, waiting for every command before it: for tests, tools and `seaHeightAt`, never a frame.
  */
 export function readFloatPixels(ctx: GLContext, fb: Framebuffer, width: number, height: number, into: Float32Array): Float32Array {
+  return readPixelsNow(ctx, fb, width, height, into);
+}
+
+/** The same for either kind of attachment: floats from a float one, bytes from an RGBA8 one. */
+export function readPixelsNow<T extends Float32Array | Uint8Array>(ctx: GLContext, fb: Framebuffer, width: number, height: number, into: T): T {
   const { gl } = ctx;
   gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
-  gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, into);
+  gl.readPixels(0, 0, width, height, gl.RGBA, into instanceof Float32Array ? gl.FLOAT : gl.UNSIGNED_BYTE, into);
   gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
   ctx.state.forget();
   return into;

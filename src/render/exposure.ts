@@ -61,13 +61,14 @@ export function skyLuminance(sky: MeterSky, x: number, y: number, z: number): nu
   const i0 = Math.max(0, Math.min(n - 1, Math.floor(u))), j0 = Math.max(0, Math.min(n - 1, Math.floor(v)));
   const i1 = Math.min(n - 1, i0 + 1), j1 = Math.min(n - 1, j0 + 1);
   const fu = Math.max(0, Math.min(1, u - i0)), fv = Math.max(0, Math.min(1, v - j0));
-  const at = (i: number, j: number): number => {
-    const p = 3 * (j * n + i);
-    return lum(sky.rgb[p]!, sky.rgb[p + 1]!, sky.rgb[p + 2]!);
-  };
-  const a = at(i0, j0) + (at(i1, j0) - at(i0, j0)) * fu;
-  const b = at(i0, j1) + (at(i1, j1) - at(i0, j1)) * fu;
+  const a = texelLuminance(sky, i0, j0) + (texelLuminance(sky, i1, j0) - texelLuminance(sky, i0, j0)) * fu;
+  const b = texelLuminance(sky, i0, j1) + (texelLuminance(sky, i1, j1) - texelLuminance(sky, i0, j1)) * fu;
   return a + (b - a) * fv;
+}
+
+function texelLuminance(sky: MeterSky, i: number, j: number): number {
+  const p = 3 * (j * sky.size + i);
+  return lum(sky.rgb[p]!, sky.rgb[p + 1]!, sky.rgb[p + 2]!);
 }
 
 /** Fresnel's reflectance of unpolarised light on water (n = 1.333) at cos θ from the normal, as sea.frag. */

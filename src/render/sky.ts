@@ -1,6 +1,7 @@
 import type { GLContext } from '../gl/context.ts';
 import { GLBuffer } from '../gl/buffer.ts';
 import { Framebuffer } from '../gl/framebuffer.ts';
+import { readPixelsNow } from '../gl/readback.ts';
 import { FullscreenTriangle } from '../gl/fullscreen.ts';
 import { Program } from '../gl/program.ts';
 import type { PassState } from '../gl/state.ts';
@@ -133,11 +134,7 @@ export class SkyRenderer {
     try {
       this.bake(scene, tex, { DOME: 1, DISPLAY: 0 });
       fb.attach([tex]);
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb.handle);
-      const texels = half ? new Float32Array(4 * n * n) : new Uint8Array(4 * n * n);
-      gl.readPixels(0, 0, n, n, gl.RGBA, half ? gl.FLOAT : gl.UNSIGNED_BYTE, texels);
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
-      this.ctx.state.forget();
+      const texels = readPixelsNow(this.ctx, fb, n, n, half ? new Float32Array(4 * n * n) : new Uint8Array(4 * n * n));
       const rgb = new Float32Array(3 * n * n);
       const scale = half ? 1 : 1 / 255;
       for (let k = 0; k < n * n; k++) for (let c = 0; c < 3; c++) rgb[3 * k + c] = texels[4 * k + c]! * scale;

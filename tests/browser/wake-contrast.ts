@@ -109,6 +109,8 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
     const a = JSON.stringify(p.boat), b = JSON.stringify(boat);
     if (a !== b) throw new Error(`the placing page's boat ${a} is not the driven page's ${b}`);
   }
+  const exposure = (): Promise<number> => page.evaluate(() => window.wakefield!.stats.exposure);
+  const mainExposure = await exposure();
   let without: DrawnPixels;
   if (c.reference === 'clear') {
     await calmWater(page);
@@ -125,6 +127,10 @@ export async function wakeContrast(page: Page, open: Open, c: ContrastCase): Pro
     await place(page, c, boat);
     without = await drawnPixels(page);
   }
+  // The camera meters the view, not the wake (src/render/exposure.ts): at the same instant the
+  // frame without the wake must be exposed as the one with it, or the measure would compare two
+  // exposures.
+  if (c.reference !== 'rest' && (await exposure()) !== mainExposure) throw new Error(`the frame without the wake was exposed otherwise (${await exposure()} against ${mainExposure})`);
   const unpack = (hi: number, lo: number): number => (hi * 256 + lo) / 65535;
   const unwrap = (v: number, ref: number): number => v + 256 * Math.round((ref - v) / 256);
   // Where each pixel's ray meets y = 0, from the view the page builds (no ride: metres off).

@@ -76,8 +76,6 @@ test('looking down onto the sea gives more exposure than the horizon, the more t
   // The first-person view level with the horizon: half sky, half bright haze.
   const level = meterLuminance(viewAt(0, 'first'), sky, water);
   expect(level).toBeGreaterThan(0.1);
-  // Nothing of the boat, the waves or the wake enters it: the same view meters the same.
-  expect(meterLuminance(viewAt(-0.8, 'chase', 40), sky, water)).toBe(meterLuminance(viewAt(-0.8, 'chase', 40), sky, water));
 });
 
 test("the sun's disc does not set the exposure", () => {
