@@ -136,7 +136,7 @@ export class Renderer {
     this.timer.end();
 
     this.timer.begin('spray');
-    this.spray.draw(pose, pose.speedMps, this.hullHalf[0], this.hullHalf[1], this.view.eye, this.viewProjEye, height, timeS);
+    this.spray.draw(pose, pose.speedMps, this.hullHalf[0], this.hullHalf[1], this.view.eye, this.viewProjEye, height, timeS, this.exposure);
     this.timer.end();
   }
 

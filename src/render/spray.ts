@@ -32,7 +32,8 @@ export class SprayRenderer {
     this.ctx = ctx;
     this.count = count;
     this.program = new Program(ctx, { vert: SHADERS.sprayVert, frag: SHADERS.sprayFrag, chunks: CHUNKS });
-    this.program.use().vec3('uSunColor', scene.sunColor[0]!, scene.sunColor[1]!, scene.sunColor[2]!);
+    const sky = (i: number): number => 0.5 * (scene.zenith[i]! + scene.horizon[i]!);
+    this.program.use().vec3('uSunColor', scene.sunColor[0]!, scene.sunColor[1]!, scene.sunColor[2]!).vec3('uSkyLight', sky(0), sky(1), sky(2));
     // No attributes: each droplet is gl_VertexID.
     this.vao = new VertexArray(ctx, []);
   }
@@ -46,9 +47,9 @@ export class SprayRenderer {
   /**
    * Draws the droplets for the boat at `pose` moving at `speedMps`, its hull `halfLengthM` by
    * `halfBeamM`, seen from `eye` with `viewProjRel` (positions relative to the eye); `heightPx`
-   * is the drawing buffer's height.
+   * is the drawing buffer's height; `exposure` the camera's (src/render/exposure.ts).
    */
-  draw(pose: BoatPose, speedMps: number, halfLengthM: number, halfBeamM: number, eye: ArrayLike<number>, viewProjRel: Float32Array, heightPx: number, timeS: number): void {
+  draw(pose: BoatPose, speedMps: number, halfLengthM: number, halfBeamM: number, eye: ArrayLike<number>, viewProjRel: Float32Array, heightPx: number, timeS: number, exposure: number): void {
     const strength = SprayRenderer.strength(speedMps);
     if (strength <= 0 || this.count === 0) return;
     const { gl } = this.ctx;
@@ -64,7 +65,8 @@ export class SprayRenderer {
       .float('uStrength', strength)
       .float('uTime', timeS)
       .vec2('uHull', halfLengthM, halfBeamM)
-      .float('uPixelsPerM', heightPx / (2 * Math.tan(FOV_Y_RAD / 2)));
+      .float('uPixelsPerM', heightPx / (2 * Math.tan(FOV_Y_RAD / 2)))
+      .float('uExposure', exposure);
     this.vao.bind();
     gl.drawArrays(gl.POINTS, 0, this.count);
   }

@@ -1,4 +1,5 @@
 import { test, expect, expectReady, expectView, drawnPixels, type DrawnPixels } from './fixtures.ts';
+import { createScene } from '../../src/world/scene.ts';
 
 // Pictures of the deep-water wake, each a baseline that was looked at: chase and
 // top-down views with the boat held at 3, 6 and 12 m/s (hull Froude numbers 0.46, 0.91 and 1.8
@@ -47,18 +48,21 @@ test('spray: at planing speed droplets fly off the bow; below it, none', async (
   };
   const differ = (a: DrawnPixels, b: DrawnPixels) => {
     let n = 0, bright = 0;
+    const lums: number[] = [];
     const box = [Infinity, Infinity, -Infinity, -Infinity];
     for (let k = 0; k < a.data.length; k += 4) {
       if (Math.abs(a.data[k]! - b.data[k]!) + Math.abs(a.data[k + 1]! - b.data[k + 1]!) + Math.abs(a.data[k + 2]! - b.data[k + 2]!) < 24) continue;
       n++;
-      if (0.3 * a.data[k]! + 0.59 * a.data[k + 1]! + 0.11 * a.data[k + 2]! > 190) bright++;
+      const l = 0.3 * a.data[k]! + 0.59 * a.data[k + 1]! + 0.11 * a.data[k + 2]!;
+      lums.push(l);
+      if (l > 190) bright++;
       const x = (k / 4) % a.w, y = Math.floor(k / 4 / a.w);
       box[0] = Math.min(box[0]!, x);
       box[1] = Math.min(box[1]!, y);
       box[2] = Math.max(box[2]!, x);
       box[3] = Math.max(box[3]!, y);
     }
-    return { n, bright, spanX: (box[2]! - box[0]! + 1) / a.w, spanY: (box[3]! - box[1]! + 1) / a.h };
+    return { n, bright, spanX: (box[2]! - box[0]! + 1) / a.w, spanY: (box[3]! - box[1]! + 1) / a.h, lums };
   };
   const planing = await at(12);
   await expect(page.locator('canvas')).toHaveScreenshot('spray-12mps-chase.png');
@@ -74,4 +78,19 @@ test('spray: at planing speed droplets fly off the bow; below it, none', async (
   expect(spray.spanX).toBeLessThan(0.35);
   expect(spray.spanY).toBeLessThan(0.35);
   expect(none.n).toBe(0);
+  // Drawn as white water, tone-mapped at the camera's exposure like the rest of the picture
+  // (shaders/spray.frag): each droplet's grey lies between its shades' (0.85 … 1), a level or
+  // two for the 8-bit rounding.
+  const exposure = await page.evaluate(() => window.wakefield!.stats.exposure);
+  const scene = createScene(1);
+  const grey = (shade: number): number => {
+    const rgb = [0.82, 0.86, 0.9].map((a, i) => a * shade * scene.sunColor[i]! + 0.125 * (scene.zenith[i]! + scene.horizon[i]!));
+    const disp = rgb.map((c) => 255 * Math.pow(1 - Math.exp(-c * exposure), 1 / 2.2));
+    return 0.3 * disp[0]! + 0.59 * disp[1]! + 0.11 * disp[2]!;
+  };
+  console.log(`droplets' grey ${Math.min(...spray.lums).toFixed(1)} … ${Math.max(...spray.lums).toFixed(1)} at exposure ${exposure.toFixed(2)}; their shades' ${grey(0.85).toFixed(1)} … ${grey(1).toFixed(1)}`);
+  for (const l of spray.lums) {
+    expect(l).toBeGreaterThan(grey(0.85) - 2.5);
+    expect(l).toBeLessThan(grey(1) + 2.5);
+  }
 });
