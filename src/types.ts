@@ -118,6 +118,11 @@ export interface WaterSnapshot {
   velocity: Float32Array;
   /** Spray concentration (0..1). */
   spray: Float32Array;
+  /**
+   * The smooth slick the white water leaves (0..1), which outlasts the foam. `readWater()` always
+   * gives it; `writeWater()` takes a copy without it as water with no slick.
+   */
+  slick?: Float32Array;
 }
 
 /** What `Wakefield.stats` reports. */

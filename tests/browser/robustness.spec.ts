@@ -159,10 +159,14 @@ test.describe('values that are finite but absurd', () => {
       const spray = { ...w, spray: w.spray.slice() };
       spray.spray[5] = 2;
       const origin = { ...w, originX: 1e300 };
+      const slick = { ...w, slick: w.slick!.slice() };
+      slick.slick![9] = -0.5;
       const out = {
         huge: wfAttempt(() => wf.writeWater(huge)),
         spray: wfAttempt(() => wf.writeWater(spray)),
         origin: wfAttempt(() => wf.writeWater(origin)),
+        slick: wfAttempt(() => wf.writeWater(slick)),
+        short: wfAttempt(() => wf.writeWater({ ...w, slick: new Float32Array(3) })),
       };
       // Past the checks, straight into the GPU state (as a driver fault or a future bug might):
       // the step's guard keeps every cell finite, and the rest of the sea is untouched.
@@ -184,8 +188,38 @@ test.describe('values that are finite but absurd', () => {
     expect(r.huge).toMatch(/^RangeError: writeWater: height\[77\] is 3\.0*\d*e\+38; it must be from -20 … 20 m\.$/);
     expect(r.spray).toBe('RangeError: writeWater: spray[5] is 2; it must be from 0 … 1.');
     expect(r.origin).toBe('RangeError: writeWater: originX must be from -1000512 … 1000512 m (got 1e+300).');
+    expect(r.slick).toBe('RangeError: writeWater: slick[9] is -0.5; it must be from 0 … 1.');
+    expect(r.short).toBe('TypeError: writeWater: slick must be a Float32Array of 16384 values.');
     expect(r.nonFinite).toBe(0);
     expect(r.maxH).toBeLessThanOrEqual(20);
+  });
+
+  test('readWater carries the slick the white water leaves; writeWater puts it back, and a copy without one clears it', async ({ page, open }) => {
+    await open({ clock: 'manual', quality: 'low', hud: false, simSize: 128 });
+    await expectReady(page);
+    const r = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      wf.setBoat({ throttle: 0.6 });
+      wf.step(300);
+      wf.setBoat({ throttle: 0, speedMps: 0 });
+      const w = wf.readWater();
+      const max = (a: Float32Array | undefined): number => (a ? a.reduce((m, v) => Math.max(m, v), 0) : NaN);
+      // Back as it was: the same slick, cell for cell.
+      wf.writeWater(w);
+      const back = wf.readWater();
+      let diff = 0;
+      for (let k = 0; k < w.slick!.length; k++) diff = Math.max(diff, Math.abs(back.slick![k]! - w.slick![k]!));
+      // A copy without it (as one made by hand might be): the slick starts clear.
+      const { slick: _, ...bare } = w;
+      wf.writeWater(bare);
+      const cleared = wf.readWater();
+      return { slickMax: max(w.slick), sprayMax: max(w.spray), diff, clearedMax: max(cleared.slick), sprayKept: max(cleared.spray) };
+    });
+    console.log(`after 5 s at 9 m/s: slick up to ${r.slickMax.toFixed(3)}, spray up to ${r.sprayMax.toFixed(3)}; written back, the slick differs by ${r.diff}; a copy without it leaves ${r.clearedMax}`);
+    expect(r.slickMax).toBeGreaterThan(0.5);
+    expect(r.diff).toBe(0);
+    expect(r.clearedMax).toBe(0);
+    expect(r.sprayKept).toBeCloseTo(r.sprayMax, 6);
   });
 
   test('a null canvas, or one holding another kind of context, is named as the problem', async ({ page, open }) => {
