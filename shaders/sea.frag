@@ -163,7 +163,7 @@ void main() {
   float left = max(1.0 - white, 0.0);  // the fine and far shares may sum past 1 by a rounding
   float open = left * sqrt(left);
   float foam = smoothstep(open, open + 0.25, lace) * smoothstep(uFoamThreshold * 0.5, uFoamThreshold, white);
-  vec3 foamColor = vec3(0.82, 0.86, 0.9) * (0.45 + 0.55 * diffuse) * uSunColor + 0.25 * sky;
+  vec3 foamColor = whiteWaterLight(diffuse, uSunColor, sky);
   col = mix(col, foamColor, foam);
 
   col = mix(col, vHaze.rgb, vHaze.a);

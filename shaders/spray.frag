@@ -1,7 +1,7 @@
 #version 300 es
 // A droplet: a round white point, opaque (the picture's passes do not blend). Its light is the
-// foam's (sea.frag): white water lit by the sun on its lit side and by the sky, in linear
-// values, tone-mapped at the camera's exposure like the rest of the picture.
+// foam's (white-water.glsl), seen on its lit side, in linear values, tone-mapped at the
+// camera's exposure like the rest of the picture.
 precision mediump float;
 in float vShade;
 uniform vec3 uSunColor;
@@ -9,10 +9,10 @@ uniform vec3 uSkyLight;  // the sky's mean colour (linear): half the zenith's pl
 out vec4 outColor;
 
 #include "tonemap.glsl"
+#include "white-water.glsl"
 
 void main() {
   vec2 d = gl_PointCoord - 0.5;
   if (dot(d, d) > 0.25) discard;
-  vec3 c = vec3(0.82, 0.86, 0.9) * vShade * uSunColor + 0.25 * uSkyLight;
-  outColor = vec4(tonemap(c), 1.0);
+  outColor = vec4(tonemap(whiteWaterLight(1.0, uSunColor * vShade, uSkyLight)), 1.0);
 }

@@ -65,6 +65,7 @@ test('spray: at planing speed droplets fly off the bow; below it, none', async (
     return { n, bright, spanX: (box[2]! - box[0]! + 1) / a.w, spanY: (box[3]! - box[1]! + 1) / a.h, lums };
   };
   const planing = await at(12);
+  const exposure = await page.evaluate(() => window.wakefield!.stats.exposure);
   await expect(page.locator('canvas')).toHaveScreenshot('spray-12mps-chase.png');
   const slow = await at(5);
   const slower = await at(3);
@@ -81,7 +82,6 @@ test('spray: at planing speed droplets fly off the bow; below it, none', async (
   // Drawn as white water, tone-mapped at the camera's exposure like the rest of the picture
   // (shaders/spray.frag): each droplet's grey lies between its shades' (0.85 … 1), a level or
   // two for the 8-bit rounding.
-  const exposure = await page.evaluate(() => window.wakefield!.stats.exposure);
   const scene = createScene(1);
   const grey = (shade: number): number => {
     const rgb = [0.82, 0.86, 0.9].map((a, i) => a * shade * scene.sunColor[i]! + 0.125 * (scene.zenith[i]! + scene.horizon[i]!));
