@@ -20,6 +20,17 @@ export interface RangeTable {
   count: number;
 }
 
+/**
+ * Ear clipping is quadratic in a face's corners, so the corner tests it may make in one file
+ * are bounded: 2²⁴ plus 256 per corner of the file (about 0.1 s, and 1.3 µs per corner, here).
+ * That clips a concave face of 4 000 corners whole, and thousands of faces of a few hundred.
+ * Once it is spent, concave faces are fanned as convex ones are, so a file of huge concave
+ * faces still reads in time linear in its size instead of stalling for minutes
+ * (docs/models.md, "Polygons").
+ */
+const EAR_WORK_BASE = 1 << 24;
+const EAR_WORK_PER_CORNER = 256;
+
 /** Faces the builder writes between chances to pause (see {@link buildMeshSteps}). */
 export const FACES_PER_STEP = 8192;
 
@@ -79,6 +90,13 @@ class MeshBuilder {
   private rangeFirstVertex = 0;
   /** The vertex of each corner of the face being written. */
   private faceVerts = new Int32Array(16);
+  /** A concave face's corners in its own plane, and the ring of those not yet clipped. */
+  private pu = new Float64Array(16);
+  private pv = new Float64Array(16);
+  private ringNext = new Int32Array(16);
+  private ringPrev = new Int32Array(16);
+  /** Corner tests ear clipping may still make in this file. */
+  private earWork: number;
   /** Current range's bounds: min x y z, max x y z. */
   private readonly box = new Float64Array(6);
   // Normal of the face being written: unit length, or (0, 1, 0) when the face is degenerate.
@@ -109,6 +127,7 @@ class MeshBuilder {
     // and many faces made tens of megabytes it never used, and the collections they caused
     // cost more than the reading.
     this.cornerCount = cornerCount;
+    this.earWork = EAR_WORK_BASE + EAR_WORK_PER_CORNER * cornerCount;
     this.capacity = Math.min(cornerCount, Math.ceil(1.25 * (pos.length / 3)) + 1024);
     this.out = new Float32Array(8 * this.capacity);
     this.keys = new Int32Array(3 * this.capacity);
@@ -258,7 +277,7 @@ class MeshBuilder {
     }
   }
 
-  /** Writes face f's fan triangles (1 2 3) (1 3 4) … as indices. */
+  /** Writes face f's triangles as indices: its fan where it is convex, its ears where not. */
   private writeFace(f: number): void {
     this.areaVector(f);
     const l = Math.sqrt(this.fx * this.fx + this.fy * this.fy + this.fz * this.fz);
@@ -276,12 +295,144 @@ class MeshBuilder {
     if (this.faceVerts.length < n) this.faceVerts = new Int32Array(Math.max(n, 2 * this.faceVerts.length));
     const fv = this.faceVerts;
     for (let i = 0; i < n; i++) fv[i] = this.vertexFor(c0 + i);
+    // A convex face (every triangle, nearly every quad) is its fan (1 2 3) (1 3 4) …; a concave
+    // one's fan would cover ground outside it, so its ears are clipped instead.
+    if (n > 3 && l > 0 && Number.isFinite(l) && this.projectConcave(c0, n)) {
+      this.clipEars(n);
+      return;
+    }
     const idx = this.indices;
     let o = this.indexCount;
     for (let i = 1; i + 1 < n; i++) {
       idx[o] = fv[0];
       idx[o + 1] = fv[i];
       idx[o + 2] = fv[i + 1];
+      o += 3;
+    }
+    this.indexCount = o;
+  }
+
+  /**
+   * Puts the face's corners into its own plane (dropping the axis its normal leans on most,
+   * turned so the polygon runs counter-clockwise) in `pu`/`pv`, and says whether some corner
+   * turns the other way: a reflex corner, by more than rounding (a sine of 10⁻⁶).
+   */
+  private projectConcave(c0: number, n: number): boolean {
+    if (this.pu.length < n) {
+      const m = Math.max(n, 2 * this.pu.length);
+      this.pu = new Float64Array(m);
+      this.pv = new Float64Array(m);
+      this.ringNext = new Int32Array(m);
+      this.ringPrev = new Int32Array(m);
+    }
+    const ax = Math.abs(this.fx);
+    const ay = Math.abs(this.fy);
+    const az = Math.abs(this.fz);
+    // (u, v) = (x, y) under a normal along z, (y, z) along x, (z, x) along y: each pair runs
+    // counter-clockwise about the positive axis; u's sign turns with the normal's.
+    const axis = az >= ax && az >= ay ? 2 : ax >= ay ? 0 : 1;
+    const su = (axis === 2 ? this.fz : axis === 0 ? this.fx : this.fy) < 0 ? -1 : 1;
+    const iu = axis === 2 ? 0 : axis === 0 ? 1 : 2;
+    const iv = axis === 2 ? 1 : axis === 0 ? 2 : 0;
+    const pos = this.pos;
+    const corners = this.corners;
+    const pu = this.pu;
+    const pv = this.pv;
+    for (let i = 0; i < n; i++) {
+      const p = 3 * corners[3 * (c0 + i)];
+      pu[i] = su * pos[p + iu];
+      pv[i] = pos[p + iv];
+    }
+    // The corners that differ from the one before: a corner written twice in a row makes an
+    // edge of no length, which would hide the turn there.
+    const ring = this.ringNext;
+    let m = 0;
+    for (let i = 0; i < n; i++) {
+      const h = i === 0 ? n - 1 : i - 1;
+      if (pu[i] !== pu[h] || pv[i] !== pv[h]) ring[m++] = i;
+    }
+    for (let k = 0; k < m; k++) {
+      const i = ring[k];
+      const a = ring[k === 0 ? m - 1 : k - 1];
+      const c = ring[k + 1 === m ? 0 : k + 1];
+      const e1u = pu[i] - pu[a];
+      const e1v = pv[i] - pv[a];
+      const e2u = pu[c] - pu[i];
+      const e2v = pv[c] - pv[i];
+      const cross = e1u * e2v - e1v * e2u;
+      if (cross < 0 && cross * cross > 1e-12 * (e1u * e1u + e1v * e1v) * (e2u * e2u + e2v * e2v)) return true;
+    }
+    return false;
+  }
+
+  /**
+   * Triangulates the concave face `projectConcave` put in `pu`/`pv` (its vertices in
+   * `faceVerts`) by clipping ears: a corner that turns counter-clockwise and whose triangle
+   * holds no other corner of what is left becomes a triangle and leaves the ring. The
+   * triangles keep the face's winding, and there are n − 2 of them whatever the face: where
+   * no ear is left (a face that crosses itself, or all in a line) the next corner is clipped
+   * anyway, and once the file's budget of corner tests is spent the rest is fanned.
+   */
+  private clipEars(n: number): void {
+    const pu = this.pu;
+    const pv = this.pv;
+    const next = this.ringNext;
+    const prev = this.ringPrev;
+    const fv = this.faceVerts;
+    const idx = this.indices;
+    let o = this.indexCount;
+    for (let i = 0; i < n; i++) {
+      next[i] = i + 1 === n ? 0 : i + 1;
+      prev[i] = i === 0 ? n - 1 : i - 1;
+    }
+    let left = n;
+    let b = 0;
+    let miss = 0;
+    let work = this.earWork;
+    while (left > 3 && work > 0) {
+      const a = prev[b];
+      const c = next[b];
+      let ear = miss >= left;
+      if (!ear && (pu[b] - pu[a]) * (pv[c] - pv[b]) - (pv[b] - pv[a]) * (pu[c] - pu[b]) > 0) {
+        ear = true;
+        for (let p = next[c]; p !== a; p = next[p]) {
+          work--;
+          const u = pu[p];
+          const v = pv[p];
+          // A corner on one of the triangle's own points (a seam cut to a hole) does not block it.
+          if ((u === pu[a] && v === pv[a]) || (u === pu[b] && v === pv[b]) || (u === pu[c] && v === pv[c])) continue;
+          if (
+            (pu[b] - pu[a]) * (v - pv[a]) - (pv[b] - pv[a]) * (u - pu[a]) >= 0 &&
+            (pu[c] - pu[b]) * (v - pv[b]) - (pv[c] - pv[b]) * (u - pu[b]) >= 0 &&
+            (pu[a] - pu[c]) * (v - pv[c]) - (pv[a] - pv[c]) * (u - pu[c]) >= 0
+          ) {
+            ear = false;
+            break;
+          }
+        }
+      }
+      if (ear) {
+        idx[o] = fv[a];
+        idx[o + 1] = fv[b];
+        idx[o + 2] = fv[c];
+        o += 3;
+        next[a] = c;
+        prev[c] = a;
+        left--;
+        miss = 0;
+        b = c;
+      } else {
+        miss++;
+        b = c;
+      }
+    }
+    this.earWork = work;
+    // The last triangle, or the fan of what is left.
+    const first = prev[b];
+    for (let p = b; next[p] !== first; p = next[p]) {
+      idx[o] = fv[first];
+      idx[o + 1] = fv[p];
+      idx[o + 2] = fv[next[p]];
       o += 3;
     }
     this.indexCount = o;

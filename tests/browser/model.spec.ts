@@ -3,6 +3,8 @@ import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
 import { blenderStyle, noParts } from '../boat-variants.ts';
 import { gridObj } from '../obj-scale.ts';
+import { createView, updateView } from '../../src/world/camera.ts';
+import { projectPoint } from '../project-point.ts';
 
 // Models other than the shipped boat, made from it here: the boat as Blender exports it (each
 // part an `o` with Blender's suffixes, then a usemtl), and the boat with no part names at all.
@@ -182,6 +184,95 @@ async function frameGaps(page: Page): Promise<{ maxMs: number; frames: number; l
 }
 
 const LOW = { clock: 'manual', quality: 'low', hud: false, controls: false } as const;
+
+/**
+ * A flat-topped pontoon 5 m by 2 m whose outline is a U open at the stern (x, z in m; the bow
+ * to −z), with a small clip plane inside it. `deck` says how its deck and bottom are written:
+ * each as one concave face of eight corners (from the bow's port corner, where a fan would reach
+ * across the notch), as the six triangles that tile it, or as that face's fan. Every corner has
+ * its face's normal, so the three differ in their triangles alone.
+ */
+function uPontoon(deck: 'face' | 'tiles' | 'fan'): string {
+  const outline: [number, number][] = [[-1, -2.5], [1, -2.5], [1, 2.5], [0.4, 2.5], [0.4, 0], [-0.4, 0], [-0.4, 2.5], [-1, 2.5]];
+  const n = outline.length;
+  const lines = ['o outer_hull'];
+  for (const [x, z] of outline) lines.push(`v ${x} 0.3 ${z}`);
+  for (const [x, z] of outline) lines.push(`v ${x} -0.3 ${z}`);
+  lines.push('vn 0 1 0', 'vn 0 -1 0');
+  // Seen from above (+y) the outline turns clockwise, so the deck takes its corners reversed.
+  const polygons: number[][] =
+    deck === 'face'
+      ? [[0, 1, 2, 3, 4, 5, 6, 7]]
+      : deck === 'tiles'
+        ? [[0, 1, 4], [0, 4, 5], [1, 2, 4], [2, 3, 4], [0, 5, 7], [5, 6, 7]]
+        : [1, 2, 3, 4, 5, 6].map((i) => [0, i, i + 1]);
+  for (const poly of polygons) {
+    lines.push('f ' + [...poly].reverse().map((i) => `${i + 1}//1`).join(' '));
+    lines.push('f ' + poly.map((i) => `${n + i + 1}//2`).join(' '));
+  }
+  for (let i = 0; i < n; i++) {
+    const j = (i + 1) % n;
+    const [x0, z0] = outline[i]!;
+    const [x1, z1] = outline[j]!;
+    const l = Math.hypot(x1 - x0, z1 - z0);
+    lines.push(`vn ${(z0 - z1) / l} 0 ${(x1 - x0) / l}`);
+    lines.push(`f ${i + 1}//${3 + i} ${j + 1}//${3 + i} ${n + j + 1}//${3 + i} ${n + i + 1}//${3 + i}`);
+  }
+  lines.push('o clip_plane', 'v -0.9 0.2 -2', 'v -0.5 0.2 -2', 'v -0.5 0.2 -1', 'v -0.9 0.2 -1', 'f -1 -2 -3 -4');
+  return lines.join('\n') + '\n';
+}
+
+test.describe('a model with concave faces', () => {
+  test('a U-shaped deck written as one concave face is drawn as its outline, the sea in its notch: the picture of its six tiles, not of its fan', async ({ page, open }) => {
+    const shot = async (deck: 'face' | 'tiles' | 'fan') => {
+      await openModel(page, open, `u-pontoon-${deck}.obj`, uPontoon(deck));
+      // The notice (the model lacks the other parts) fades on a real-time timer: out of the picture.
+      await page.addStyleTag({ content: '.wf-notice { display: none !important; }' });
+      return page.evaluate(() => {
+        const wf = window.wakefield!;
+        wf.setCamera({ mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 8 });
+        wf.step(1);
+        const gl = wf.canvas.getContext('webgl2')!;
+        const [w, h] = [gl.drawingBufferWidth, gl.drawingBufferHeight];
+        const px = new Uint8Array(4 * w * h);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return { w, h, px: Array.from(px), boat: wf.boat };
+      });
+    };
+    const tiles = await shot('tiles');
+    const fan = await shot('fan');
+    const face = await shot('face');
+    await expect(page.locator('canvas')).toHaveScreenshot('u-pontoon-from-above.png');
+    const { w, h } = face;
+    const differing = (a: number[], b: number[]) => {
+      let d = 0;
+      for (let i = 0; i < a.length; i += 4) if ([0, 1, 2].some((k) => Math.abs(a[i + k]! - b[i + k]!) > 8)) d++;
+      return d;
+    };
+    // A point of the water in the notch that the fan covers (the fan's triangle from the bow's
+    // port corner to the notch's starboard side spans x 0.15–0.64 m there), in the boat's frame
+    // (x starboard, z aft at heading 0), projected with the page's camera code.
+    const view = createView();
+    updateView(view, { mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 8 }, face.boat.x, face.boat.z, face.boat.headingRad, w / h);
+    const at = (px: number[], x: number, y: number, z: number) => {
+      const c = projectPoint(view.viewProj, [face.boat.x + x, y, face.boat.z + z]);
+      const i = Math.round(((c[0] + 1) / 2) * w) + w * Math.round(((c[1] + 1) / 2) * h);
+      return px.slice(4 * i, 4 * i + 3).join(',');
+    };
+    const againstTiles = differing(face.px, tiles.px);
+    const againstFan = differing(face.px, fan.px);
+    console.log(
+      `${w}×${h}: the concave face's picture differs from its tiles' in ${againstTiles} pixels, from its fan's in ${againstFan}; ` +
+        `in the notch ${at(face.px, 0.25, 0, 1.6)} (the fan's ${at(fan.px, 0.25, 0, 1.6)}), on the deck ${at(face.px, -0.7, 0.3, 1.6)}`,
+    );
+    // The water in the notch is not the deck, where the fan drew deck.
+    expect(at(face.px, 0.25, 0, 1.6)).not.toBe(at(face.px, -0.7, 0.3, 1.6));
+    expect(at(fan.px, 0.25, 0.3, 1.6)).not.toBe(at(face.px, 0.25, 0, 1.6));
+    expect(againstTiles / (w * h)).toBeLessThanOrEqual(0.002);
+    // The fan covers much of the notch (0.8 m by 2.5 m, about a tenth of the deck's outline).
+    expect(againstFan).toBeGreaterThan(200);
+  });
+});
 
 test.describe('reading a model off the page\u2019s thread', () => {
   test('a 30 MB model is read off the page\u2019s thread: the page keeps answering while it reads', async ({ page, open }) => {

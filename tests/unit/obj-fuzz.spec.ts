@@ -191,8 +191,8 @@ interface ExpectedCorner {
 
 interface ValidMesh {
   text: string;
-  /** Per range in output order: its group name, material and triangle corners in order. */
-  groups: { name: string; material: string | null; corners: ExpectedCorner[] }[];
+  /** Per range in output order: its group name, material and faces (their corners) in order. */
+  groups: { name: string; material: string | null; faces: ExpectedCorner[][] }[];
 }
 
 /** A number written in one of the spellings OBJ files use, and the float32 value it denotes. */
@@ -232,7 +232,7 @@ function validMesh(rng: Rng): ValidMesh {
   // go by group name in order of first appearance, then by material in order of first use.
   const order: string[] = [];
   const materialsOf = new Map<string, (string | null)[]>();
-  const faces = new Map<string, ExpectedCorner[]>();
+  const faces = new Map<string, ExpectedCorner[][]>();
   let group: string | null = null;
   let material: string | null = null;
   const materialNames = ['wood', 'paint', 'Metal', 'mat.001', 'white'];
@@ -296,9 +296,9 @@ function validMesh(rng: Rng): ValidMesh {
     }
     statements.push(line);
     const key = `${group}\n${material}`;
-    const tris = faces.get(key) ?? [];
-    for (let i = 1; i + 1 < n; i++) tris.push(face[0], face[i], face[i + 1]);
-    faces.set(key, tris);
+    const list = faces.get(key) ?? [];
+    list.push(face);
+    faces.set(key, list);
     const mats = materialsOf.get(group) ?? [];
     if (!mats.includes(material)) mats.push(material);
     materialsOf.set(group, mats);
@@ -348,35 +348,54 @@ function validMesh(rng: Rng): ValidMesh {
   return {
     text,
     groups: order.flatMap((name) =>
-      (materialsOf.get(name) ?? []).map((m) => ({ name, material: m, corners: faces.get(`${name}\n${m}`)! })),
+      (materialsOf.get(name) ?? []).map((m) => ({ name, material: m, faces: faces.get(`${name}\n${m}`)! })),
     ),
   };
 }
 
+/**
+ * The mesh against the reference, face by face: a face of n corners is n − 2 triangles, in file
+ * order within its range. A triangle is its corners in order; a larger face's triangles are
+ * made of its own corners, every one of them used (which ones go together is the reader's to
+ * choose: the fan of a convex face, the ears of a concave one; tests/unit/obj-polygons.spec.ts
+ * checks the geometry).
+ */
 function compareWithReference(mesh: ObjMesh, want: ValidMesh, seed: number): void {
   const fail = (what: string): never => {
     throw new Error(`seed ${seed}: ${what} for ${describe(want.text)}`);
   };
   const names = mesh.groups.map((g) => `${g.name}/${g.material ?? '-'}:${g.count}`).join(' ');
-  const wantNames = want.groups.map((g) => `${g.name}/${g.material ?? '-'}:${g.corners.length}`).join(' ');
+  const triangleCorners = (faces: ExpectedCorner[][]): number => faces.reduce((a, f) => a + 3 * (f.length - 2), 0);
+  const wantNames = want.groups.map((g) => `${g.name}/${g.material ?? '-'}:${triangleCorners(g.faces)}`).join(' ');
   if (names !== wantNames) fail(`groups ${names}, expected ${wantNames}`);
   const d = mesh.vertices;
+  const same = (i: number, c: ExpectedCorner): string | null => {
+    const o = 8 * mesh.indices[i];
+    for (let k = 0; k < 3; k++) if (d[o + k] !== c.p[k]) return `position ${d[o + k]} != ${c.p[k]}`;
+    for (let k = 0; k < 2; k++) if (d[o + 6 + k] !== Math.fround(c.uv[k])) return `uv ${d[o + 6 + k]} != ${c.uv[k]}`;
+    if (c.n !== null) for (let k = 0; k < 3; k++) if (Math.abs(d[o + 3 + k] - c.n[k]) > 1e-5) return `normal ${d[o + 3 + k]} != ${c.n[k]}`;
+    return null;
+  };
   let i = 0;
   for (const g of want.groups) {
-    for (const c of g.corners) {
-      const o = 8 * mesh.indices[i];
-      for (let k = 0; k < 3; k++) {
-        if (d[o + k] !== c.p[k]) fail(`vertex ${i} position ${d[o + k]} != ${c.p[k]}`);
-      }
-      for (let k = 0; k < 2; k++) {
-        if (d[o + 6 + k] !== Math.fround(c.uv[k])) fail(`vertex ${i} uv ${d[o + 6 + k]} != ${c.uv[k]}`);
-      }
-      if (c.n !== null) {
-        for (let k = 0; k < 3; k++) {
-          if (Math.abs(d[o + 3 + k] - c.n[k]) > 1e-5) fail(`vertex ${i} normal ${d[o + 3 + k]} != ${c.n[k]}`);
+    for (const face of g.faces) {
+      const end = i + 3 * (face.length - 2);
+      if (face.length === 3) {
+        for (const c of face) {
+          const wrong = same(i, c);
+          if (wrong) fail(`vertex ${i} ${wrong}`);
+          i++;
         }
+        continue;
       }
-      i++;
+      const used = new Set<number>();
+      for (; i < end; i++) {
+        const k = face.findIndex((c) => same(i, c) === null);
+        if (k < 0) fail(`vertex ${i} (${same(i, face[0])}) is none of its face's ${face.length} corners`);
+        // A corner written twice in a face counts as used with its twin.
+        face.forEach((c, j) => same(i, c) === null && used.add(j));
+      }
+      if (used.size !== face.length) fail(`a face of ${face.length} corners drew ${used.size} of them, ending at vertex ${i}`);
     }
   }
 }

@@ -115,7 +115,7 @@ test.describe('parseObj: statements and index forms', () => {
     expect(at(m, 2).uv).toEqual([0.5, 0.5]);
   });
 
-  test('a quad is fan-triangulated into (1 2 3) (1 3 4)', () => {
+  test('a convex quad is fan-triangulated into (1 2 3) (1 3 4)', () => {
     const m = parseObj(QUAD + 'f 1 2 3 4\n');
     expect(m.vertexCount).toBe(4);
     expect(Array.from(m.indices)).toEqual([0, 1, 2, 0, 2, 3]);
