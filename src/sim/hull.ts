@@ -75,6 +75,14 @@ export const HULL_LIMITS = {
   draftPerLength: { max: 0.2 },
 } as const;
 
+/** Units a model too long to be in metres may be in, and their size in metres. */
+const UNITS: readonly (readonly [string, number])[] = [
+  ['millimetres', 0.001],
+  ['centimetres', 0.01],
+  ['inches', 0.0254],
+  ['feet', 0.3048],
+];
+
 /** The model's axis-aligned box, as ObjMesh gives it. */
 export interface HullBounds {
   min: ArrayLike<number>;
@@ -89,18 +97,31 @@ export interface HullBounds {
 export function hullFromBounds(b: HullBounds): HullShape {
   const length = b.max[2] - b.min[2];
   const beam = b.max[0] - b.min[0];
+  const height = b.max[1] - b.min[1];
   const depth = -b.min[1];
   const L = HULL_LIMITS;
   const m = (v: number) => `${Number.isFinite(v) ? +v.toPrecision(3) : v} m`;
   if (![length, beam, depth].every(Number.isFinite)) throw new RangeError('its bounding box is not finite');
+  // What the numbers suggest went wrong, where they suggest something: a model longest across
+  // x or up y was turned or exported with z up; one far too long may be in other units.
+  const turned =
+    beam > length || height > length
+      ? `; it is longest along ${beam >= height ? 'x' : 'y'} (${m(Math.max(beam, height))}), not z: its bow must point to −z with y up ` +
+        `(${beam >= height ? 'turn it a quarter about y' : 'was it exported with z up?'})`
+      : '';
+  const units = (v: number) => {
+    const fits = UNITS.filter(([, f]) => v * f >= L.lengthM.min && v * f <= L.lengthM.max).map(([name, f]) => `${name} (×${f}: ${m(v * f)})`);
+    return fits.length > 0 ? `; if it is in ${fits.join(' or ')}, scale it to metres` : '';
+  };
   if (length < L.lengthM.min || length > L.lengthM.max) {
-    throw new RangeError(`its hull is ${m(length)} long (along z); it must be ${L.lengthM.min}–${L.lengthM.max} m`);
+    const along = turned || (length > L.lengthM.max ? units(length) : '');
+    throw new RangeError(`its hull is ${m(length)} long (along z); it must be ${L.lengthM.min}–${L.lengthM.max} m${along}`);
   }
   if (beam < L.beamPerLength.min * length || beam > L.beamPerLength.max * length) {
-    throw new RangeError(`its hull is ${m(beam)} wide (along x) for ${m(length)} of length; the beam must be ${L.beamPerLength.min * 100}–${L.beamPerLength.max * 100} % of the length`);
+    throw new RangeError(`its hull is ${m(beam)} wide (along x) for ${m(length)} of length; the beam must be ${L.beamPerLength.min * 100}–${L.beamPerLength.max * 100} % of the length${turned}`);
   }
   if (depth > L.draftPerLength.max * length) {
-    throw new RangeError(`its hull reaches ${m(depth)} below the waterline (y = 0) for ${m(length)} of length; the draft can be at most a fifth of the length`);
+    throw new RangeError(`its hull reaches ${m(depth)} below the waterline (y = 0) for ${m(length)} of length; the draft can be at most a fifth of the length${turned}`);
   }
   return {
     halfLengthM: (length / 2) * 0.95,
