@@ -90,7 +90,7 @@ class MeshBuilder {
   private rangeFirstVertex = 0;
   /** The vertex of each corner of the face being written. */
   private faceVerts = new Int32Array(16);
-  /** A concave face's corners in its own plane, and the ring of those not yet clipped. */
+  /** The corners of a face being clipped, in its own plane, and the ring of those not yet clipped. */
   private pu = new Float64Array(16);
   private pv = new Float64Array(16);
   private ringNext = new Int32Array(16);
@@ -277,7 +277,7 @@ class MeshBuilder {
     }
   }
 
-  /** Writes face f's triangles as indices: its fan where it is convex, its ears where not. */
+  /** Writes face f's triangles as indices: its fan where that tiles it, else its ears. */
   private writeFace(f: number): void {
     this.areaVector(f);
     const l = Math.sqrt(this.fx * this.fx + this.fy * this.fy + this.fz * this.fz);
@@ -295,9 +295,12 @@ class MeshBuilder {
     if (this.faceVerts.length < n) this.faceVerts = new Int32Array(Math.max(n, 2 * this.faceVerts.length));
     const fv = this.faceVerts;
     for (let i = 0; i < n; i++) fv[i] = this.vertexFor(c0 + i);
-    // A convex face (every triangle, nearly every quad) is its fan (1 2 3) (1 3 4) …; a concave
-    // one's fan would cover ground outside it, so its ears are clipped instead.
-    if (n > 3 && l > 0 && Number.isFinite(l) && this.projectConcave(c0, n)) {
+    // A face whose fan (1 2 3) (1 3 4) … turns the face's way throughout is that fan: every
+    // convex face (every triangle, nearly every quad), and a concave one whose first corner
+    // sees all the others. Otherwise the fan would fold back and cover ground outside the face,
+    // so its ears are clipped instead.
+    if (n > 3 && l > 0 && Number.isFinite(l) && this.fanFolds(c0, n)) {
+      this.project(c0, n);
       this.clipEars(n);
       return;
     }
@@ -313,11 +316,41 @@ class MeshBuilder {
   }
 
   /**
-   * Puts the face's corners into its own plane (dropping the axis its normal leans on most,
-   * turned so the polygon runs counter-clockwise) in `pu`/`pv`, and says whether some corner
-   * turns the other way: a reflex corner, by more than rounding (a sine of 10⁻⁶).
+   * Whether some triangle of the face's fan turns against the face's normal (fx fy fz): by more
+   * than rounding, a sine of 10⁻⁶, so a fan triangle of no area (corners in a straight run)
+   * does not count. Where none does, the fan's triangles lie side by side around the first
+   * corner and tile the face.
    */
-  private projectConcave(c0: number, n: number): boolean {
+  private fanFolds(c0: number, n: number): boolean {
+    const pos = this.pos;
+    const corners = this.corners;
+    const p0 = 3 * corners[3 * c0];
+    const x0 = pos[p0];
+    const y0 = pos[p0 + 1];
+    const z0 = pos[p0 + 2];
+    let pb = 3 * corners[3 * c0 + 3];
+    let bx = pos[pb] - x0;
+    let by = pos[pb + 1] - y0;
+    let bz = pos[pb + 2] - z0;
+    for (let i = 2; i < n; i++) {
+      const ax = bx;
+      const ay = by;
+      const az = bz;
+      pb = 3 * corners[3 * (c0 + i)];
+      bx = pos[pb] - x0;
+      by = pos[pb + 1] - y0;
+      bz = pos[pb + 2] - z0;
+      const turn = (ay * bz - az * by) * this.fx + (az * bx - ax * bz) * this.fy + (ax * by - ay * bx) * this.fz;
+      if (turn < 0 && turn * turn > 1e-12 * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz)) return true;
+    }
+    return false;
+  }
+
+  /**
+   * Puts the face's corners into its own plane in `pu`/`pv`: the axis its normal leans on most
+   * is dropped, and the rest turned so the face runs counter-clockwise.
+   */
+  private project(c0: number, n: number): void {
     if (this.pu.length < n) {
       const m = Math.max(n, 2 * this.pu.length);
       this.pu = new Float64Array(m);
@@ -343,30 +376,10 @@ class MeshBuilder {
       pu[i] = su * pos[p + iu];
       pv[i] = pos[p + iv];
     }
-    // The corners that differ from the one before: a corner written twice in a row makes an
-    // edge of no length, which would hide the turn there.
-    const ring = this.ringNext;
-    let m = 0;
-    for (let i = 0; i < n; i++) {
-      const h = i === 0 ? n - 1 : i - 1;
-      if (pu[i] !== pu[h] || pv[i] !== pv[h]) ring[m++] = i;
-    }
-    for (let k = 0; k < m; k++) {
-      const i = ring[k];
-      const a = ring[k === 0 ? m - 1 : k - 1];
-      const c = ring[k + 1 === m ? 0 : k + 1];
-      const e1u = pu[i] - pu[a];
-      const e1v = pv[i] - pv[a];
-      const e2u = pu[c] - pu[i];
-      const e2v = pv[c] - pv[i];
-      const cross = e1u * e2v - e1v * e2u;
-      if (cross < 0 && cross * cross > 1e-12 * (e1u * e1u + e1v * e1v) * (e2u * e2u + e2v * e2v)) return true;
-    }
-    return false;
   }
 
   /**
-   * Triangulates the concave face `projectConcave` put in `pu`/`pv` (its vertices in
+   * Triangulates the face `project` put in `pu`/`pv` (its vertices in
    * `faceVerts`) by clipping ears: a corner that turns counter-clockwise and whose triangle
    * holds no other corner of what is left becomes a triangle and leaves the ring. The
    * triangles keep the face's winding, and there are n − 2 of them whatever the face: where

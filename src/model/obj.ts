@@ -49,9 +49,9 @@ export interface ObjMesh {
   vertexCount: number;
   /**
    * Three per triangle, into {@link vertices}; 16-bit when there are at most 65 536 vertices.
-   * A polygon of n corners gives n − 2 triangles wound as it is: a convex one its fan
-   * (`f 1 2 3 4` gives (1 2 3) (1 3 4)), a concave one its ears, so no triangle reaches outside
-   * it (docs/models.md, "Polygons").
+   * A polygon of n corners gives n − 2 triangles wound as it is: its fan where that tiles it,
+   * as for every convex one (`f 1 2 3 4` gives (1 2 3) (1 3 4)), else its ears, so no triangle
+   * reaches outside it (docs/models.md, "Polygons").
    */
   indices: Uint16Array | Uint32Array;
   /**

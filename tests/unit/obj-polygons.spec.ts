@@ -154,6 +154,13 @@ test.describe('parseObj: polygons', () => {
     }
   });
 
+  test('a concave face whose first corner sees all the others keeps its fan', () => {
+    // The arrowhead from its notch: the fan's one diagonal runs inside it.
+    const fromNotch: P2[] = [DART[3]!, DART[0]!, DART[1]!, DART[2]!];
+    const tris = expectTiled(fromNotch, PLANES[0]!, 'an arrowhead from its notch');
+    expect(tris).toEqual([[0, 1, 2], [0, 2, 3]]);
+  });
+
   test('the arrowhead is cut along the diagonal from its notch', () => {
     const tris = expectTiled(DART, PLANES[0]!, 'an arrowhead');
     // Both triangles hold corner 3, the reflex one, and corner 1 across from it (the fan's
