@@ -402,7 +402,10 @@ class MeshBuilder {
     let b = 0;
     let miss = 0;
     let work = this.earWork;
+    // Every corner looked at counts against the budget, ear or not: a ring walked round and
+    // round between ears costs as much as the tests inside a candidate's triangle.
     while (left > 3 && work > 0) {
+      work--;
       const a = prev[b];
       const c = next[b];
       let ear = miss >= left;

@@ -357,7 +357,7 @@ function validMesh(rng: Rng): ValidMesh {
  * The mesh against the reference, face by face: a face of n corners is n − 2 triangles, in file
  * order within its range. A triangle is its corners in order; a larger face's triangles are
  * made of its own corners, every one of them used (which ones go together is the reader's to
- * choose: the fan of a convex face, the ears of a concave one; tests/unit/obj-polygons.spec.ts
+ * choose: the fan where it tiles the face, else the face's ears; tests/unit/obj-polygons.spec.ts
  * checks the geometry).
  */
 function compareWithReference(mesh: ObjMesh, want: ValidMesh, seed: number): void {
