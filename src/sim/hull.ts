@@ -102,12 +102,15 @@ export function hullFromBounds(b: HullBounds): HullShape {
   const L = HULL_LIMITS;
   const m = (v: number) => `${Number.isFinite(v) ? +v.toPrecision(3) : v} m`;
   if (![length, beam, depth].every(Number.isFinite)) throw new RangeError('its bounding box is not finite');
-  // What the numbers suggest went wrong, where they suggest something: a model longest across
-  // x or up y was turned or exported with z up; one far too long may be in other units.
-  const turned =
-    beam > length || height > length
-      ? `; it is longest along ${beam >= height ? 'x' : 'y'} (${m(Math.max(beam, height))}), not z: its bow must point to −z with y up ` +
-        `(${beam >= height ? 'turn it a quarter about y' : 'was it exported with z up?'})`
+  // What the numbers suggest went wrong, where they suggest something. Up y and shortest
+  // along z (a motor boat's beam along x, its length along y): exported with z up. Longer along
+  // x than z: turned, its bow along x. A sailing boat's mast stands tallest along y without
+  // either (its length along z is still longer than its beam).
+  const zUp = height > length && height >= beam && length <= beam;
+  const turned = zUp
+    ? `; it is longest along y (${m(height)}) and shortest along z (${m(length)}): was it exported with z up? Its bow must point to −z with y up`
+    : beam > length
+      ? `; it is longer along x (${m(beam)}) than along z (${m(length)}): its bow must point to −z (turn it a quarter about y)`
       : '';
   const units = (v: number) => {
     const fits = UNITS.filter(([, f]) => v * f >= L.lengthM.min && v * f <= L.lengthM.max).map(([name, f]) => `${name} (×${f}: ${m(v * f)})`);

@@ -18,13 +18,20 @@ test.describe('a hull the water cannot carry', () => {
     expect(box([-1e6, -1, -5e6], [1e6, 1, 5e6])).toThrow(/10000000 m long \(along z\); it must be 1–30 m$/);
   });
 
-  test('a boat turned on its side or exported with z up is told its longest side is not along z', () => {
+  test('a boat turned on its side or exported with z up is told so', () => {
     // Bow along x: 4.6 m across x, 1.8 m along z.
-    expect(box([-2.3, -0.3, -0.9], [2.3, 0.6, 0.9])).toThrow(/4\.6 m wide \(along x\) for 1\.8 m of length.*; it is longest along x \(4\.6 m\), not z: its bow must point to −z with y up \(turn it a quarter about y\)$/);
+    expect(box([-2.3, -0.3, -0.9], [2.3, 0.6, 0.9])).toThrow(/4\.6 m wide \(along x\) for 1\.8 m of length.*; it is longer along x \(4\.6 m\) than along z \(1\.8 m\): its bow must point to −z \(turn it a quarter about y\)$/);
     // Exported z up: the length stands along y, the beam along x, the 0.9 m height along z.
-    expect(box([-0.9, -2.3, -0.3], [0.9, 2.3, 0.6])).toThrow(/0\.9 m long \(along z\); it must be 1–30 m; it is longest along y \(4\.6 m\), not z: its bow must point to −z with y up \(was it exported with z up\?\)$/);
+    expect(box([-0.9, -2.3, -0.3], [0.9, 2.3, 0.6])).toThrow(/0\.9 m long \(along z\); it must be 1–30 m; it is longest along y \(4\.6 m\) and shortest along z \(0\.9 m\): was it exported with z up\? Its bow must point to −z with y up$/);
     // A 6 m boat exported z up, 1.2 m tall: long enough along z, but far too wide for it.
-    expect(box([-1.2, -3, -0.4], [1.2, 3, 0.8])).toThrow(/2\.4 m wide \(along x\) for 1\.2 m of length.*; it is longest along y \(6 m\), not z: .*was it exported with z up\?\)$/);
+    expect(box([-1.2, -3, -0.4], [1.2, 3, 0.8])).toThrow(/2\.4 m wide \(along x\) for 1\.2 m of length.*was it exported with z up\?/);
+    // Too short along z, and the length stands along y.
+    expect(box([-0.3, -0.2, -0.3], [0.3, 4.4, 0.3])).toThrow(/0\.6 m long \(along z\); it must be 1–30 m; it is longest along y \(4\.6 m\)/);
+  });
+
+  test('a sailing boat whose mast stands tallest is not told it was exported with z up', () => {
+    // 6 m long, 2 m of beam, a 9 m mast and a 1.5 m keel: too deep for its length, nothing else.
+    expect(box([-1, -1.5, -3], [1, 9, 3])).toThrow(/reaches 1\.5 m below the waterline \(y = 0\) for 6 m of length; the draft can be at most a fifth of the length$/);
   });
 
   test('a hull of the right proportions is taken, and no hint is added to a plain mistake', () => {
