@@ -42,3 +42,18 @@ export function noParts(text: string): string {
   }
   return out.join('\n');
 }
+
+/**
+ * boat.obj moved by (dx, 0, dz): a model whose origin is elsewhere than its hull's centre (its
+ * transom, its bow), as many exporters leave it. Each `v` keeps six decimals, as the file has.
+ */
+export function moved(text: string, dx: number, dz: number): string {
+  return text
+    .split('\n')
+    .map((line) => {
+      if (!line.startsWith('v ')) return line;
+      const [x, y, z, ...rest] = line.slice(2).trim().split(/\s+/).map(Number);
+      return ['v', (x! + dx).toFixed(6), y!.toFixed(6), (z! + dz).toFixed(6), ...rest].join(' ');
+    })
+    .join('\n');
+}

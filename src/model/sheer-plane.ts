@@ -24,6 +24,24 @@ export function rememberSheerPlane(mesh: ObjMesh, groups: readonly number[], pla
 }
 
 /**
+ * Moves the plane remembered for `from` by (dx, 0, dz) and remembers it for `to`, the same
+ * mesh moved so (boat-model.ts centres a model on its hull); nothing when none was made.
+ */
+export function moveSheerPlane(from: ObjMesh, to: ObjMesh, dx: number, dz: number): void {
+  const known = made.get(from);
+  if (!known) return;
+  const v = known.plane?.vertices;
+  if (v) {
+    for (let i = 0; i < v.length; i += 8) {
+      v[i] += dx;
+      v[i + 2] += dz;
+    }
+  }
+  made.set(to, known);
+  made.delete(from);
+}
+
+/**
  * The plane over the opening of the hull drawn by `groups` (indices into `mesh.groups`), or null
  * when they have fewer than three distinct points in plan.
  *

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect, expectReady } from './fixtures.ts';
-import { blenderStyle, noParts } from '../boat-variants.ts';
+import { blenderStyle, moved, noParts } from '../boat-variants.ts';
 import { gridObj } from '../obj-scale.ts';
 import { createView, updateView } from '../../src/world/camera.ts';
 import { projectPoint } from '../project-point.ts';
@@ -93,6 +93,45 @@ test.describe('models from elsewhere', () => {
     const centred = await shot(0);
     const moved = await differingPixels(page, hardOver, centred);
     expect(moved.differing).toBeGreaterThan(300);
+  });
+
+  test('a model whose origin is not at its hull\u2019s centre (0.7 m to port and 2.3 m forward of it) is centred on its hull: the picture is the original\u2019s', async ({ page, open }) => {
+    // As an exporter leaves a model whose origin sits at its bow, off to one side: the hull's
+    // box spans x −0.2–1.6 m and z 0–4.6 m. The water feels the hull at the boat's position, so
+    // drawn as written the boat would sit 2.3 m aft of (and 0.7 m beside) its own footprint.
+    await openModel(page, open, 'boat-moved.obj', moved(BOAT, 0.7, 2.3));
+    await expect(page.locator('.wf-notice')).toHaveCount(0);
+    const shot = await page.evaluate(() => {
+      const wf = window.wakefield!;
+      wf.setBoat({ rudder: 1 });
+      // The camera of boat.spec.ts's rudder test, so its baseline is the original's picture.
+      wf.setCamera({ mode: 'chase', yawRad: 0.25, pitchRad: -0.8, distanceM: 6 });
+      wf.step(1);
+    }).then(() => page.locator('canvas').screenshot({ animations: 'disabled' }));
+    const original = readFileSync('tests/browser/baselines/boat.spec.ts/boat-rudder-hard-over.png');
+    const same = await differingPixels(page, shot, original);
+    console.log(`against the original's rudder-hard-over picture: ${same.differing} of ${same.total} pixels differ`);
+    expect(same.differing).toBeGreaterThanOrEqual(0);
+    expect(same.differing / same.total).toBeLessThanOrEqual(0.002);
+    // Without a clip plane of its own, its stand-in (made from the hull's sheer where the file
+    // put the hull) moves with it: from above, the sea stays out of the hull as it does for the
+    // same model at the origin (boat.spec.ts's clip plane test: still water stands above the
+    // floor, so a plane left behind would let the sea into half the boat).
+    const fromAbove = async (name: string, text: string) => {
+      await openModel(page, open, name, text);
+      await page.addStyleTag({ content: '.wf-notice { display: none !important; }' });
+      await page.evaluate(() => {
+        window.wakefield!.setCamera({ mode: 'chase', yawRad: 0, pitchRad: -1.45, distanceM: 9 });
+        window.wakefield!.step(1);
+      });
+      return page.locator('canvas').screenshot({ animations: 'disabled' });
+    };
+    const atOrigin = await fromAbove('no-parts.obj', noParts(BOAT));
+    const aside = await fromAbove('no-parts-moved.obj', moved(noParts(BOAT), 0.7, 2.3));
+    const plane = await differingPixels(page, aside, atOrigin);
+    console.log(`no parts, moved against at the origin: ${plane.differing} of ${plane.total} pixels differ`);
+    expect(plane.differing).toBeGreaterThanOrEqual(0);
+    expect(plane.differing / plane.total).toBeLessThanOrEqual(0.002);
   });
 
   test('a model with no parts is drawn as one rigid hull, a notice names the parts, and a clip plane made from its sheer keeps the sea out', async ({ page, open }) => {
