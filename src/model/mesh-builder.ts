@@ -219,10 +219,14 @@ class MeshBuilder {
   }
 
   /**
-   * Sets fx fy fz to face f's area vector: the fan's cross products summed, which is twice the
-   * polygon's area, so larger faces weigh more when smoothing.
+   * Walks face f's fan, its triangles (1 2 3) (1 3 4) … With `folds` false, sets fx fy fz to the
+   * face's area vector: the triangles' cross products summed, which is twice the polygon's
+   * area, so larger faces weigh more when smoothing. With `folds` true, says whether some
+   * triangle turns against the face's unit normal, already in fx fy fz, by more than rounding
+   * (a sine of 10⁻⁶, so a triangle of no area, corners in a straight run, does not count); where
+   * none does, the triangles lie side by side around the first corner and tile the face.
    */
-  private areaVector(f: number): void {
+  private fan(f: number, folds: boolean): boolean {
     const pos = this.pos;
     const corners = this.corners;
     const c0 = this.faces[3 * f];
@@ -246,13 +250,24 @@ class MeshBuilder {
       bx = pos[pb] - x0;
       by = pos[pb + 1] - y0;
       bz = pos[pb + 2] - z0;
-      nx += ay * bz - az * by;
-      ny += az * bx - ax * bz;
-      nz += ax * by - ay * bx;
+      const cx = ay * bz - az * by;
+      const cy = az * bx - ax * bz;
+      const cz = ax * by - ay * bx;
+      if (folds) {
+        const turn = cx * this.fx + cy * this.fy + cz * this.fz;
+        if (turn < 0 && turn * turn > 1e-12 * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz)) return true;
+      } else {
+        nx += cx;
+        ny += cy;
+        nz += cz;
+      }
     }
-    this.fx = nx;
-    this.fy = ny;
-    this.fz = nz;
+    if (!folds) {
+      this.fx = nx;
+      this.fy = ny;
+      this.fz = nz;
+    }
+    return false;
   }
 
   /**
@@ -260,7 +275,7 @@ class MeshBuilder {
    * sums again for the next range (not `add`).
    */
   private sums(f: number, add: boolean): void {
-    if (add) this.areaVector(f);
+    if (add) this.fan(f, false);
     const acc = this.acc;
     const corners = this.corners;
     const c0 = this.faces[3 * f];
@@ -279,7 +294,7 @@ class MeshBuilder {
 
   /** Writes face f's triangles as indices: its fan where that tiles it, else its ears. */
   private writeFace(f: number): void {
-    this.areaVector(f);
+    this.fan(f, false);
     const l = Math.sqrt(this.fx * this.fx + this.fy * this.fy + this.fz * this.fz);
     if (l > 0 && Number.isFinite(l)) {
       this.fx /= l;
@@ -299,7 +314,7 @@ class MeshBuilder {
     // convex face (every triangle, nearly every quad), and a concave one whose first corner
     // sees all the others. Otherwise the fan would fold back and cover ground outside the face,
     // so its ears are clipped instead.
-    if (n > 3 && l > 0 && Number.isFinite(l) && this.fanFolds(c0, n)) {
+    if (n > 3 && l > 0 && Number.isFinite(l) && this.fan(f, true)) {
       this.project(c0, n);
       this.clipEars(n);
       return;
@@ -313,37 +328,6 @@ class MeshBuilder {
       o += 3;
     }
     this.indexCount = o;
-  }
-
-  /**
-   * Whether some triangle of the face's fan turns against the face's normal (fx fy fz): by more
-   * than rounding, a sine of 10⁻⁶, so a fan triangle of no area (corners in a straight run)
-   * does not count. Where none does, the fan's triangles lie side by side around the first
-   * corner and tile the face.
-   */
-  private fanFolds(c0: number, n: number): boolean {
-    const pos = this.pos;
-    const corners = this.corners;
-    const p0 = 3 * corners[3 * c0];
-    const x0 = pos[p0];
-    const y0 = pos[p0 + 1];
-    const z0 = pos[p0 + 2];
-    let pb = 3 * corners[3 * c0 + 3];
-    let bx = pos[pb] - x0;
-    let by = pos[pb + 1] - y0;
-    let bz = pos[pb + 2] - z0;
-    for (let i = 2; i < n; i++) {
-      const ax = bx;
-      const ay = by;
-      const az = bz;
-      pb = 3 * corners[3 * (c0 + i)];
-      bx = pos[pb] - x0;
-      by = pos[pb + 1] - y0;
-      bz = pos[pb + 2] - z0;
-      const turn = (ay * bz - az * by) * this.fx + (az * bx - ax * bz) * this.fy + (ax * by - ay * bx) * this.fz;
-      if (turn < 0 && turn * turn > 1e-12 * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz)) return true;
-    }
-    return false;
   }
 
   /**
