@@ -29,16 +29,17 @@ export function modelUrl(model: string, given: boolean, doc: Document): string {
  * Fetches and reads the boat's OBJ and derives its hull footprint, checked, from its hull part
  * (model/parts.ts: the outer hull, else the inner, else the largest group), so a motor reaching
  * deeper than the keel does not deepen the wake; the mesh is centred on that hull in plan
- * ({@link centredOnHull}). The fetch and the parse run in a worker where
- * one starts (read-model.ts), so the page keeps drawing. `onProgress` hears how the download
- * and the parse go; aborting `signal` cancels the read (the promise rejects with its reason).
+ * ({@link centredOnHull}). The fetch and the parse run in a worker where one starts
+ * (read-model.ts), so the page keeps drawing. `onProgress` hears how the download and the
+ * parse go; aborting `signal` cancels the read (the promise rejects with its reason).
  * @throws {LoadError} when the model cannot be fetched, or parses but cannot float (naming the
  *   URL, what is wrong and what a model should look like); {ObjParseError} for malformed text.
  */
 export async function loadBoatModel(url: string, onProgress?: (p: LoadProgress) => void, signal?: AbortSignal): Promise<BoatModel> {
   const read = await readObj(url, { onProgress, signal });
-  const mesh = centredOnHull(read, findParts(read).hullBounds);
-  const parts = mesh === read ? findParts(read) : findParts(mesh);
+  const asRead = findParts(read);
+  const mesh = centredOnHull(read, asRead.hullBounds);
+  const parts = mesh === read ? asRead : findParts(mesh);
   try {
     return { mesh, hull: hullFromBounds(parts.hullBounds), lacking: missingPartsNotice(mesh.name, parts) };
   } catch (e) {
