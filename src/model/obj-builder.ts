@@ -217,7 +217,11 @@ class ObjBuilder {
     const given = sc.count - 1;
     if (given < min) {
       const axes = AXES[kw].slice(0, min).join(' ');
-      sc.fail(`${WHAT[kw]} needs ${plural(min, 'coordinate', 'coordinates')} (${axes}), but this one has ${given}`);
+      // A '#' right after a number ("1.#QNAN", "-1.#IND", "1.#INF": how some Windows programs
+      // wrote a value that is no number) starts a comment there and cuts the statement short.
+      const cut = given > 0 && sc.s.charCodeAt(sc.tokEnd[given]) === 0x23;
+      const why = cut ? `; the "#" right after "${sc.word(given)}" starts a comment (a number written like 1.#QNAN or 1.#INF is not one)` : '';
+      sc.fail(`${WHAT[kw]} needs ${plural(min, 'coordinate', 'coordinates')} (${axes}), but this one has ${given}${why}`);
     }
     out.reserve(keep);
     const d = out.data;

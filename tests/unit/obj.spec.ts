@@ -514,6 +514,9 @@ test.describe('parseObj: errors', () => {
     parseError('v 0 0\n', 1, 'a vertex (v) needs 3 coordinates (x y z), but this one has 2');
     parseError('\nvt\n', 2, 'a texture coordinate (vt) needs 1 coordinate (u), but this one has 0');
     parseError('vn 0 1 # z\n', 1, 'a normal (vn) needs 3 coordinates (x y z), but this one has 2');
+    // A broken value as some Windows programs wrote it: its '#' starts a comment.
+    parseError(TRI + 'vn 1.#QNAN 0 0\n', 4, 'a normal (vn) needs 3 coordinates (x y z), but this one has 1; the "#" right after "1." starts a comment (a number written like 1.#QNAN or 1.#INF is not one)');
+    parseError('v 0 -1.#IND 0\n', 1, /has 2; the "#" right after "-1\." starts a comment/);
   });
 
   test('NaN and infinite numbers, including overflow', () => {
