@@ -107,7 +107,7 @@ export function hullFromBounds(b: HullBounds): HullShape {
   // x than z: turned, its bow along x. A sailing boat's mast stands tallest along y without
   // either (its length along z is still longer than its beam).
   const zUp = height > length && height >= beam && length <= beam;
-  const turned = zUp
+  const hint = zUp
     ? `; it is longest along y (${m(height)}) and shortest along z (${m(length)}): was it exported with z up? Its bow must point to −z with y up`
     : beam > length
       ? `; it is longer along x (${m(beam)}) than along z (${m(length)}): its bow must point to −z (turn it a quarter about y)`
@@ -117,14 +117,14 @@ export function hullFromBounds(b: HullBounds): HullShape {
     return fits.length > 0 ? `; if it is in ${fits.join(' or ')}, scale it to metres` : '';
   };
   if (length < L.lengthM.min || length > L.lengthM.max) {
-    const along = turned || (length > L.lengthM.max ? units(length) : '');
+    const along = hint || (length > L.lengthM.max ? units(length) : '');
     throw new RangeError(`its hull is ${m(length)} long (along z); it must be ${L.lengthM.min}–${L.lengthM.max} m${along}`);
   }
   if (beam < L.beamPerLength.min * length || beam > L.beamPerLength.max * length) {
-    throw new RangeError(`its hull is ${m(beam)} wide (along x) for ${m(length)} of length; the beam must be ${L.beamPerLength.min * 100}–${L.beamPerLength.max * 100} % of the length${turned}`);
+    throw new RangeError(`its hull is ${m(beam)} wide (along x) for ${m(length)} of length; the beam must be ${L.beamPerLength.min * 100}–${L.beamPerLength.max * 100} % of the length${hint}`);
   }
   if (depth > L.draftPerLength.max * length) {
-    throw new RangeError(`its hull reaches ${m(depth)} below the waterline (y = 0) for ${m(length)} of length; the draft can be at most a fifth of the length${turned}`);
+    throw new RangeError(`its hull reaches ${m(depth)} below the waterline (y = 0) for ${m(length)} of length; the draft can be at most a fifth of the length${hint}`);
   }
   return {
     halfLengthM: (length / 2) * 0.95,

@@ -101,13 +101,14 @@ test.describe('models from elsewhere', () => {
     // drawn as written the boat would sit 2.3 m aft of (and 0.7 m beside) its own footprint.
     await openModel(page, open, 'boat-moved.obj', moved(BOAT, 0.7, 2.3));
     await expect(page.locator('.wf-notice')).toHaveCount(0);
-    const shot = await page.evaluate(() => {
+    await page.evaluate(() => {
       const wf = window.wakefield!;
       wf.setBoat({ rudder: 1 });
       // The camera of boat.spec.ts's rudder test, so its baseline is the original's picture.
       wf.setCamera({ mode: 'chase', yawRad: 0.25, pitchRad: -0.8, distanceM: 6 });
       wf.step(1);
-    }).then(() => page.locator('canvas').screenshot({ animations: 'disabled' }));
+    });
+    const shot = await page.locator('canvas').screenshot({ animations: 'disabled' });
     const original = readFileSync('tests/browser/baselines/boat.spec.ts/boat-rudder-hard-over.png');
     const same = await differingPixels(page, shot, original);
     console.log(`against the original's rudder-hard-over picture: ${same.differing} of ${same.total} pixels differ`);
