@@ -251,7 +251,9 @@ export class ObjScanner {
 
   /**
    * Reads face vertex token `tok` (`v`, `v/vt`, `v//vn` or `v/vt/vn`) into rawV/rawT/rawN and
-   * the offsets of its parts; tStart/nStart are -1 for a part that is absent.
+   * the offsets of its parts; tStart/nStart are -1 for a part that is absent. A part left empty
+   * at the end (`1/`, `1//`, `1/2/`, which some exporters write) is absent, as Blender's and
+   * three.js's readers take it.
    */
   corner(tok: number): void {
     const s = this.s;
@@ -266,26 +268,23 @@ export class ObjScanner {
     this.tStart = this.tEnd = -1;
     this.rawN = 0;
     this.nStart = -1;
-    if (i < b) {
-      if (s.charCodeAt(i) !== CH_SLASH) this.malformed(s, a, b);
-      i++;
-      if (i < b && s.charCodeAt(i) !== CH_SLASH) {
-        this.tStart = i;
-        i = this.readIndex(s, i, b);
-        if (i < 0) this.malformed(s, a, b);
-        this.rawT = this.intValue;
-        this.tEnd = i;
-      }
-      if (i < b) {
-        if (s.charCodeAt(i) !== CH_SLASH) this.malformed(s, a, b);
-        this.nStart = i + 1;
-        i = this.readIndex(s, this.nStart, b);
-        if (i !== b) this.malformed(s, a, b); // also catches 1/2/3/4 and 1//
-        this.rawN = this.intValue;
-      } else if (this.tEnd < 0) {
-        this.malformed(s, a, b); // "1/"
-      }
+    if (i === b) return;
+    if (s.charCodeAt(i) !== CH_SLASH) this.malformed(s, a, b);
+    i++;
+    if (i < b && s.charCodeAt(i) !== CH_SLASH) {
+      this.tStart = i;
+      i = this.readIndex(s, i, b);
+      if (i < 0) this.malformed(s, a, b);
+      this.rawT = this.intValue;
+      this.tEnd = i;
     }
+    if (i === b) return; // "1/2" or "1/"
+    if (s.charCodeAt(i) !== CH_SLASH) this.malformed(s, a, b);
+    if (i + 1 === b) return; // "1//" or "1/2/"
+    this.nStart = i + 1;
+    i = this.readIndex(s, this.nStart, b);
+    if (i !== b) this.malformed(s, a, b); // also catches 1/2/3/4
+    this.rawN = this.intValue;
   }
 
   private malformed(s: string, a: number, b: number): never {

@@ -291,6 +291,8 @@ function validMesh(rng: Rng): ValidMesh {
       if (form === 'v/vt' || form === 'v/vt/vn') tok += '/' + ref(uvs.length, t);
       if (form === 'v//vn') tok += '//' + ref(normals.length, nn);
       if (form === 'v/vt/vn') tok += '/' + ref(normals.length, nn);
+      // Some exporters leave the missing parts' slashes in: 1/, 1//, 1/2/.
+      if (rng.chance(0.1)) tok += form === 'v' ? rng.pick(['/', '//']) : form === 'v/vt' ? '/' : '';
       line += sep() + tok;
       face.push({ p: positions[v], uv: t >= 0 ? uvs[t] : [0, 0], n: nn >= 0 ? normals[nn] : null });
     }

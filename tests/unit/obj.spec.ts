@@ -108,6 +108,15 @@ test.describe('parseObj: statements and index forms', () => {
     expect(at(m, 2)).toEqual({ p: [0, 1, 0], n: [1, 0, 0], uv: [0, 0] });
   });
 
+
+  test('a part left empty at the end is absent: 1/, 1// and 1/2/ read as 1 and 1/2', () => {
+    const m = parseObj(TRI + 'vt 0.5 0.25\nvn 1 0 0\nf 1/ 2// 3/1/\n');
+    const plain = parseObj(TRI + 'vt 0.5 0.25\nvn 1 0 0\nf 1 2 3/1\n');
+    expect(m.vertices).toEqual(plain.vertices);
+    expect(m.indices).toEqual(plain.indices);
+    expect(at(m, 2).uv).toEqual([0.5, 0.25]);
+    expect(at(m, 2).n).toEqual([0, 0, 1]);
+  });
   test('negative indices count back from the latest element', () => {
     const m = parseObj(TRI + 'vt 0.5 0.5\nvn 0 1 0\nf -3/-1/-1 -2/-1/-1 -1/-1/-1\nv 5 5 5\nf -4 -3 -1\n');
     expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0], [1, 0, 0], [5, 5, 5]]);
@@ -535,7 +544,7 @@ test.describe('parseObj: errors', () => {
   });
 
   test('malformed index tokens', () => {
-    for (const tok of ['1//', 'a/b', '1/2/3/4', '/', '//', '1/', '/1', '1x', '1/2/', '1.5', '1/-', '+', '1\\2']) {
+    for (const tok of ['a/b', '1/2/3/4', '/', '//', '/1', '//1', '1x', '1.5', '1/-', '1//-', '1/2/3/', '1///', '+', '1\\2']) {
       parseError(
         TRI + `vt 0 0\nvn 0 0 1\nf 1 2 ${tok}\n`,
         6,
