@@ -89,6 +89,13 @@ class ObjBuilder {
   private readonly moreRanges = new Map<number, Map<number, number>>();
   /** Per range: name number, material number (-1 for none), and 1 when some face vertex lacks a normal (so it needs smoothing). */
   private readonly ranges = new Growable(new Int32Array(3 * 256));
+  /**
+   * Positions and texture coordinates written as NaN, an infinity or too large for a 32-bit
+   * float, by index: the line and what is wrong. Only a face that uses one is refused (a file
+   * may hold such a value where nothing is drawn from it).
+   */
+  private readonly badPositions = new Map<number, { line: number; reason: string }>();
+  private readonly badUvs = new Map<number, { line: number; reason: string }>();
   /** The current name's number; -1 for 'default' before it is numbered (at its first face). */
   private nameId = -1;
   private materialId = -1;
@@ -225,10 +232,18 @@ class ObjBuilder {
     }
     out.reserve(keep);
     const d = out.data;
+    const index = out.length / keep;
     for (let j = 0; j < keep; j++) {
-      d[out.length + j] = j < given ? sc.number(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
+      d[out.length + j] = j < given ? sc.value(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
+      if (sc.notFinite !== '' && kw !== 'vn') {
+        const bad = kw === 'v' ? this.badPositions : this.badUvs;
+        if (!bad.has(index)) bad.set(index, { line: sc.line, reason: sc.notFinite });
+      }
     }
     out.length += keep;
+    // A normal that is not finite, like one of no length, gives no direction: the corners that
+    // use it take their face's (mesh-builder.ts), as old exporters' NaN normals of degenerate
+    // faces want.
     if (kw === 'vn') {
       const o = out.length - 3;
       const l = Math.sqrt(d[o] * d[o] + d[o + 1] * d[o + 1] + d[o + 2] * d[o + 2]);
@@ -240,6 +255,12 @@ class ObjBuilder {
         d[o] = d[o + 1] = d[o + 2] = 0;
       }
     }
+  }
+
+  /** Fails if this face's corner uses a position or texture coordinate that is not finite. */
+  private refuseBad(v: number, vt: number): void {
+    const bad = this.badPositions.get(v) ?? (vt >= 0 ? this.badUvs.get(vt) : undefined);
+    if (bad !== undefined) this.sc.failAt(bad.line, `${bad.reason}, and the face on line ${this.sc.line} uses it`);
   }
 
   private face(): void {
@@ -255,6 +276,7 @@ class ObjBuilder {
       const v = sc.resolveIndex(INDEX_POSITION, sc.rawV, this.positions.length / 3, s[j], sc.vEnd);
       const vt = sc.tEnd < 0 ? -1 : sc.resolveIndex(INDEX_UV, sc.rawT, this.uvs.length / 2, sc.tStart, sc.tEnd);
       const vn = sc.nStart < 0 ? -1 : sc.resolveIndex(INDEX_NORMAL, sc.rawN, this.normals.length / 3, sc.nStart, sc.tokEnd[j]);
+      if (this.badPositions.size > 0 || this.badUvs.size > 0) this.refuseBad(v, vt);
       if (vn < 0) this.ranges.data[3 * range + 2] = 1;
       const c = this.corners.data;
       const o = this.corners.length;

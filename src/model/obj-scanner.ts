@@ -230,21 +230,46 @@ export class ObjScanner {
     throw new ObjParseError(this.file, this.line, reason);
   }
 
+  /** Fails naming another line than the statement's (where the value a face uses was written). */
+  failAt(line: number, reason: string): never {
+    throw new ObjParseError(this.file, line, reason);
+  }
+
   /** Token `tok` as a number that fits a 32-bit float; `where` names it in errors. */
   number(tok: number, where: string): number {
+    const x = this.value(tok, where);
+    if (this.notFinite !== '') this.fail(this.notFinite);
+    return x;
+  }
+
+  /**
+   * Why the last `value` was no finite 32-bit float (NaN, an infinity, or too large for one), or
+   * '' when it was one.
+   */
+  notFinite = '';
+
+  /**
+   * Token `tok` as a number, as `number` reads it, except that a value written as NaN or an
+   * infinity, or too large for a 32-bit float, gives NaN and the reason in `notFinite` instead
+   * of failing: a value only matters where a face uses it. A token that is no number fails.
+   */
+  value(tok: number, where: string): number {
     const s = this.s;
     const a = this.tokStart[tok];
     const b = this.tokEnd[tok];
     const x = parseDecimal(s, a, b);
+    this.notFinite = '';
     if (Number.isNaN(x)) {
       const word = s.slice(a, Math.min(b, a + 10)).toLowerCase().replace(/^[+-]/, '');
       if (word === 'nan' || word === 'inf' || word === 'infinity') {
-        this.fail(`${where} is ${quote(s, a, b)}, which is not a finite number`);
+        this.notFinite = `${where} is ${quote(s, a, b)}, which is not a finite number`;
+        return Number.NaN;
       }
       this.fail(`${where} is ${quote(s, a, b)}, which is not a number`);
     }
     if (!Number.isFinite(Math.fround(x))) {
-      this.fail(`${where} is ${quote(s, a, b)}, which is too large (it overflows to infinity)`);
+      this.notFinite = `${where} is ${quote(s, a, b)}, which is too large (it overflows to infinity)`;
+      return Number.NaN;
     }
     return x;
   }

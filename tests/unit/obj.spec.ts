@@ -528,13 +528,25 @@ test.describe('parseObj: errors', () => {
     parseError('v 0 -1.#IND 0\n', 1, /has 2; the "#" right after "-1\." starts a comment/);
   });
 
-  test('NaN and infinite numbers, including overflow', () => {
-    parseError('v NaN 0 0\n', 1, 'the x coordinate of a vertex (v) is "NaN", which is not a finite number');
-    parseError('v 0 -inf 0\n', 1, 'the y coordinate of a vertex (v) is "-inf", which is not a finite number');
-    parseError('vn 0 0 Infinity\n', 1, /"Infinity", which is not a finite number/);
-    parseError('v 1e999 0 0\n', 1, 'the x coordinate of a vertex (v) is "1e999", which is too large (it overflows to infinity)');
+  test('NaN and infinite numbers, including overflow: refused where a face uses them, naming both lines', () => {
+    const used = (line: string) => `${TRI}${line}\nf 1 2 4\n`;
+    parseError(used('v NaN 0 0'), 4, 'the x coordinate of a vertex (v) is "NaN", which is not a finite number, and the face on line 5 uses it');
+    parseError(used('v 0 -inf 0'), 4, 'the y coordinate of a vertex (v) is "-inf", which is not a finite number, and the face on line 5 uses it');
+    parseError(used('v 1e999 0 0'), 4, 'the x coordinate of a vertex (v) is "1e999", which is too large (it overflows to infinity), and the face on line 5 uses it');
     // Finite as a double but not as the 32-bit float the GPU gets.
-    parseError('vt 0 1e39\n', 1, /"1e39", which is too large/);
+    parseError(TRI + 'vt 0 1e39\nf 1/1 2 3\n', 4, /"1e39", which is too large \(it overflows to infinity\), and the face on line 5 uses it$/);
+    parseError(TRI + 'v 1.7976931348623157e+308 0 inf\nf 1 2 3\nf -1 1 2\n', 4, /x coordinate .* and the face on line 6 uses it$/);
+  });
+
+  test('a value that is not finite where no face uses it is no error (a file may hold one where nothing is drawn from it)', () => {
+    const m = parseObj(TRI + 'v 1.7976931348623157e+308 -1e+308 NaN\nvt inf 0\nvt 0.5 0.5\nf 1/2 2/2 3/2\n');
+    expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
+    expect(m.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+  });
+
+  test('a normal that is not finite gives no direction: its corners take their face\u2019s, as a zero-length one', () => {
+    const m = parseObj(TRI + 'vn nan nan nan\nvn 0 0 1e39\nf 1//1 2//2 3//1\n');
+    for (let i = 0; i < 3; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
   });
 
   test('a face with fewer than 3 vertices', () => {
