@@ -90,9 +90,9 @@ class ObjBuilder {
   /** Per range: name number, material number (-1 for none), and 1 when some face vertex lacks a normal (so it needs smoothing). */
   private readonly ranges = new Growable(new Int32Array(3 * 256));
   /**
-   * Positions and texture coordinates written as NaN, an infinity or too large for a 32-bit
-   * float, by index: the line and what is wrong. Only a face that uses one is refused (a file
-   * may hold such a value where nothing is drawn from it).
+   * Positions and texture coordinates with a value that is no finite 32-bit float (not a
+   * number, NaN, an infinity, too large), by index: the line and what is wrong. Only a face that
+   * uses one is refused (a file may hold such a value where nothing is drawn from it).
    */
   private readonly badPositions = new Map<number, { line: number; reason: string }>();
   private readonly badUvs = new Map<number, { line: number; reason: string }>();
@@ -221,25 +221,27 @@ class ObjBuilder {
   /** Reads a v, vt or vn statement: `min` to `keep` numbers are stored, the rest ignored. */
   private coords(kw: string, min: number, keep: number, out: Growable<Float32Array>): void {
     const sc = this.sc;
-    const given = sc.count - 1;
+    let given = sc.count - 1;
+    const index = out.length / keep;
+    let bad = '';
     if (given < min) {
       const axes = AXES[kw].slice(0, min).join(' ');
       // A '#' right after a number ("1.#QNAN", "-1.#IND", "1.#INF": how some Windows programs
       // wrote a value that is no number) starts a comment there and cuts the statement short.
       const cut = given > 0 && sc.s.charCodeAt(sc.tokEnd[given]) === 0x23;
-      const why = cut ? `; the "#" right after "${sc.word(given)}" starts a comment (a number written like 1.#QNAN or 1.#INF is not one)` : '';
-      sc.fail(`${WHAT[kw]} needs ${plural(min, 'coordinate', 'coordinates')} (${axes}), but this one has ${given}${why}`);
+      const why = `${WHAT[kw]} needs ${plural(min, 'coordinate', 'coordinates')} (${axes}), but this one has ${given}`;
+      if (!cut) sc.fail(why);
+      // Such a value is no number: like one, it matters only where a face uses it.
+      bad = `${why}; the "#" right after "${sc.word(given)}" starts a comment (a number written like 1.#QNAN or 1.#INF is not one)`;
+      given = 0;
     }
     out.reserve(keep);
     const d = out.data;
-    const index = out.length / keep;
     for (let j = 0; j < keep; j++) {
-      d[out.length + j] = j < given ? sc.value(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
-      if (sc.notFinite !== '' && kw !== 'vn') {
-        const bad = kw === 'v' ? this.badPositions : this.badUvs;
-        if (!bad.has(index)) bad.set(index, { line: sc.line, reason: sc.notFinite });
-      }
+      d[out.length + j] = bad !== '' ? Number.NaN : j < given ? sc.value(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
+      if (bad === '' && sc.badValue !== '' && j < given) bad = sc.badValue;
     }
+    if (bad !== '' && kw !== 'vn') (kw === 'v' ? this.badPositions : this.badUvs).set(index, { line: sc.line, reason: bad });
     out.length += keep;
     // A normal that is not finite, like one of no length, gives no direction: the corners that
     // use it take their face's (mesh-builder.ts), as old exporters' NaN normals of degenerate

@@ -238,40 +238,34 @@ export class ObjScanner {
   /** Token `tok` as a number that fits a 32-bit float; `where` names it in errors. */
   number(tok: number, where: string): number {
     const x = this.value(tok, where);
-    if (this.notFinite !== '') this.fail(this.notFinite);
+    if (this.badValue !== '') this.fail(this.badValue);
     return x;
   }
 
   /**
-   * Why the last `value` was no finite 32-bit float (NaN, an infinity, or too large for one), or
-   * '' when it was one.
+   * Why the last `value` was no finite 32-bit float (not a number, NaN, an infinity, or too
+   * large for one), or '' when it was one.
    */
-  notFinite = '';
+  badValue = '';
 
   /**
-   * Token `tok` as a number, as `number` reads it, except that a value written as NaN or an
-   * infinity, or too large for a 32-bit float, gives NaN and the reason in `notFinite` instead
-   * of failing: a value only matters where a face uses it. A token that is no number fails.
+   * Token `tok` as a number, as `number` reads it, except that where that fails `value` gives
+   * NaN and the reason in `badValue`: a coordinate only matters where a face uses it.
    */
   value(tok: number, where: string): number {
     const s = this.s;
     const a = this.tokStart[tok];
     const b = this.tokEnd[tok];
     const x = parseDecimal(s, a, b);
-    this.notFinite = '';
+    this.badValue = '';
     if (Number.isNaN(x)) {
       const word = s.slice(a, Math.min(b, a + 10)).toLowerCase().replace(/^[+-]/, '');
-      if (word === 'nan' || word === 'inf' || word === 'infinity') {
-        this.notFinite = `${where} is ${quote(s, a, b)}, which is not a finite number`;
-        return Number.NaN;
-      }
-      this.fail(`${where} is ${quote(s, a, b)}, which is not a number`);
+      const named = word === 'nan' || word === 'inf' || word === 'infinity';
+      this.badValue = `${where} is ${quote(s, a, b)}, which is not ${named ? 'a finite number' : 'a number'}`;
+    } else if (!Number.isFinite(Math.fround(x))) {
+      this.badValue = `${where} is ${quote(s, a, b)}, which is too large (it overflows to infinity)`;
     }
-    if (!Number.isFinite(Math.fround(x))) {
-      this.notFinite = `${where} is ${quote(s, a, b)}, which is too large (it overflows to infinity)`;
-      return Number.NaN;
-    }
-    return x;
+    return this.badValue === '' ? x : Number.NaN;
   }
 
   /**

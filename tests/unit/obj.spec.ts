@@ -47,6 +47,7 @@ function parseError(text: string, line: number, reason: string | RegExp, file = 
 }
 
 const TRI = 'v 0 0 0\nv 1 0 0\nv 0 1 0\n';
+
 const QUAD = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n';
 
 test.describe('parseObj: statements and index forms', () => {
@@ -509,23 +510,33 @@ test.describe('parseObj: errors', () => {
     parseError(TRI + 'vn 0 0 1\nvn 0 1 0\nf 1//-3 2//1 3//1\n', 6, 'normal index -3 is out of range (the file has 2 normals so far)');
   });
 
-  test('a non-numeric coordinate', () => {
-    parseError('v 0 zero 0\n', 1, 'the y coordinate of a vertex (v) is "zero", which is not a number');
-    parseError('vt 0.5 1..5\n', 1, 'the v coordinate of a texture coordinate (vt) is "1..5", which is not a number');
-    parseError('vn 0 0 0x1\n', 1, 'the z coordinate of a normal (vn) is "0x1", which is not a number');
-    parseError('v 1e 0 0\n', 1, /x coordinate .* "1e", which is not a number/);
-    parseError('v 1,5 0 0\n', 1, /"1,5", which is not a number/);
-    parseError('v . 0 0\n', 1, /"\.", which is not a number/);
-    parseError('v 0 0 -\n', 1, /"-", which is not a number/);
+  test('a non-numeric coordinate, where a face uses it', () => {
+    const REASONS: Record<string, string> = {
+      'v 0 zero 0': 'the y coordinate of a vertex (v) is "zero", which is not a number',
+      'v 1e 0 0': 'the x coordinate of a vertex (v) is "1e", which is not a number',
+      'v 1,5 0 0': 'the x coordinate of a vertex (v) is "1,5", which is not a number',
+      'v . 0 0': 'the x coordinate of a vertex (v) is ".", which is not a number',
+      'v 0 0 -': 'the z coordinate of a vertex (v) is "-", which is not a number',
+      'v 0 0 3.1+e2': 'the z coordinate of a vertex (v) is "3.1+e2", which is not a number',
+    };
+    for (const [line, reason] of Object.entries(REASONS)) parseError(`${TRI}${line}\nf 1 2 4\n`, 4, `${reason}, and the face on line 5 uses it`);
+    parseError(TRI + 'vt 0.5 1..5\nf 1/1 2 3\n', 4, 'the v coordinate of a texture coordinate (vt) is "1..5", which is not a number, and the face on line 5 uses it');
+    // Unused, it is no error (assimp's number_formats.obj holds "3.1+e2" in vertices no face uses).
+    expect(parseObj(TRI + 'v 0 0 3.1+e2\nvt 0x1\nf 1 2 3\n').indices.length).toBe(3);
+    // A normal that is no number gives no direction: its corners take the face's.
+    const m = parseObj(TRI + 'vn 0 0 0x1\nf 1//1 2//1 3//1\n');
+    expect(at(m, 0).n).toEqual([0, 0, 1]);
   });
 
   test('a missing coordinate', () => {
     parseError('v 0 0\n', 1, 'a vertex (v) needs 3 coordinates (x y z), but this one has 2');
     parseError('\nvt\n', 2, 'a texture coordinate (vt) needs 1 coordinate (u), but this one has 0');
     parseError('vn 0 1 # z\n', 1, 'a normal (vn) needs 3 coordinates (x y z), but this one has 2');
-    // A broken value as some Windows programs wrote it: its '#' starts a comment.
-    parseError(TRI + 'vn 1.#QNAN 0 0\n', 4, 'a normal (vn) needs 3 coordinates (x y z), but this one has 1; the "#" right after "1." starts a comment (a number written like 1.#QNAN or 1.#INF is not one)');
-    parseError('v 0 -1.#IND 0\n', 1, /has 2; the "#" right after "-1\." starts a comment/);
+    // A broken value as some Windows programs wrote it: its '#' starts a comment, and what is
+    // left is no position where a face uses it, and no direction for a normal.
+    parseError(TRI + 'v 0 -1.#IND 0\nf 1 2 4\n', 4, 'a vertex (v) needs 3 coordinates (x y z), but this one has 2; the "#" right after "-1." starts a comment (a number written like 1.#QNAN or 1.#INF is not one), and the face on line 5 uses it');
+    const m = parseObj(TRI + 'vn 1.#QNAN 0 0\nvn -1.#IND -1.#IND -1.#IND\nf 1//1 2//2 3//1\n');
+    for (let i = 0; i < 3; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
   });
 
   test('NaN and infinite numbers, including overflow: refused where a face uses them, naming both lines', () => {
@@ -566,7 +577,7 @@ test.describe('parseObj: errors', () => {
   });
 
   test('long tokens are shortened in messages', () => {
-    const err = parseError(`v ${'9'.repeat(50)}x 0 0\n`, 1, /which is not a number$/);
+    const err = parseError(`v ${'9'.repeat(50)}x 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n`, 1, /which is not a number, and the face on line 4 uses it$/);
     expect(err.reason).toContain(`"${'9'.repeat(40)}…"`);
   });
 
