@@ -259,7 +259,7 @@ class ObjBuilder {
     }
   }
 
-  /** Fails if this face's corner uses a position or texture coordinate that is not finite. */
+  /** Fails if this face corner uses a position or texture coordinate that holds no finite value. */
   private refuseBad(v: number, vt: number): void {
     const bad = this.badPositions.get(v) ?? (vt >= 0 ? this.badUvs.get(vt) : undefined);
     if (bad !== undefined) this.sc.failAt(bad.line, `${bad.reason}, and the face on line ${this.sc.line} uses it`);
