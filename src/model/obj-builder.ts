@@ -275,9 +275,10 @@ class ObjBuilder {
     const s = sc.tokStart;
     for (let j = 1; j <= n; j++) {
       sc.corner(j);
-      const v = sc.resolveIndex(INDEX_POSITION, sc.rawV, this.positions.length / 3, s[j], sc.vEnd);
-      const vt = sc.tEnd < 0 ? -1 : sc.resolveIndex(INDEX_UV, sc.rawT, this.uvs.length / 2, sc.tStart, sc.tEnd);
-      const vn = sc.nStart < 0 ? -1 : sc.resolveIndex(INDEX_NORMAL, sc.rawN, this.normals.length / 3, sc.nStart, sc.tokEnd[j]);
+      const firstFace = this.faces.length === 0;
+      const v = sc.resolveIndex(INDEX_POSITION, sc.rawV, this.positions.length / 3, s[j], sc.vEnd, firstFace);
+      const vt = sc.tEnd < 0 ? -1 : sc.resolveIndex(INDEX_UV, sc.rawT, this.uvs.length / 2, sc.tStart, sc.tEnd, firstFace);
+      const vn = sc.nStart < 0 ? -1 : sc.resolveIndex(INDEX_NORMAL, sc.rawN, this.normals.length / 3, sc.nStart, sc.tokEnd[j], firstFace);
       if (this.badPositions.size > 0 || this.badUvs.size > 0) this.refuseBad(v, vt);
       if (vn < 0) this.ranges.data[3 * range + 2] = 1;
       const c = this.corners.data;

@@ -343,11 +343,12 @@ export class ObjScanner {
    * The 0-based index for the 1-based or negative (relative) index `raw` of an element of
    * `kind` (INDEX_…) when the file has `have` of them so far; written s[a, b) for errors.
    */
-  resolveIndex(kind: number, raw: number, have: number, a: number, b: number): number {
+  resolveIndex(kind: number, raw: number, have: number, a: number, b: number, firstFace = false): number {
     if (raw === 0) {
+      // In the file's first face a 0 is likely a file that counts from 0, not a slip.
       this.fail(
         `${INDEX_WORDS[kind][0]} 0 is not valid (indices start at 1; negative ones count back ` +
-          'from the last)',
+          `from the last)${firstFace ? '; if the file counts from 0, every index must be one more' : ''}`,
       );
     }
     if ((raw > 0 && raw > have) || (raw < 0 && -raw > have)) {

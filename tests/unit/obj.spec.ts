@@ -488,7 +488,9 @@ test.describe('parseObj: errors', () => {
   });
 
   test('face index zero', () => {
-    parseError(TRI + 'f 1 0 2\n', 4, 'face index 0 is not valid (indices start at 1; negative ones count back from the last)');
+    parseError(TRI + 'f 1 2 3\nf 1 0 2\n', 5, 'face index 0 is not valid (indices start at 1; negative ones count back from the last)');
+    // In the first face, most likely a file that counts from 0 (as one of tinyobjloader's does).
+    parseError(TRI + 'vt 0 0\nf 0/0 1/0 2/0\n', 5, 'face index 0 is not valid (indices start at 1; negative ones count back from the last); if the file counts from 0, every index must be one more');
     parseError(TRI + 'f 1 2 -0\n', 4, /^face index 0 is not valid/);
     parseError(TRI + 'vt 0 0\nf 1/0 2/1 3/1\n', 5, /^texture coordinate index 0 is not valid/);
     parseError(TRI + 'vn 0 0 1\nf 1//1 2//0 3//1\n', 5, /^normal index 0 is not valid/);
