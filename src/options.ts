@@ -130,9 +130,13 @@ function unknown(name: string): never {
 function coerce(name: OptionName, value: unknown, fromText: boolean): unknown {
   const kind = SCHEMA[name];
   switch (kind.type) {
-    case 'enum':
-      if (typeof value === 'string' && kind.values.includes(value)) return value;
+    case 'enum': {
+      // As text (a URL, an attribute) a value ignores case and the spaces around it, as HTML's
+      // enumerated attributes do (quality="Low"); in JavaScript it is the exact string.
+      const v = fromText && typeof value === 'string' ? value.trim().toLowerCase() : value;
+      if (typeof v === 'string' && kind.values.includes(v)) return v;
       return fail(name, value);
+    }
     case 'int': {
       let n: number;
       if (typeof value === 'number') n = value;
@@ -152,8 +156,11 @@ function coerce(name: OptionName, value: unknown, fromText: boolean): unknown {
     case 'bool':
       if (typeof value === 'boolean') return value;
       // An attribute present with no value (<wake-field hud>) means true, as HTML booleans do.
-      if (fromText && (value === 'true' || value === '' || value === '1')) return true;
-      if (fromText && (value === 'false' || value === '0')) return false;
+      if (fromText && typeof value === 'string') {
+        const v = value.trim().toLowerCase();
+        if (v === 'true' || v === '' || v === '1') return true;
+        if (v === 'false' || v === '0') return false;
+      }
       return fail(name, value);
     case 'url':
       if (typeof value === 'string' && value.trim() !== '') return value.trim();

@@ -31,6 +31,10 @@ test('text options are typed: integers, booleans, enums', () => {
   expect(o).toEqual({ clock: 'manual', seed: 42, hud: false, controls: true, simSize: 64, camera: 'first' });
   // Attribute names are case-insensitive in HTML.
   expect(parseTextOptions([['simsize', '96']])).toEqual({ simSize: 96 });
+  // So are enumerated values given as text, spaces around them aside; in JavaScript they are exact.
+  expect(parseTextOptions([['quality', 'Low'], ['camera', ' FIRST '], ['hud', 'False'], ['controls', ' TRUE'], ['debug', 'Surface-XZ']])).toEqual({ quality: 'low', camera: 'first', hud: false, controls: true, debug: 'surface-xz' });
+  expect(optionError(() => resolveOptions({ quality: 'Low' as never })).message).toBe(`Option "quality" must be one of 'auto', 'low', 'medium', 'high' (got "Low").`);
+  expect(optionError(() => parseTextOptions([['quality', 'lo w']])).message).toContain('(got "lo w")');
 });
 
 function optionError(fn: () => unknown): OptionError {
