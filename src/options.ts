@@ -227,7 +227,7 @@ export function parseTextOptions(entries: Iterable<[string, string]>, ignore: re
   const out: Record<string, unknown> = {};
   for (const [rawName, value] of entries) {
     if (ignore.includes(rawName)) continue;
-    // Attributes are case-insensitive in HTML (simsize); URL parameters keep their case.
+    // Names match without case, as HTML's attributes do (simsize), URL parameters' too.
     const name = OPTION_NAMES.find((n) => n === rawName || n.toLowerCase() === rawName.toLowerCase());
     if (!name) unknown(rawName);
     out[name] = coerce(name, value, true);

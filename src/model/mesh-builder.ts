@@ -56,11 +56,11 @@ export function buildMeshSteps(
 /**
  * Within a range a corner reuses the vertex of an earlier corner with the same position, uv and
  * normal indices (found through a hash table keyed on them), so a shared vertex is stored, and
- * shaded, once. A corner whose normal comes from its own face (a zero-length `vn`, or smoothed
- * normals that cancel out) gets a vertex of its own: the same indices then mean a different
- * normal on each face. A later range reuses an earlier range's vertex only where it is the same
- * vertex (same indices and the same normal): ranges' normals are smoothed apart, so they often
- * differ, but a file of many parts on shared vertices with given normals stores each once.
+ * shaded, once. A corner whose normal comes from its own face (a zero-length or non-finite `vn`,
+ * or smoothed normals that cancel out) gets a vertex of its own: the same indices then mean a
+ * different normal on each face. A later range reuses an earlier range's vertex only where it is
+ * the same vertex (same indices and the same normal): ranges' normals are smoothed apart, so they
+ * often differ, but a file of many parts on shared vertices with given normals stores each once.
  */
 class MeshBuilder {
   private readonly pos: Float32Array;
@@ -451,7 +451,7 @@ class MeshBuilder {
     if (q >= 0) {
       const nrm = this.nrm;
       const e = 3 * q;
-      // A zero-length vn was stored as 0,0,0; the face normal stands in for it.
+      // A zero-length or non-finite vn was stored as 0,0,0; the face normal stands in for it.
       if (nrm[e] !== 0 || nrm[e + 1] !== 0 || nrm[e + 2] !== 0) {
         ux = nrm[e];
         uy = nrm[e + 1];

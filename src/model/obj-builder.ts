@@ -69,7 +69,7 @@ class ObjBuilder {
   private readonly sc: ObjScanner;
   private readonly positions = new Growable(new Float32Array(3 * 256));
   private readonly uvs = new Growable(new Float32Array(2 * 256));
-  /** Normalised; a zero-length `vn` is stored as 0,0,0 and replaced by the face normal. */
+  /** Normalised; a zero-length or non-finite `vn` is stored as 0,0,0 and replaced by the face normal. */
   private readonly normals = new Growable(new Float32Array(3 * 256));
   /** Per face vertex: position, uv and normal index (0-based; -1 when absent). */
   private readonly corners = new Growable(new Int32Array(3 * 1024));
@@ -241,6 +241,12 @@ class ObjBuilder {
       d[out.length + j] = bad !== '' ? Number.NaN : j < given ? sc.value(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
       if (bad === '' && sc.badValue !== '' && j < given) bad = sc.badValue;
     }
+    // Enough numbers, but the last one cut short by a spelled-out NaN ("0 1 1.#QNAN"): it is no
+    // number either, though its "1." reads as one.
+    if (bad === '' && given > 0 && given <= keep && windowsNaN(sc.s, sc.tokEnd[given])) {
+      bad = `the ${AXES[kw][given - 1]} coordinate of ${WHAT[kw]} is "${sc.word(given)}" followed by "#", which starts a comment (a number written like 1.#QNAN or 1.#INF is not one)`;
+      d[out.length + given - 1] = Number.NaN;
+    }
     if (bad !== '' && kw !== 'vn') (kw === 'v' ? this.badPositions : this.badUvs).set(index, { line: sc.line, reason: bad });
     out.length += keep;
     // A normal that is not finite, like one of no length, gives no direction: the corners that
@@ -297,3 +303,12 @@ class ObjBuilder {
   }
 }
 
+/**
+ * Whether s[at] begins how some Windows programs wrote a value that is no number after its
+ * "1." or "-1.": #QNAN, #SNAN, #IND or #INF.
+ */
+function windowsNaN(s: string, at: number): boolean {
+  if (s.charCodeAt(at) !== 0x23) return false;
+  const w = s.slice(at + 1, at + 5).toUpperCase();
+  return w === 'QNAN' || w === 'SNAN' || w.startsWith('IND') || w.startsWith('INF');
+}

@@ -235,13 +235,6 @@ export class ObjScanner {
     throw new ObjParseError(this.file, line, reason);
   }
 
-  /** Token `tok` as a number that fits a 32-bit float; `where` names it in errors. */
-  number(tok: number, where: string): number {
-    const x = this.value(tok, where);
-    if (this.badValue !== '') this.fail(this.badValue);
-    return x;
-  }
-
   /**
    * Why the last `value` was no finite 32-bit float (not a number, NaN, an infinity, or too
    * large for one), or '' when it was one.
@@ -249,8 +242,8 @@ export class ObjScanner {
   badValue = '';
 
   /**
-   * Token `tok` as a number, as `number` reads it, except that where that fails `value` gives
-   * NaN and the reason in `badValue`: a coordinate only matters where a face uses it.
+   * Token `tok` as a number that fits a 32-bit float, or NaN with the reason in `badValue` (in
+   * words, `where` naming the value): a coordinate only matters where a face uses it.
    */
   value(tok: number, where: string): number {
     const s = this.s;

@@ -47,7 +47,6 @@ function parseError(text: string, line: number, reason: string | RegExp, file = 
 }
 
 const TRI = 'v 0 0 0\nv 1 0 0\nv 0 1 0\n';
-
 const QUAD = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n';
 
 test.describe('parseObj: statements and index forms', () => {
@@ -118,6 +117,7 @@ test.describe('parseObj: statements and index forms', () => {
     expect(at(m, 2).uv).toEqual([0.5, 0.25]);
     expect(at(m, 2).n).toEqual([0, 0, 1]);
   });
+
   test('negative indices count back from the latest element', () => {
     const m = parseObj(TRI + 'vt 0.5 0.5\nvn 0 1 0\nf -3/-1/-1 -2/-1/-1 -1/-1/-1\nv 5 5 5\nf -4 -3 -1\n');
     expect(positions(m)).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 0], [1, 0, 0], [5, 5, 5]]);
@@ -539,6 +539,13 @@ test.describe('parseObj: errors', () => {
     parseError(TRI + 'v 0 -1.#IND 0\nf 1 2 4\n', 4, 'a vertex (v) needs 3 coordinates (x y z), but this one has 2; the "#" right after "-1." starts a comment (a number written like 1.#QNAN or 1.#INF is not one), and the face on line 5 uses it');
     const m = parseObj(TRI + 'vn 1.#QNAN 0 0\nvn -1.#IND -1.#IND -1.#IND\nf 1//1 2//2 3//1\n');
     for (let i = 0; i < 3; i++) expect(at(m, i).n).toEqual([0, 0, 1]);
+    // Cut in its last coordinate, the statement has its numbers, but that "1." is no number.
+    parseError(TRI + 'v 0 1 1.#QNAN\nf 1 2 4\n', 4, 'the z coordinate of a vertex (v) is "1." followed by "#", which starts a comment (a number written like 1.#QNAN or 1.#INF is not one), and the face on line 5 uses it');
+    parseError(TRI + 'vt 1.#INF 0\nf 1/1 2 3\n', 4, /^the u coordinate of a texture coordinate \(vt\) is "1\." followed by "#"/);
+    const last = parseObj(TRI + 'vn 0 0 -1.#IND\nf 1//1 2//1 3//1\n');
+    expect(at(last, 0).n).toEqual([0, 0, 1]);
+    // A comment touching an ordinary number is a comment, and a cut past the kept values is ignored.
+    expect(positions(parseObj('v 0 0 0#c\nv 1 0 0 1.#IND\nv 0 1 0\nf 1 2 3\n'))).toEqual([[0, 0, 0], [1, 0, 0], [0, 1, 0]]);
   });
 
   test('NaN and infinite numbers, including overflow: refused where a face uses them, naming both lines', () => {
