@@ -2,7 +2,7 @@ import { LoadError } from '../errors.ts';
 import type { LoadProgress } from './load.ts';
 import { readObj } from './read-model.ts';
 import type { ObjBounds, ObjMesh } from './obj.ts';
-import { moveSheerPlane } from './sheer-plane.ts';
+import { moveSheerPlane, shiftInPlan } from './sheer-plane.ts';
 import { findParts, missingPartsNotice } from './parts.ts';
 import { hullFromBounds, type HullShape } from '../sim/hull.ts';
 
@@ -62,11 +62,7 @@ export function centredOnHull(mesh: ObjMesh, hull: ObjBounds): ObjMesh {
   const dx = -0.5 * (hull.min[0] + hull.max[0]);
   const dz = -0.5 * (hull.min[2] + hull.max[2]);
   if (!Number.isFinite(dx) || !Number.isFinite(dz) || (Math.abs(dx) < 1e-4 && Math.abs(dz) < 1e-4)) return mesh;
-  const v = mesh.vertices;
-  for (let i = 0; i < v.length; i += 8) {
-    v[i] += dx;
-    v[i + 2] += dz;
-  }
+  shiftInPlan(mesh.vertices, dx, dz);
   const move = (b: ObjBounds): ObjBounds => ({ min: [b.min[0] + dx, b.min[1], b.min[2] + dz], max: [b.max[0] + dx, b.max[1], b.max[2] + dz] });
   const moved: ObjMesh = {
     ...mesh,

@@ -420,11 +420,10 @@ class MeshBuilder {
         prev[c] = a;
         left--;
         miss = 0;
-        b = c;
       } else {
         miss++;
-        b = c;
       }
+      b = c;
     }
     this.earWork = work;
     // The last triangle, or the fan of what is left.

@@ -6,6 +6,7 @@
  */
 import type { MeshData } from './mesh-data.ts';
 import { NameTable } from './name-table.ts';
+import { CH_HASH } from './obj-chars.ts';
 import { buildMeshSteps, type RangeTable } from './mesh-builder.ts';
 import {
   INDEX_NORMAL,
@@ -221,31 +222,34 @@ class ObjBuilder {
   /** Reads a v, vt or vn statement: `min` to `keep` numbers are stored, the rest ignored. */
   private coords(kw: string, min: number, keep: number, out: Growable<Float32Array>): void {
     const sc = this.sc;
-    let given = sc.count - 1;
+    const given = sc.count - 1;
     const index = out.length / keep;
     let bad = '';
     if (given < min) {
       const axes = AXES[kw].slice(0, min).join(' ');
       // A '#' right after a number ("1.#QNAN", "-1.#IND", "1.#INF": how some Windows programs
       // wrote a value that is no number) starts a comment there and cuts the statement short.
-      const cut = given > 0 && sc.s.charCodeAt(sc.tokEnd[given]) === 0x23;
+      const cut = given > 0 && sc.s.charCodeAt(sc.tokEnd[given]) === CH_HASH;
       const why = `${WHAT[kw]} needs ${plural(min, 'coordinate', 'coordinates')} (${axes}), but this one has ${given}`;
       if (!cut) sc.fail(why);
       // Such a value is no number: like one, it matters only where a face uses it.
       bad = `${why}; the "#" right after "${sc.word(given)}" starts a comment (a number written like 1.#QNAN or 1.#INF is not one)`;
-      given = 0;
     }
     out.reserve(keep);
     const d = out.data;
-    for (let j = 0; j < keep; j++) {
-      d[out.length + j] = bad !== '' ? Number.NaN : j < given ? sc.value(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
-      if (bad === '' && sc.badValue !== '' && j < given) bad = sc.badValue;
+    const o = out.length;
+    if (bad !== '') d.fill(Number.NaN, o, o + keep);
+    else {
+      for (let j = 0; j < keep; j++) {
+        d[o + j] = j < given ? sc.value(j + 1, `the ${AXES[kw][j]} coordinate of ${WHAT[kw]}`) : 0;
+        if (bad === '' && j < given) bad = sc.badValue;
+      }
     }
     // Enough numbers, but the last one cut short by a spelled-out NaN ("0 1 1.#QNAN"): it is no
     // number either, though its "1." reads as one.
     if (bad === '' && given > 0 && given <= keep && windowsNaN(sc.s, sc.tokEnd[given])) {
       bad = `the ${AXES[kw][given - 1]} coordinate of ${WHAT[kw]} is "${sc.word(given)}" followed by "#", which starts a comment (a number written like 1.#QNAN or 1.#INF is not one)`;
-      d[out.length + given - 1] = Number.NaN;
+      d[o + given - 1] = Number.NaN;
     }
     if (bad !== '' && kw !== 'vn') (kw === 'v' ? this.badPositions : this.badUvs).set(index, { line: sc.line, reason: bad });
     out.length += keep;
@@ -253,7 +257,6 @@ class ObjBuilder {
     // use it take their face's (mesh-builder.ts), as old exporters' NaN normals of degenerate
     // faces want.
     if (kw === 'vn') {
-      const o = out.length - 3;
       const l = Math.sqrt(d[o] * d[o] + d[o + 1] * d[o + 1] + d[o + 2] * d[o + 2]);
       if (l > 0 && Number.isFinite(l)) {
         d[o] /= l;
@@ -279,9 +282,9 @@ class ObjBuilder {
     const first = this.corners.length / 3;
     this.corners.reserve(3 * n);
     const s = sc.tokStart;
+    const firstFace = this.faces.length === 0;
     for (let j = 1; j <= n; j++) {
       sc.corner(j);
-      const firstFace = this.faces.length === 0;
       const v = sc.resolveIndex(INDEX_POSITION, sc.rawV, this.positions.length / 3, s[j], sc.vEnd, firstFace);
       const vt = sc.tEnd < 0 ? -1 : sc.resolveIndex(INDEX_UV, sc.rawT, this.uvs.length / 2, sc.tStart, sc.tEnd, firstFace);
       const vn = sc.nStart < 0 ? -1 : sc.resolveIndex(INDEX_NORMAL, sc.rawN, this.normals.length / 3, sc.nStart, sc.tokEnd[j], firstFace);
@@ -308,7 +311,7 @@ class ObjBuilder {
  * "1." or "-1.": #QNAN, #SNAN, #IND or #INF.
  */
 function windowsNaN(s: string, at: number): boolean {
-  if (s.charCodeAt(at) !== 0x23) return false;
+  if (s.charCodeAt(at) !== CH_HASH) return false;
   const w = s.slice(at + 1, at + 5).toUpperCase();
   return w === 'QNAN' || w === 'SNAN' || w.startsWith('IND') || w.startsWith('INF');
 }

@@ -2,6 +2,7 @@
 export const CH_LF = 10;
 export const CH_CR = 13;
 export const CH_SPACE = 32;
+export const CH_HASH = 35;
 export const CH_PLUS = 43;
 export const CH_MINUS = 45;
 export const CH_DOT = 46;

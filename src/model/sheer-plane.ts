@@ -23,6 +23,14 @@ export function rememberSheerPlane(mesh: ObjMesh, groups: readonly number[], pla
   made.set(mesh, { groups: groups.slice(), plane });
 }
 
+/** Moves interleaved vertices (8 floats each, ObjMesh's layout) by (dx, 0, dz), in place. */
+export function shiftInPlan(vertices: Float32Array, dx: number, dz: number): void {
+  for (let i = 0; i < vertices.length; i += 8) {
+    vertices[i] += dx;
+    vertices[i + 2] += dz;
+  }
+}
+
 /**
  * Moves the plane remembered for `from` by (dx, 0, dz) and remembers it for `to`, the same
  * mesh moved so (boat-model.ts centres a model on its hull); nothing when none was made.
@@ -30,13 +38,7 @@ export function rememberSheerPlane(mesh: ObjMesh, groups: readonly number[], pla
 export function moveSheerPlane(from: ObjMesh, to: ObjMesh, dx: number, dz: number): void {
   const known = made.get(from);
   if (!known) return;
-  const v = known.plane?.vertices;
-  if (v) {
-    for (let i = 0; i < v.length; i += 8) {
-      v[i] += dx;
-      v[i + 2] += dz;
-    }
-  }
+  if (known.plane) shiftInPlan(known.plane.vertices, dx, dz);
   made.set(to, known);
   made.delete(from);
 }
